@@ -1,0 +1,111 @@
+"""Paths and run profiles: the one place that says where the study's files live and how big a run is.
+
+Data flows one way (HOUSE_STYLE): ``data/raw`` (the school's CSV logs, never edited) ->
+``data/interim`` (demonstrations, transition matrix) -> ``data/processed`` (rewards, agents,
+evaluation records). Figures go to ``figures/``.
+
+The profile is read from the environment variable ``PROFILE``: ``full`` (default, thesis scale)
+or ``quick`` (a small, fast run for CI). ``SHIPSTUDY_DATA`` overrides the data folder and
+``SHIPSTUDY_RAW`` points the study at another dataset of the same CSV form.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, asdict, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+"""The repository root (the folder holding ``shipstudy/``)."""
+DATA = Path(os.environ.get("SHIPSTUDY_DATA", ROOT / "data"))
+RAW = Path(os.environ.get("SHIPSTUDY_RAW", DATA / "raw"))
+INTERIM = DATA / "interim"
+PROCESSED = DATA / "processed"
+FIGURES = Path(os.environ.get("SHIPSTUDY_FIGURES", ROOT / "figures"))
+SHARED_DATA = Path(os.environ.get("SHIPSTUDY_SHARED", ROOT.parent / "shared" / "data"))
+"""Real data beside the project (AIS, charts), read by path, never copied into the repo."""
+SCENARIOS = Path(__file__).resolve().parent / "scenarios"
+"""Scenario YAML files shipped with the package."""
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Sizes of one run of the study. Each stage reads the fields it needs."""
+
+    name: str
+    """Profile name, ``full`` or ``quick``."""
+    seed: int = 0
+    """Master seed of the study; each stage derives its own from it."""
+    n_runs: int = 135
+    """Number of runs in the synthetic navigation school."""
+    grade_threshold: float = 7.0
+    """Runs whose mean teacher grade is at least this are the experts."""
+    trajectory_length: int = 100
+    """Samples per demonstration trajectory."""
+    n_transition_samples: int = 20_000_000
+    """Random one-second simulator steps used to estimate P[s, a, s']."""
+    irl_epochs: int = 200
+    """Deep MaxEnt IRL epochs."""
+    irl_horizon: int = 100
+    """Horizon of the expected state visitation frequencies [steps]."""
+    dqn_steps: int = 300_000
+    """Environment steps of DQN training (all parallel environments together)."""
+    eval_episodes: int = 50
+    """Episodes per scenario family in the evaluation."""
+    extra: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+PROFILES = {
+    "full": Profile(name="full"),
+    "quick": Profile(
+        name="quick",
+        n_runs=24,
+        n_transition_samples=1_000_000,
+        irl_epochs=60,
+        dqn_steps=20_000,
+        eval_episodes=6,
+    ),
+}
+
+
+def profile(name: str | None = None) -> Profile:
+    """The run profile named, or the one in ``$PROFILE`` (default ``full``)."""
+    name = name or os.environ.get("PROFILE", "full")
+    try:
+        return PROFILES[name]
+    except KeyError:
+        raise ValueError(f"unknown PROFILE {name!r}: choose one of {sorted(PROFILES)}") from None
+
+
+def raw_dir(prof: Profile | None = None) -> Path:
+    """Folder of the school's CSV logs: ``$SHIPSTUDY_RAW`` if set, else ``data/raw/school-PROFILE``."""
+    prof = prof or profile()
+    if "SHIPSTUDY_RAW" in os.environ:
+        return Path(os.environ["SHIPSTUDY_RAW"])
+    return DATA / "raw" / f"school-{prof.name}"
+
+
+def interim_path(name: str, prof: Profile | None = None) -> Path:
+    """Path of an interim artifact (demonstrations, transitions): ``data/interim/PROFILE/name``."""
+    prof = prof or profile()
+    return INTERIM / prof.name / name
+
+
+def processed_path(name: str, prof: Profile | None = None) -> Path:
+    """Path of a processed artifact (rewards, agents, evaluations): ``data/processed/PROFILE/name``."""
+    prof = prof or profile()
+    return PROCESSED / prof.name / name
+
+
+def figure_path(name: str, prof: Profile | None = None) -> Path:
+    """Where a figure is saved: ``figures/name`` for the full profile, ``figures/PROFILE/name`` else.
+
+    The committed figures come from the full run; other profiles never overwrite them.
+    """
+    prof = prof or profile()
+    folder = FIGURES if prof.name == "full" else FIGURES / prof.name
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder / name

@@ -1,0 +1,150 @@
+"""The four navigation features of the thesis (§3.3, §4.2.1), vectorised over ships and situations.
+
+* rudder angle: read from the ship (see :mod:`shipstudy.sim.dynamics`);
+* destination angle (thesis eq. 4.1): the bearing of the destination relative to the heading;
+* D_CPA: the smallest distance at closest point of approach over all other ships, with the time
+  of closest approach limited to ``[0, TCPA_HORIZON]`` and the result capped at ``DCPA_CAP``;
+* max-D_CPA angle: the safest relative heading in a ±20° fan, from the D_CPA trace over that fan.
+
+Positions are ``(..., 2)`` in the local frame [m], headings in degrees clockwise from north,
+speeds in m/s, relative angles positive to starboard (see :mod:`shipstudy.geo`). Every function
+broadcasts over leading axes; the other ships sit on the last axis (``(..., n_ships)``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from shipstudy.geo import bearing, heading_vector, wrap_relative
+
+TCPA_HORIZON = 900.0
+"""Largest time of closest approach considered by the D_CPA feature [s]."""
+DCPA_CAP = 4200.0
+"""D_CPA feature cap, also its value with no ships around [m]."""
+TRACE_ANGLES = np.arange(-20.0, 21.0, 1.0)
+"""Relative headings of the D_CPA trace [deg], positive to starboard (41 values)."""
+MAX_DCPA_SHARE = 0.8
+"""Local maxima of the trace below this share of the highest one are dropped."""
+
+
+def cpa(own_pos, own_heading, own_speed, other_pos, other_heading, other_speed):
+    """Closest point of approach between two ships on straight courses (closed form).
+
+    Args:
+        own_pos, other_pos: positions ``(..., 2)`` [m].
+        own_heading, other_heading: headings [deg clockwise from north].
+        own_speed, other_speed: speeds [m/s].
+
+    Returns:
+        ``(dcpa_m, tcpa_s)``: distance at closest approach [m] and its time [s] from now,
+        unclipped (negative when the closest point is already past). With zero relative
+        speed, TCPA is 0 and DCPA the current distance.
+    """
+    rel_p = np.asarray(other_pos, float) - np.asarray(own_pos, float)
+    rel_v = heading_vector(other_heading, other_speed) - heading_vector(own_heading, own_speed)
+    return _cpa_from_relative(rel_p, rel_v)
+
+
+def _cpa_from_relative(rel_p: np.ndarray, rel_v: np.ndarray, t_max: float | None = None):
+    vv = np.sum(rel_v * rel_v, axis=-1)
+    moving = vv > 1e-12
+    tcpa = np.where(moving, -np.sum(rel_p * rel_v, axis=-1) / np.where(moving, vv, 1.0), 0.0)
+    t = tcpa if t_max is None else np.clip(tcpa, 0.0, t_max)
+    closest = rel_p + rel_v * t[..., None]
+    return np.sqrt(np.sum(closest * closest, axis=-1)), tcpa
+
+
+def dcpa_feature(own_pos, own_heading, own_speed, others_pos, others_heading, others_speed, valid=None):
+    """The D_CPA feature: smallest DCPA over the other ships, TCPA limited to [0, 900] s, capped.
+
+    Args:
+        own_pos: ``(..., 2)`` [m]; own_heading, own_speed: ``(...)``.
+        others_pos: ``(..., n_ships, 2)`` [m]; others_heading, others_speed: ``(..., n_ships)``.
+        valid: optional boolean ``(..., n_ships)``; ships marked False are ignored (padding).
+
+    Returns:
+        ``(...)`` D_CPA feature [m], in ``[0, DCPA_CAP]`` (``DCPA_CAP`` with no ships).
+    """
+    own_v = heading_vector(own_heading, own_speed)[..., None, :]
+    rel_p = np.asarray(others_pos, float) - np.asarray(own_pos, float)[..., None, :]
+    rel_v = heading_vector(others_heading, others_speed) - own_v
+    d, _ = _cpa_from_relative(rel_p, rel_v, TCPA_HORIZON)
+    if valid is not None:
+        d = np.where(valid, d, DCPA_CAP)
+    if d.shape[-1] == 0:
+        return np.full(d.shape[:-1], DCPA_CAP)
+    return np.minimum(d.min(axis=-1), DCPA_CAP)
+
+
+def destination_angle(own_pos, own_heading, destination):
+    """Destination angle (thesis eq. 4.1) [deg in (-180, 180]], positive when it lies to starboard."""
+    delta = np.asarray(destination, float) - np.asarray(own_pos, float)
+    return wrap_relative(bearing(delta[..., 0], delta[..., 1]) - np.asarray(own_heading, float))
+
+
+def dcpa_trace(own_pos, own_heading, own_speed, others_pos, others_heading, others_speed, valid=None):
+    """The D_CPA feature for own relative headings -20...+20 deg (1 deg steps, 41 values).
+
+    Args: as :func:`dcpa_feature`.
+
+    Returns:
+        ``(angles_deg, dcpa_m)``: ``angles_deg`` is :data:`TRACE_ANGLES` ``(41,)`` and ``dcpa_m``
+        has shape ``(..., 41)``.
+    """
+    headings = np.asarray(own_heading, float)[..., None] + TRACE_ANGLES  # (..., 41)
+    d = dcpa_feature(
+        np.asarray(own_pos, float)[..., None, :],
+        headings,
+        np.asarray(own_speed, float)[..., None],
+        np.asarray(others_pos, float)[..., None, :, :],
+        np.asarray(others_heading, float)[..., None, :],
+        np.asarray(others_speed, float)[..., None, :],
+        None if valid is None else np.asarray(valid)[..., None, :],
+    )
+    return TRACE_ANGLES.copy(), d
+
+
+def max_dcpa_angle(angles_deg, dcpa_m):
+    """The safest relative heading of a D_CPA trace (thesis §4.2.1).
+
+    Local maxima of the trace are found (end points count, and every point of a plateau counts,
+    so a flat trace gives 0 deg); those below 0.8 x the highest are dropped; the one nearest
+    0 deg is taken, starboard winning a tie (COLREGs favour turns to starboard).
+
+    Args:
+        angles_deg: ``(n_angles,)`` increasing relative headings [deg].
+        dcpa_m: ``(..., n_angles)`` trace values [m].
+
+    Returns:
+        ``(...)`` chosen relative heading [deg]; a float for a single trace.
+    """
+    angles = np.asarray(angles_deg, float)
+    d = np.asarray(dcpa_m, float)
+    pad = np.full(d.shape[:-1] + (1,), -np.inf)
+    left = np.concatenate([pad, d[..., :-1]], axis=-1)
+    right = np.concatenate([d[..., 1:], pad], axis=-1)
+    is_peak = (d >= left) & (d >= right) & (d >= MAX_DCPA_SHARE * d.max(axis=-1, keepdims=True))
+    # Nearest to 0 deg; a tiny bonus for starboard breaks ties.
+    cost = np.where(is_peak, np.abs(angles) - 1e-6 * (angles > 0), np.inf)
+    out = angles[np.argmin(cost, axis=-1)]
+    return float(out) if out.ndim == 0 else out
+
+
+def observe(rudder, own_pos, own_heading, own_speed, destination, others_pos, others_heading,
+            others_speed, valid=None) -> np.ndarray:
+    """The four features of situations, ``(..., 4)``: rudder, destination angle, D_CPA, max-D_CPA angle.
+
+    The D_CPA feature is the trace's value at relative heading 0, so one trace gives both.
+    """
+    angles, trace = dcpa_trace(own_pos, own_heading, own_speed, others_pos, others_heading,
+                               others_speed, valid)
+    dcpa = trace[..., int(np.flatnonzero(angles == 0.0)[0])]
+    return np.stack(
+        np.broadcast_arrays(
+            np.asarray(rudder, float),
+            destination_angle(own_pos, own_heading, destination),
+            dcpa,
+            max_dcpa_angle(angles, trace),
+        ),
+        axis=-1,
+    )

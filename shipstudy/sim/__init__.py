@@ -1,0 +1,1 @@
+"""The ship simulator: dynamics, batched world, scenarios, rewards, renderer and gymnasium env."""

@@ -1,0 +1,154 @@
+"""The ship simulator as a gymnasium environment, ``shipstudy/ShipNavigation-v0`` (thesis §4.1, §4.2.2)."""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from shipstudy import states
+from shipstudy.geo import points_in_polygon
+from shipstudy.sim import dynamics, render as _render, world as W
+from shipstudy.sim.rewards import EventReward
+from shipstudy.sim.scenario import Scenario, load, random_encounter
+
+
+class ShipNavigationEnv(gym.Env):
+    """Steer one ship to its destination among other ships, by rudder steps.
+
+    ## Description
+    The own ship sails at constant speed; its heading follows the rudder through a first-order
+    Nomoto model (:mod:`shipstudy.sim.dynamics`). Other ships keep straight courses (or steer
+    straight at their destinations). The agent is fully in control: no autopilot.
+
+    ## Observation Space
+    ``Box(4,)`` of float32, the thesis's four features (:mod:`shipstudy.features`):
+
+    | index | feature           | unit | range        | sign               |
+    |-------|-------------------|------|--------------|--------------------|
+    | 0     | rudder angle      | deg  | -35 ... 35   | + starboard        |
+    | 1     | destination angle | deg  | -180 ... 180 | + to starboard     |
+    | 2     | D_CPA             | m    | 0 ... 4200   |                    |
+    | 3     | max-D_CPA angle   | deg  | -20 ... 20   | + to starboard     |
+
+    ## Action Space
+    ``Discrete(3)``: 0 = rudder one window to port, 1 = keep, 2 = one window to starboard, over
+    the seven rudder windows -27, -15, -6, 0, 6, 15, 27 deg (instant transitions between them).
+
+    ## Transition Dynamics
+    ``T dr/dt + r = K delta``, ``dpsi/dt = r``, integrated exactly over 1 s steps with
+    ``K = 0.05 1/s`` and ``T = 30 s``; position advances at the ship's speed.
+
+    ## Reward
+    Pluggable: ``reward(obs, events) -> dict`` of named components (:mod:`shipstudy.sim.rewards`),
+    summed; the components are returned in ``info["reward_components"]``. Default
+    :class:`~shipstudy.sim.rewards.EventReward`: +1 on arrival, -1 on collision or leaving the channel.
+
+    ## Starting State
+    The scenario's: ``reset(options={"scenario": path_or_dict_or_Scenario})``, else the one given
+    at construction, else a random encounter drawn from ``self.np_random``
+    (:func:`~shipstudy.sim.scenario.random_encounter`).
+
+    ## Episode End
+    Terminated on arrival (within 250 m of the destination), on collision (another ship within
+    150 m) or on leaving the channel polygon (a collision, as in the thesis). Truncated after the
+    scenario's ``max_steps``; registration also sets ``max_episode_steps``.
+
+    ## Arguments
+    ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array")``
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, scenario=None, reward: Callable[[np.ndarray, dict], dict] | None = None,
+                 render_mode: str | None = None, n_vessels: int | None = None):
+        self.observation_space = spaces.Box(
+            low=np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32),
+            high=np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32),
+            dtype=np.float32,
+        )
+        self.action_space = spaces.Discrete(states.N_ACTIONS)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}")
+        self.render_mode = render_mode
+        self.default_scenario = None if scenario is None else load(scenario)
+        self.reward_fn = reward if reward is not None else EventReward()
+        self.n_vessels = n_vessels
+        self.scenario: Scenario | None = None
+        self.world: W.World | None = None
+
+    # --- gymnasium API -------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        given = (options or {}).get("scenario", self.default_scenario)
+        self.scenario = load(given) if given is not None else random_encounter(
+            self.np_random, self.n_vessels)
+        sc = self.scenario
+        self.rudder_index = int(states.feature_windows(sc.rudder, 0, 0, 0)[0])
+        self.world = W.make_world(
+            sc.agent.position, sc.agent.heading, sc.agent.speed, sc.agent.destination,
+            others_pos=[v.position for v in sc.vessels] or None,
+            others_heading=[v.heading for v in sc.vessels],
+            others_speed=[v.speed for v in sc.vessels],
+            others_dest=[v.destination if v.destination is not None else [np.nan, np.nan]
+                         for v in sc.vessels] or None,
+            own_rudder=states.RUDDER_VALUES[self.rudder_index],
+        )
+        self.steps = 0
+        self._tracks = [(self.world.own_pos[0].copy(), self.world.others_pos[0].copy())]
+        obs = self._observation()
+        return obs, {"state": int(states.encode_observation(obs)), "scenario": sc.name}
+
+    def step(self, action):
+        if self.world is None:
+            raise RuntimeError("call reset() before step()")
+        if not self.action_space.contains(action):
+            raise ValueError(f"invalid action {action!r}: expected 0 (port), 1 (keep) or 2 (starboard)")
+        self.rudder_index = int(states.next_rudder_index(self.rudder_index, int(action)))
+        self.world = W.step(self.world, states.RUDDER_VALUES[self.rudder_index])
+        self.steps += 1
+        self._tracks.append((self.world.own_pos[0].copy(), self.world.others_pos[0].copy()))
+        obs = self._observation()
+        events = self.events()
+        components = self.reward_fn(obs, events)
+        terminated = bool(events["arrived"] or events["collided"] or events["left_channel"])
+        truncated = bool(self.steps >= self.scenario.max_steps and not terminated)
+        info = {"reward_components": components, "state": int(states.encode_observation(obs)),
+                "min_distance": float(W.closest_distance(self.world)[0]), "step": self.steps, **events}
+        return obs, float(sum(components.values())), terminated, truncated, info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        return _render.to_rgb_array(self.draw())
+
+    def close(self):
+        self.world = None
+
+    # --- helpers -------------------------------------------------------------------------
+    def events(self) -> dict[str, bool]:
+        """Arrival, collision and channel exit of the current situation."""
+        left = False
+        if self.scenario.channel is not None:
+            left = not bool(points_in_polygon(self.world.own_pos[0], self.scenario.channel))
+        return {"arrived": bool(W.arrived(self.world)[0]), "collided": bool(W.collided(self.world)[0]),
+                "left_channel": left}
+
+    def _observation(self) -> np.ndarray:
+        obs = W.observe(self.world)[0]
+        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+
+    def draw(self, ax=None, scale: float = 3.0):
+        """Draw the episode so far on ``ax`` (a new figure when None); returns the figure."""
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(6, 6), dpi=80) if ax is None else ax.figure
+        ax = ax or fig.add_subplot()
+        own = np.array([t[0] for t in self._tracks])
+        others = np.array([t[1] for t in self._tracks])
+        _render.draw(ax, own, self.world.own_heading[0], others, self.world.others_heading[0],
+                     self.world.destination[0], self.scenario.channel, scale,
+                     f"{self.scenario.name}: t = {self.steps} s")
+        return fig

@@ -1,0 +1,206 @@
+"""Scenarios as data: YAML files (or dicts) saying where ships start, where they go and how fast.
+
+A scenario in the local frame (metres, x east, y north; headings in degrees clockwise from north)::
+
+    name: crossing-from-starboard          # optional
+    frame: local                           # or latlon: positions are then [lat, lon]
+    agent:   {position: [x, y], heading: 0, speed: 9.26, destination: [x, y], rudder: 0}
+    vessels: [{position: [x, y], heading: 270, speed: 6.0, destination: [x, y]}]  # destination optional
+    channel: [[x, y], ...]                 # optional polygon; or {map: eurogeul}
+    max_steps: 3000
+
+``rudder`` (agent) and ``destination`` (vessels) are optional; a vessel with a destination
+steers straight at it (its heading may then be left out). Loading validates everything before
+any use: an unknown key, a missing field or a wrong type raises :class:`ScenarioError` naming
+the file and the key.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from shipstudy import geo
+from shipstudy.errors import InputError
+from shipstudy.sim import dynamics
+
+
+class ScenarioError(InputError):
+    """A scenario file or dict that does not follow the documented format."""
+
+
+@dataclass
+class Vessel:
+    position: np.ndarray
+    """Position ``(2,)`` [m, local frame]."""
+    heading: float
+    """Heading [deg clockwise from north]."""
+    speed: float
+    """Speed [m/s]."""
+    destination: np.ndarray | None = None
+    """Optional destination ``(2,)`` [m]; the vessel steers straight at it and stops there."""
+
+
+@dataclass
+class Scenario:
+    """A loaded scenario, always in the local frame."""
+
+    agent: Vessel
+    vessels: list[Vessel]
+    max_steps: int
+    channel: np.ndarray | None = None
+    """Optional channel polygon ``(n, 2)`` [m]; leaving it ends the episode."""
+    rudder: float = 0.0
+    """Initial rudder of the agent [deg]."""
+    name: str = "scenario"
+    source: str = "<dict>"
+    extra: dict = field(default_factory=dict)
+
+
+_TOP = {"name": str, "description": str, "frame": str, "agent": dict, "vessels": list,
+        "channel": (list, dict), "max_steps": int, "family": str, "tags": list}
+_AGENT = {"position": list, "heading": (int, float), "speed": (int, float),
+          "destination": list, "rudder": (int, float)}
+_VESSEL = {"position": list, "heading": (int, float), "speed": (int, float), "destination": list,
+           "name": str, "id": (str, int)}
+_TYPE_NAMES = {dict: "a mapping", list: "a list", str: "a string", int: "an integer"}
+
+
+def _type_name(t) -> str:
+    if isinstance(t, tuple):
+        return " or ".join(_TYPE_NAMES.get(x, "a number") for x in t if x is not int or float not in t)
+    return _TYPE_NAMES.get(t, t.__name__)
+
+
+def _check_keys(obj: dict, schema: dict, required: set, where: str, source: str) -> None:
+    for key in obj:
+        if key not in schema:
+            raise ScenarioError(f"{source}: unknown key {where}{key!r}; allowed keys are "
+                                f"{', '.join(sorted(schema))}")
+    for key in sorted(required):
+        if key not in obj:
+            raise ScenarioError(f"{source}: missing field {where}{key!r}")
+    for key, value in obj.items():
+        want = schema[key]
+        if isinstance(value, bool) or not isinstance(value, want):
+            raise ScenarioError(f"{source}: {where}{key!r} must be {_type_name(want)}, "
+                                f"got {value!r}")
+
+
+def _point(value, where: str, source: str, frame: str) -> np.ndarray:
+    if (not isinstance(value, list) or len(value) != 2
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+        raise ScenarioError(f"{source}: {where} must be a pair of numbers, got {value!r}")
+    if frame == "local":
+        return np.array(value, float)
+    lat, lon = value
+    if not (-90 <= lat <= 90 and -180 <= lon <= 180):
+        raise ScenarioError(f"{source}: {where} = {value!r} is not a [lat, lon] in range")
+    x, y = geo.to_local(lat, lon)
+    return np.array([float(x), float(y)])
+
+
+def _vessel(obj: dict, where: str, source: str, frame: str, schema: dict, agent: bool) -> Vessel:
+    required = {"position", "speed", "destination", "heading"} if agent else {"position", "speed"}
+    if not agent and "destination" not in obj:
+        required.add("heading")
+    _check_keys(obj, schema, required, where, source)
+    pos = _point(obj["position"], f"{where}'position'", source, frame)
+    dest = (_point(obj["destination"], f"{where}'destination'", source, frame)
+            if "destination" in obj else None)
+    heading = obj.get("heading")
+    if heading is None:
+        heading = float(geo.bearing(*(dest - pos)))
+    if obj["speed"] < 0:
+        raise ScenarioError(f"{source}: {where}'speed' must be >= 0, got {obj['speed']!r}")
+    return Vessel(pos, float(heading) % 360.0, float(obj["speed"]), dest)
+
+
+def _channel(value, source: str, frame: str) -> np.ndarray:
+    if isinstance(value, dict):
+        if set(value) != {"map"} or not isinstance(value["map"], str):
+            raise ScenarioError(f"{source}: 'channel' as a mapping must be {{map: NAME}}, got {value!r}")
+        from shipstudy import maps
+
+        try:
+            return maps.channel_polygon(value["map"])
+        except (FileNotFoundError, KeyError) as err:
+            raise ScenarioError(f"{source}: 'channel': {err}") from None
+    pts = [_point(p, f"'channel'[{i}]", source, frame) for i, p in enumerate(value)]
+    if len(pts) < 3:
+        raise ScenarioError(f"{source}: 'channel' needs at least 3 vertices, got {len(pts)}")
+    return np.array(pts)
+
+
+def parse(obj: Any, source: str = "<dict>") -> Scenario:
+    """Validate a scenario mapping and convert it to the local frame.
+
+    Raises:
+        ScenarioError: naming ``source`` and the offending key.
+    """
+    if not isinstance(obj, dict):
+        raise ScenarioError(f"{source}: a scenario must be a mapping of keys, got {type(obj).__name__}")
+    _check_keys(obj, _TOP, {"agent", "vessels", "max_steps"}, "", source)
+    frame = obj.get("frame", "local")
+    if frame not in ("local", "latlon"):
+        raise ScenarioError(f"{source}: 'frame' must be 'local' or 'latlon', got {frame!r}")
+    if obj["max_steps"] <= 0:
+        raise ScenarioError(f"{source}: 'max_steps' must be positive, got {obj['max_steps']!r}")
+    agent = _vessel(obj["agent"], "agent.", source, frame, _AGENT, agent=True)
+    vessels = []
+    for i, v in enumerate(obj["vessels"]):
+        if not isinstance(v, dict):
+            raise ScenarioError(f"{source}: vessels[{i}] must be a mapping, got {v!r}")
+        vessels.append(_vessel(v, f"vessels[{i}].", source, frame, _VESSEL, agent=False))
+    channel = _channel(obj["channel"], source, frame) if "channel" in obj else None
+    rudder = float(obj["agent"].get("rudder", 0.0))
+    if abs(rudder) > dynamics.RUDDER_LIMIT:
+        raise ScenarioError(f"{source}: agent.'rudder' must be within ±{dynamics.RUDDER_LIMIT:g} deg")
+    extra = {k: obj[k] for k in ("description", "family", "tags") if k in obj}
+    return Scenario(agent, vessels, int(obj["max_steps"]), channel, rudder,
+                    obj.get("name", Path(source).stem if source != "<dict>" else "scenario"),
+                    source, extra)
+
+
+def load(path_or_dict) -> Scenario:
+    """Load a scenario from a YAML file path, a :class:`Scenario` or a mapping."""
+    if isinstance(path_or_dict, Scenario):
+        return path_or_dict
+    if isinstance(path_or_dict, dict):
+        return parse(path_or_dict)
+    path = Path(path_or_dict)
+    if not path.exists():
+        raise ScenarioError(f"{path}: no such scenario file")
+    try:
+        obj = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ScenarioError(f"{path}: not valid YAML: {err}") from None
+    return parse(obj, str(path))
+
+
+def random_encounter(rng: np.random.Generator, n_vessels: int | None = None,
+                     half_width: float = 5000.0) -> Scenario:
+    """A random situation after the thesis's sampling design (§4.2.4).
+
+    The own ship sits at the centre of a square of side ``2 * half_width`` [m] at 9.26 m/s on a
+    random heading, with a random destination in the square at least 2 km away; ``n_vessels``
+    ships (0-3 at random when None) start at random places in the square at 6.0 m/s, steering
+    for the own ship's destination, so that encounters happen on the way.
+    """
+    if n_vessels is None:
+        n_vessels = int(rng.integers(0, 4))
+    while True:
+        dest = rng.uniform(-half_width, half_width, 2)
+        if np.hypot(*dest) >= 2000.0:
+            break
+    agent = Vessel(np.zeros(2), float(rng.uniform(0, 360)), dynamics.OWN_SPEED, dest)
+    vessels = []
+    for _ in range(n_vessels):
+        pos = rng.uniform(-half_width, half_width, 2)
+        vessels.append(Vessel(pos, float(geo.bearing(*(dest - pos))), dynamics.OTHER_SPEED, dest.copy()))
+    steps = int(3 * 2 * half_width / dynamics.OWN_SPEED)
+    return Scenario(agent, vessels, steps, None, 0.0, "random-encounter", "<random>")

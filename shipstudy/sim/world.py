@@ -1,0 +1,147 @@
+"""Batched world state and stepping: many independent situations advanced by one NumPy computation.
+
+A :class:`World` holds ``B`` independent situations, each with one own ship and up to
+``n_ships`` other ships (padded, with a ``valid`` mask). The gymnasium environment steps a
+world with ``B = 1``; the transition sampling and the school step large batches. Both use
+:func:`step`, so the physics are the same everywhere.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace, fields
+
+import numpy as np
+
+from shipstudy import features
+from shipstudy.geo import bearing, heading_vector, wrap_heading
+from shipstudy.sim import dynamics
+
+
+@dataclass
+class World:
+    """``B`` situations. Shapes: own ship ``(B,)`` / ``(B, 2)``; others ``(B, n)`` / ``(B, n, 2)``."""
+
+    own_pos: np.ndarray
+    """Own-ship positions ``(B, 2)`` [m, local frame]."""
+    own_heading: np.ndarray
+    """Own-ship headings ``(B,)`` [deg clockwise from north]."""
+    own_yaw_rate: np.ndarray
+    """Own-ship yaw rates ``(B,)`` [deg/s]."""
+    own_rudder: np.ndarray
+    """Own-ship rudder angles ``(B,)`` [deg, positive to starboard]."""
+    own_speed: np.ndarray
+    """Own-ship speeds ``(B,)`` [m/s]."""
+    destination: np.ndarray
+    """Own-ship destinations ``(B, 2)`` [m]."""
+    others_pos: np.ndarray
+    """Other ships' positions ``(B, n, 2)`` [m]."""
+    others_heading: np.ndarray
+    """Other ships' headings ``(B, n)`` [deg]."""
+    others_speed: np.ndarray
+    """Other ships' speeds ``(B, n)`` [m/s]."""
+    others_dest: np.ndarray
+    """Other ships' destinations ``(B, n, 2)`` [m]; NaN where a ship has none."""
+    valid: np.ndarray
+    """Which of the ``n`` slots hold a ship ``(B, n)`` (False: padding, ignored everywhere)."""
+
+    @property
+    def batch_size(self) -> int:
+        return self.own_pos.shape[0]
+
+    def copy(self) -> "World":
+        return replace(self, **{f.name: getattr(self, f.name).copy() for f in fields(self)})
+
+    def take(self, index) -> "World":
+        """The situations at ``index`` (an int array or slice) as a new world."""
+        return World(**{f.name: getattr(self, f.name)[index] for f in fields(self)})
+
+
+def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, others_heading=None,
+               others_speed=None, others_dest=None, own_rudder=0.0, own_yaw_rate=None,
+               valid=None) -> World:
+    """A world from arrays, broadcasting scalars; the yaw rate defaults to the rudder's steady rate."""
+    own_pos = np.atleast_2d(np.asarray(own_pos, float))
+    B = own_pos.shape[0]
+    vec = lambda x: np.broadcast_to(np.asarray(x, float), (B,)).copy()  # noqa: E731
+    if others_pos is None:
+        others_pos = np.zeros((B, 0, 2))
+    others_pos = np.asarray(others_pos, float).reshape(B, -1, 2)
+    n = others_pos.shape[1]
+    mat = lambda x: np.broadcast_to(np.asarray(x, float), (B, n)).copy()  # noqa: E731
+    rudder = vec(own_rudder)
+    return World(
+        own_pos=own_pos.copy(),
+        own_heading=vec(own_heading),
+        own_yaw_rate=dynamics.NOMOTO_K * rudder if own_yaw_rate is None else vec(own_yaw_rate),
+        own_rudder=rudder,
+        own_speed=vec(own_speed),
+        destination=np.broadcast_to(np.asarray(destination, float), (B, 2)).copy(),
+        others_pos=others_pos.copy(),
+        others_heading=mat(0.0 if others_heading is None else others_heading),
+        others_speed=mat(0.0 if others_speed is None else others_speed),
+        others_dest=(np.full((B, n, 2), np.nan) if others_dest is None
+                     else np.broadcast_to(np.asarray(others_dest, float), (B, n, 2)).copy()),
+        valid=np.ones((B, n), bool) if valid is None else np.broadcast_to(valid, (B, n)).copy(),
+    )
+
+
+def step(world: World, rudder, dt: float = dynamics.DT) -> World:
+    """Advance every situation by ``dt`` seconds with the own ship's rudder set to ``rudder``.
+
+    Args:
+        world: the situations.
+        rudder: ``(B,)`` or scalar rudder angle [deg] held over the step (clipped to ±35).
+
+    Returns:
+        A new :class:`World`; ``world`` is left unchanged.
+    """
+    rudder = np.broadcast_to(np.clip(np.asarray(rudder, float), -dynamics.RUDDER_LIMIT,
+                                     dynamics.RUDDER_LIMIT), world.own_heading.shape)
+    heading, yaw_rate = dynamics.nomoto_step(world.own_heading, world.own_yaw_rate, rudder, dt)
+    own_pos = dynamics.advance(world.own_pos, world.own_heading, heading, world.own_speed, dt)
+
+    # Other ships: those with a destination steer straight at it and stop on arrival.
+    has_dest = ~np.isnan(world.others_dest[..., 0])
+    delta = np.where(has_dest[..., None], world.others_dest - world.others_pos, 0.0)
+    dist = np.hypot(delta[..., 0], delta[..., 1])
+    o_heading = np.where(has_dest & (dist > 1e-9), bearing(delta[..., 0], delta[..., 1]),
+                         world.others_heading)
+    arriving = has_dest & (dist <= world.others_speed * dt)
+    o_speed = np.where(arriving, 0.0, world.others_speed)
+    moved = world.others_pos + heading_vector(o_heading, o_speed) * dt
+    o_pos = np.where(arriving[..., None], world.others_dest, moved)
+    return replace(
+        world,
+        own_pos=own_pos,
+        own_heading=wrap_heading(heading),
+        own_yaw_rate=yaw_rate,
+        own_rudder=rudder.copy(),
+        others_pos=o_pos,
+        others_heading=o_heading,
+        others_speed=o_speed,
+    )
+
+
+def observe(world: World) -> np.ndarray:
+    """The four features ``(B, 4)`` of every situation (see :func:`shipstudy.features.observe`)."""
+    return features.observe(world.own_rudder, world.own_pos, world.own_heading, world.own_speed,
+                            world.destination, world.others_pos, world.others_heading,
+                            world.others_speed, world.valid)
+
+
+def closest_distance(world: World) -> np.ndarray:
+    """Distance from the own ship to the nearest other ship ``(B,)`` [m] (inf with none)."""
+    d = np.hypot(*np.moveaxis(world.others_pos - world.own_pos[:, None, :], -1, 0))
+    d = np.where(world.valid, d, np.inf)
+    return d.min(axis=1) if d.shape[1] else np.full(world.batch_size, np.inf)
+
+
+def collided(world: World, distance: float = dynamics.COLLISION_DISTANCE) -> np.ndarray:
+    """Whether the own ship is closer than ``distance`` [m] to any other ship ``(B,)``."""
+    return closest_distance(world) < distance
+
+
+def arrived(world: World, radius: float = dynamics.ARRIVAL_RADIUS) -> np.ndarray:
+    """Whether the own ship is within ``radius`` [m] of its destination ``(B,)``."""
+    delta = world.destination - world.own_pos
+    return np.hypot(delta[:, 0], delta[:, 1]) < radius
