@@ -107,7 +107,22 @@ class ShipNavigationEnv(gym.Env):
         if not self.action_space.contains(action):
             raise ValueError(f"invalid action {action!r}: expected 0 (port), 1 (keep) or 2 (starboard)")
         self.rudder_index = int(states.next_rudder_index(self.rudder_index, int(action)))
-        self.world = W.step(self.world, states.RUDDER_VALUES[self.rudder_index])
+        return self._advance(states.RUDDER_VALUES[self.rudder_index])
+
+    def step_rudder(self, rudder_deg: float):
+        """Step with a rudder angle set directly [deg, ±35] instead of a rudder-window action.
+
+        For controllers outside the thesis's action space (the students, the earlier agent's 15
+        absolute rudder angles, an autopilot). The rudder window of the observation follows.
+        """
+        if self.world is None:
+            raise RuntimeError("call reset() before step_rudder()")
+        rudder = float(np.clip(rudder_deg, -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT))
+        self.rudder_index = int(states.feature_windows(rudder, 0, 0, 0)[0])
+        return self._advance(rudder)
+
+    def _advance(self, rudder: float):
+        self.world = W.step(self.world, rudder)
         self.steps += 1
         self._tracks.append((self.world.own_pos[0].copy(), self.world.others_pos[0].copy()))
         obs = self._observation()

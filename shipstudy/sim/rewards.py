@@ -29,9 +29,9 @@ class EventReward:
 
     def __call__(self, obs: np.ndarray, events: dict) -> dict[str, float]:
         return {
-            "arrival": self.arrival * float(events["arrived"]),
-            "collision": self.collision * float(events["collided"]),
-            "channel": self.channel * float(events["left_channel"]),
+            "arrival": self.arrival if events["arrived"] else 0.0,
+            "collision": self.collision if events["collided"] else 0.0,
+            "channel": self.channel if events["left_channel"] else 0.0,
         }
 
 
@@ -49,4 +49,4 @@ class StateReward:
 
     def __call__(self, obs: np.ndarray, events: dict) -> dict[str, float]:
         s = int(states.encode_observation(obs))
-        return {"state": float(self.table[s]), "channel": self.channel * float(events["left_channel"])}
+        return {"state": float(self.table[s]), "channel": self.channel if events["left_channel"] else 0.0}
