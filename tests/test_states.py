@@ -1,0 +1,85 @@
+"""The 1715-state grid: windows, round trips, reachability and mirroring (thesis §4.2.1)."""
+
+import numpy as np
+import pytest
+
+from shipstudy import states as S
+
+
+def test_sizes():
+    assert S.N_STATES == 1715 == 7 * 7 * 7 * 5
+    assert S.N_ACTIONS == 3
+
+
+@pytest.mark.parametrize("rudder, expected", [
+    (-35, -27), (-21.1, -27), (-20.9, -15), (-10.6, -15), (-10.4, -6), (-3.1, -6), (-2.9, 0),
+    (0, 0), (2.9, 0), (3.1, 6), (10.4, 6), (10.6, 15), (20.9, 15), (21.1, 27), (35, 27),
+])
+def test_rudder_windows_bounded_by_midpoints(rudder, expected):
+    assert S.decode(S.encode(rudder, 0, 2000, 0))[0] == expected
+
+
+@pytest.mark.parametrize("dcpa, expected", [
+    (0, 150), (449, 150), (451, 750), (1049, 750), (1051, 1350), (3449, 3150), (3451, 3750), (4200, 3750),
+])
+def test_dcpa_windows(dcpa, expected):
+    assert S.decode(S.encode(0, 0, dcpa, 0))[2] == expected
+
+
+@pytest.mark.parametrize("angle, expected", [(-180, -67), (-49.4, -32), (-49.6, -67), (-5.9, 0), (6.1, 12), (22.1, 32), (179, 67)])
+def test_destination_angle_windows(angle, expected):
+    assert S.decode(S.encode(0, angle, 2000, 0))[1] == expected
+
+
+@pytest.mark.parametrize("angle, expected", [(-20, -15), (-10.4, -6), (-10.6, -15), (-2.9, 0), (3.1, 6), (20, 15)])
+def test_max_dcpa_angle_windows(angle, expected):
+    assert S.decode(S.encode(0, 0, 2000, angle))[3] == expected
+
+
+def test_decode_encode_round_trip_and_every_state_reachable():
+    idx = np.arange(S.N_STATES)
+    values = S.decode_many(idx)
+    assert values.shape == (S.N_STATES, 4)
+    np.testing.assert_array_equal(S.encode_observation(values), idx)
+    # Random continuous values over the whole ranges reach every state.
+    rng = np.random.default_rng(0)
+    n = 400_000
+    obs = np.stack([rng.uniform(-35, 35, n), rng.uniform(-180, 180, n) ** 3 / 180 ** 2,
+                    rng.uniform(0, 4200, n), rng.uniform(-20, 20, n)], axis=-1)
+    assert len(np.unique(S.encode_observation(obs))) == S.N_STATES
+
+
+def test_encode_matches_nearest_window_value():
+    rng = np.random.default_rng(1)
+    x = rng.uniform(-35, 35, 1000)
+    nearest = S.RUDDER_VALUES[np.abs(x[:, None] - S.RUDDER_VALUES).argmin(axis=1)]
+    np.testing.assert_array_equal(S.decode_many(S.encode_many(x, 0, 2000, 0))[:, 0], nearest)
+
+
+def test_mirror():
+    idx = np.arange(S.N_STATES)
+    np.testing.assert_array_equal(S.mirror_state(S.mirror_state(idx)), idx)
+    v, m = S.decode_many(idx), S.decode_many(S.mirror_state(idx))
+    np.testing.assert_array_equal(m[:, [0, 1, 3]], -v[:, [0, 1, 3]])
+    np.testing.assert_array_equal(m[:, 2], v[:, 2])
+    assert S.mirror_action(S.PORT) == S.STARBOARD and S.mirror_action(S.KEEP) == S.KEEP
+    np.testing.assert_array_equal(S.mirror_action(S.mirror_action(np.arange(3))), np.arange(3))
+    # Mirroring a continuous situation mirrors its state (symmetric windows).
+    rng = np.random.default_rng(2)
+    obs = np.stack([rng.uniform(-35, 35, 500), rng.uniform(-180, 179, 500),
+                    rng.uniform(0, 4200, 500), rng.uniform(-20, 20, 500)], axis=-1)
+    flipped = obs * [-1, -1, 1, -1]
+    np.testing.assert_array_equal(S.encode_observation(flipped), S.mirror_state(S.encode_observation(obs)))
+
+
+def test_next_rudder_index_clips():
+    assert S.next_rudder_index(0, S.PORT) == 0
+    assert S.next_rudder_index(6, S.STARBOARD) == 6
+    assert S.next_rudder_index(3, S.STARBOARD) == 4
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="NaN"):
+        S.encode(np.nan, 0, 0, 0)
+    with pytest.raises(ValueError, match="out of range"):
+        S.decode(1715)
