@@ -148,3 +148,39 @@ def observe(rudder, own_pos, own_heading, own_speed, destination, others_pos, ot
         ),
         axis=-1,
     )
+
+
+def observe_reference(rudder: float, own_pos, own_heading: float, own_speed: float, destination,
+                      others: list[tuple[tuple[float, float], float, float]]) -> tuple[float, ...]:
+    """The four features of one situation, in plain Python (``math``), one ship at a time.
+
+    The readable per-ship reference the vectorised :func:`observe` is tested and benchmarked
+    against. ``others`` is a list of ``((x, y), heading_deg, speed)``.
+    """
+    import math
+
+    def velocity(h, v):
+        return v * math.sin(math.radians(h)), v * math.cos(math.radians(h))
+
+    def d_cpa(heading):
+        best = DCPA_CAP
+        ovx, ovy = velocity(heading, own_speed)
+        for (x, y), h, v in others:
+            px, py = x - own_pos[0], y - own_pos[1]
+            vx, vy = velocity(h, v)
+            vx, vy = vx - ovx, vy - ovy
+            vv = vx * vx + vy * vy
+            t = 0.0 if vv <= 1e-12 else min(max(-(px * vx + py * vy) / vv, 0.0), TCPA_HORIZON)
+            best = min(best, math.hypot(px + vx * t, py + vy * t))
+        return best
+
+    trace = [d_cpa(own_heading + a) for a in TRACE_ANGLES]
+    top = max(trace)
+    peaks = [a for i, a in enumerate(TRACE_ANGLES)
+             if (i == 0 or trace[i] >= trace[i - 1]) and (i == len(trace) - 1 or trace[i] >= trace[i + 1])
+             and trace[i] >= MAX_DCPA_SHARE * top]
+    chosen = min(peaks, key=lambda a: (abs(a), -a))
+    dx, dy = destination[0] - own_pos[0], destination[1] - own_pos[1]
+    dest = (math.degrees(math.atan2(dx, dy)) - own_heading) % 360.0
+    dest = dest - 360.0 if dest > 180.0 else dest
+    return float(rudder), dest, trace[len(trace) // 2], float(chosen)

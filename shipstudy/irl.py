@@ -22,10 +22,17 @@ One epoch of the paper method (both :func:`maxent_irl` and ``variant="wulfmeier"
    policy, rolled forward from the demos' empirical start-state distribution to the expected state
    visitation frequencies ``E[mu]``. The horizon defaults to the demo length, so that ``E[mu]`` and
    the demos' visitation counts ``mu_demo`` count the same number of steps;
-3. the gradient of the demos' mean log-likelihood per step with respect to the reward,
-   ``(mu_demo - E[mu]) / horizon``, is backpropagated into ``theta`` (gradient ascent, by Adam, with
-   weight decay ``l2``). The gradient is exact for ``gamma = 1``; for ``gamma < 1`` it is the usual
-   approximation of Wulfmeier et al., who also discount the backward pass but count visits undiscounted.
+3. ``(mu_demo - E[mu]) / horizon`` is backpropagated into ``theta`` as the gradient of the
+   reward (gradient ascent, by Adam, with weight decay ``l2``). For ``gamma = 1`` it is exactly the
+   gradient of Ziebart's MaxEnt log-likelihood per step, ``(mu_demo . r - E_start[V_0]) / horizon``
+   with ``V_0`` the soft value (``tests/test_irl.py`` checks this by finite differences). For
+   ``gamma < 1`` it is the approximation of Wulfmeier et al., who discount the backward pass but
+   count visits undiscounted.
+
+The training curves record the demos' action log-likelihood under each epoch's policy. It is a
+diagnostic, not the objective: the two agree for deterministic dynamics and ``gamma = 1``, but
+with stochastic dynamics (or ``gamma < 1``, or too large a step) it can fall while the visitation
+gap shrinks.
 """
 
 from __future__ import annotations
@@ -73,8 +80,9 @@ class IRLResult:
     """Learned reward per state, ``(n_states,)``."""
     history: dict[str, list[float]] = field(default_factory=dict)
     """Per-epoch curves (``pandas.DataFrame(history)`` makes a table): ``epoch``,
-    ``log_likelihood`` (demos' mean log-likelihood per step under the epoch's policy), ``svf_gap``
-    (``sum_s |mu_demo - E[mu]| / horizon``, in [0, 2]) and ``seconds`` since the fit began."""
+    ``log_likelihood`` (the demos' mean action log-likelihood per step under the epoch's policy),
+    ``svf_gap`` (``sum_s |mu_demo - E[mu]| / horizon``, in [0, 2]), ``reward_std`` (spread of the
+    epoch's reward over states) and ``seconds`` since the fit began."""
     params: dict = field(default_factory=dict)
     """The hyper-parameters of the fit, for an artifact's record."""
 
@@ -158,14 +166,15 @@ def _prepare(features, P, demos, horizon: int | None) -> _Problem:
 
 
 def _new_history() -> dict[str, list[float]]:
-    return {"epoch": [], "log_likelihood": [], "svf_gap": [], "seconds": []}
+    return {"epoch": [], "log_likelihood": [], "svf_gap": [], "reward_std": [], "seconds": []}
 
 
-def _record(history: dict, epoch: int, log_likelihood: float, grad: torch.Tensor, began: float) -> None:
+def _record(history: dict, epoch: int, log_likelihood: float, grad: torch.Tensor, reward, began: float) -> None:
     """Append one epoch to the training curves; ``grad`` is ``(mu_demo - E[mu]) / horizon``."""
     history["epoch"].append(epoch)
     history["log_likelihood"].append(log_likelihood)
     history["svf_gap"].append(float(grad.abs().sum()))
+    history["reward_std"].append(float(np.std(reward)))
     history["seconds"].append(time.perf_counter() - began)
 
 
@@ -208,7 +217,7 @@ def _fit_maxent(model: nn.Module, problem: _Problem, params: dict, progress: boo
         optimiser.zero_grad()
         reward.backward(-grad.to(reward.dtype))  # the optimiser descends, so hand it the negative
         optimiser.step()
-        _record(history, epoch, _demo_log_likelihood(log_policy, pb.demos, horizon), grad, began)
+        _record(history, epoch, _demo_log_likelihood(log_policy, pb.demos, horizon), grad, r, began)
     with torch.no_grad():
         final = model(pb.phi).squeeze(1).double().numpy()
     return IRLResult(reward=final, history=history, params=params)
@@ -427,7 +436,8 @@ def _fit_alger(problem: _Problem, params: dict, progress: bool) -> IRLResult:
         d = mu_demo - torch.from_numpy(expected_svf(pb.op, policy, pb.start, horizon))
         _alger_step(weights, h.detach(), reward, d, params["lr"], params["l1"], params["l2"])
         last = reward.detach().numpy().copy()  # the library returns the reward before the update
-        _record(history, epoch, _demo_log_likelihood(log_policy.T.numpy(), pb.demos, horizon), d / horizon, began)
+        ll = _demo_log_likelihood(log_policy.T.numpy(), pb.demos, horizon)
+        _record(history, epoch, ll, d / horizon, last, began)
     return IRLResult(reward=last, history=history, params=params)
 
 

@@ -127,3 +127,19 @@ def test_observe_stacks_the_four_features():
     assert obs[0] == 6.0
     assert obs[1] == pytest.approx(45.0)
     assert obs[3] == 20.0
+
+
+def test_vectorised_observe_equals_per_ship_reference():
+    rng = np.random.default_rng(7)
+    n, k = 300, 3
+    own = rng.uniform(-5000, 5000, (n, 2))
+    heading = rng.uniform(0, 360, n)
+    dest = rng.uniform(-5000, 5000, (n, 2))
+    rudder = rng.choice([-27, -15, -6, 0, 6, 15, 27], n).astype(float)
+    others = rng.uniform(-5000, 5000, (n, k, 2))
+    oh, ov = rng.uniform(0, 360, (n, k)), rng.uniform(0, 8, (n, k))
+    fast = F.observe(rudder, own, heading, 9.26, dest, others, oh, ov)
+    for i in range(n):
+        ref = F.observe_reference(rudder[i], own[i], heading[i], 9.26, dest[i],
+                                  [(tuple(others[i, j]), oh[i, j], ov[i, j]) for j in range(k)])
+        np.testing.assert_allclose(fast[i], ref, rtol=1e-9, atol=1e-6)

@@ -167,3 +167,37 @@ class ShipNavigationEnv(gym.Env):
                      self.world.destination[0], self.scenario.channel, scale,
                      f"{self.scenario.name}: t = {self.steps} s")
         return fig
+
+
+def rollout(env, policy: Callable[[np.ndarray], int], seed: int | None = None,
+            options: dict | None = None, max_steps: int | None = None) -> dict:
+    """Run one episode with ``policy(observation) -> action``; returns what happened.
+
+    Returns:
+        dict with ``observations`` ``(t+1, 4)``, ``actions`` ``(t,)``, ``rewards`` ``(t,)``,
+        ``infos`` (list) and the final ``terminated`` / ``truncated`` flags.
+    """
+    obs, info = env.reset(seed=seed, options=options)
+    observations, actions, rewards, infos = [obs], [], [], [info]
+    terminated = truncated = False
+    while not (terminated or truncated) and (max_steps is None or len(actions) < max_steps):
+        action = policy(obs)
+        obs, reward, terminated, truncated, info = env.step(action)
+        observations.append(obs)
+        actions.append(action)
+        rewards.append(reward)
+        infos.append(info)
+    return {"observations": np.array(observations), "actions": np.array(actions),
+            "rewards": np.array(rewards), "infos": infos, "terminated": terminated,
+            "truncated": truncated}
+
+
+def steer_to_destination(observation: np.ndarray) -> int:
+    """A naive rule for demonstrations: put the rudder to the side of the destination, ignore traffic."""
+    rudder, dest_angle = float(observation[0]), float(observation[1])
+    target = float(np.clip(dest_angle, -27.0, 27.0))
+    if target > rudder + 4.0:
+        return states.STARBOARD
+    if target < rudder - 4.0:
+        return states.PORT
+    return states.KEEP

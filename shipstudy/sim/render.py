@@ -61,3 +61,43 @@ def to_rgb_array(fig) -> np.ndarray:
     image = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
     plt.close(fig)
     return image
+
+
+def plot_nomoto_response(ax, rudders=(6.0, 15.0, 27.0), seconds: int = 180):
+    """Heading and yaw rate after a rudder step from straight running, for a few rudder angles."""
+    from shipstudy.sim import dynamics
+
+    t = np.arange(seconds + 1)
+    for delta in rudders:
+        heading = dynamics.nomoto_heading_closed_form(t, 0.0, 0.0, delta)
+        ax.plot(t, heading, label=f"rudder {delta:g} deg")
+    ax.set_xlabel("time after the rudder step [s]")
+    ax.set_ylabel("heading change [deg]")
+    ax.set_title(f"Nomoto response (K = {dynamics.NOMOTO_K} 1/s, T = {dynamics.NOMOTO_T:g} s)")
+    ax.legend()
+    return ax
+
+
+def plot_dcpa_trace(ax, angles, trace, chosen: float | None = None):
+    """A D_CPA trace over relative headings, with the chosen max-D_CPA angle marked."""
+    ax.plot(angles, trace, marker=".", color="k")
+    if chosen is not None:
+        ax.axvline(chosen, color="tab:green", ls="--", label=f"max-D_CPA angle {chosen:+g} deg")
+        ax.legend()
+    ax.set_xlabel("relative heading [deg, + starboard]")
+    ax.set_ylabel("D_CPA [m]")
+    return ax
+
+
+def plot_features(ax, observations, dt: float = 1.0):
+    """The four features ``(t, 4)`` along an episode (D_CPA shown in hundreds of metres)."""
+    observations = np.asarray(observations)
+    t = np.arange(len(observations)) * dt
+    labels = ["rudder [deg]", "destination angle [deg]", "D_CPA / 100 [m]", "max-D_CPA angle [deg]"]
+    scale = [1.0, 1.0, 100.0, 1.0]
+    for k, (label, s) in enumerate(zip(labels, scale)):
+        ax.plot(t, observations[:, k] / s, label=label)
+    ax.set_xlabel("time [s]")
+    ax.legend()
+    ax.set_title("the four features along the episode")
+    return ax
