@@ -1,0 +1,291 @@
+"""Batched training environments: ``B`` ship situations stepped as one NumPy computation (thesis §4.2.3).
+
+The DQN of the thesis learns from millions of one-second steps. Stepping one gymnasium
+environment at a time spends most of that time in Python overhead, so training steps ``B``
+situations together through :func:`shipstudy.sim.world.step` and
+:func:`shipstudy.sim.world.observe`, the very functions :class:`~shipstudy.sim.env.ShipNavigationEnv`
+uses: the physics, the observation, the rudder windows, the episode ends and the rewards are the
+gym environment's, which a test checks on a seeded rollout.
+
+:class:`ShipVecEnv` follows the (older) gymnasium vector-environment habit of *auto-reset*: an
+environment whose episode ends is reset at once to a new situation drawn by its scenario
+sampler; the observation it returns is then the new episode's first one, and the last one of the
+ended episode is in ``info["final_observation"]``.
+
+Each ``step`` returns ``(obs, reward, terminated, truncated, info)`` with arrays of ``B`` rows:
+
+* ``terminated`` / ``truncated``: as the gym environment (arrival, collision, channel exit / step limit);
+* ``info["terminal"]``: the episodes that ended in an *absorbing* state, after which no more
+  reward comes, as a learner must see it (by default collision and channel exit; see
+  :data:`ABSORBING_EVENTS`). Arrival ends the episode but is not absorbing: the learned reward is a
+  reward per state of an MDP without end (the transition matrix has no terminal state), so the
+  learner bootstraps through arrival as through the step limit;
+* ``info["arrived"]``, ``info["collided"]``, ``info["left_channel"]``: the events, ``(B,)`` bool;
+* ``info["episodes"]``: a dict of arrays over the episodes that ended at this step (``index``,
+  ``return``, ``length``, ``arrived``, ``collided``, ``left_channel``, ``truncated``).
+
+This module knows nothing about learning; :mod:`shipstudy.dqn` trains on any environment of this
+shape (the tiny :class:`Corridor` included).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from shipstudy import states
+from shipstudy.geo import points_in_polygon
+from shipstudy.sim import dynamics, world as W
+from shipstudy.sim.scenario import Scenario
+
+OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
+"""Lower bounds of the four features (rudder [deg], destination angle [deg], D_CPA [m], max-D_CPA angle [deg]);
+the gym environment's observation ``Box``."""
+OBS_HIGH = np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32)
+"""Upper bounds of the four features, as :data:`OBS_LOW`."""
+ABSORBING_EVENTS = ("collided", "left_channel")
+"""Events after which a learner sees no more reward (absorbing ends)."""
+
+Sampler = Callable[[np.random.Generator], Scenario]
+"""Draws one scenario from a random generator."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Batched rewards (the gym environment's rewards, over arrays)
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass
+class BatchStateReward:
+    """A reward per discrete state plus the channel penalty, over ``B`` situations at once.
+
+    The batched twin of :class:`shipstudy.sim.rewards.StateReward`: ``table[encode(obs)]`` for the
+    state the continuous observation falls in (thesis §4.2.3), and ``channel`` on leaving the channel.
+    """
+
+    table: np.ndarray
+    """Reward per state ``(N_STATES,)``."""
+    channel: float = -1.0
+    """Added on leaving the channel (the thesis's out-of-channel penalty, §4.2.2)."""
+
+    def __call__(self, obs: np.ndarray, events: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Components ``{"state", "channel"}``, each ``(B,)``, of observations ``(B, 4)``."""
+        return {"state": np.asarray(self.table, float)[states.encode_observation(obs)],
+                "channel": np.where(events["left_channel"], self.channel, 0.0)}
+
+
+@dataclass
+class BatchEventReward:
+    """The gym environment's default reward (+1 arrival, -1 collision or channel exit), batched."""
+
+    arrival: float = 1.0
+    collision: float = -1.0
+    channel: float = -1.0
+
+    def __call__(self, obs: np.ndarray, events: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        return {"arrival": np.where(events["arrived"], self.arrival, 0.0),
+                "collision": np.where(events["collided"], self.collision, 0.0),
+                "channel": np.where(events["left_channel"], self.channel, 0.0)}
+
+
+# ---------------------------------------------------------------------------------------------
+# The batched ship environment
+# ---------------------------------------------------------------------------------------------
+
+
+class ShipVecEnv:
+    """``B`` :class:`~shipstudy.sim.env.ShipNavigationEnv` situations stepped together, with auto-reset.
+
+    Args:
+        n_envs: ``B``.
+        sampler: draws the scenario of each new episode from that environment's generator
+            (e.g. :func:`shipstudy.dqn.encounter_sampler`).
+        reward: batched reward ``reward(obs (B, 4), events) -> dict of (B,)`` (default
+            :class:`BatchEventReward`).
+        n_slots: most other ships in one scenario (padding slots are ignored).
+        absorbing: events that are absorbing for a learner (``info["terminal"]``).
+
+    Actions of :meth:`step` are the gym environment's: 0 port, 1 keep, 2 starboard (one rudder
+    window); :meth:`step_rudder` sets rudder angles [deg] directly, as the gym env's ``step_rudder``.
+    """
+
+    n_actions = states.N_ACTIONS
+    observation_size = 4
+    obs_low = OBS_LOW
+    obs_high = OBS_HIGH
+
+    def __init__(self, n_envs: int, sampler: Sampler, reward=None, n_slots: int = 3,
+                 absorbing: tuple[str, ...] = ABSORBING_EVENTS):
+        self.n_envs = int(n_envs)
+        self.sampler = sampler
+        self.reward_fn = reward if reward is not None else BatchEventReward()
+        self.n_slots = int(n_slots)
+        self.absorbing = tuple(absorbing)
+        self.world: W.World | None = None
+
+    # --- resetting -----------------------------------------------------------------------
+    def reset(self, seed: int | None = None) -> np.ndarray:
+        """Start every environment on a scenario from its own generator; returns obs ``(B, 4)``.
+
+        The generators are spawned from one :class:`numpy.random.SeedSequence` of ``seed``, so one
+        seed gives the same scenarios in every environment, in order, on every run.
+        """
+        B, n = self.n_envs, self.n_slots
+        self.rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(B)]
+        self.world = W.make_world(np.zeros((B, 2)), 0.0, 0.0, np.zeros((B, 2)),
+                                  others_pos=np.zeros((B, n, 2)), valid=np.zeros((B, n), bool))
+        self.rudder_index = np.zeros(B, int)
+        self.steps = np.zeros(B, int)
+        self.max_steps = np.zeros(B, int)
+        self.returns = np.zeros(B)
+        self.channels: list[np.ndarray | None] = [None] * B
+        self.scenarios: list[Scenario | None] = [None] * B
+        for i in range(B):
+            self.start(i, self.sampler(self.rngs[i]))
+        return self.observe()
+
+    def start(self, i: int, sc: Scenario) -> None:
+        """Put environment ``i`` at the start of scenario ``sc`` (as the gym env's ``reset``)."""
+        if len(sc.vessels) > self.n_slots:
+            raise ValueError(f"scenario {sc.name!r} has {len(sc.vessels)} vessels, more than "
+                             f"n_slots={self.n_slots}")
+        w, k = self.world, len(sc.vessels)
+        self.rudder_index[i] = int(states.feature_windows(sc.rudder, 0, 0, 0)[0])
+        rudder = states.RUDDER_VALUES[self.rudder_index[i]]
+        w.own_pos[i] = sc.agent.position
+        w.own_heading[i] = sc.agent.heading
+        w.own_speed[i] = sc.agent.speed
+        w.own_rudder[i] = rudder
+        w.own_yaw_rate[i] = dynamics.NOMOTO_K * rudder
+        w.destination[i] = sc.agent.destination
+        w.valid[i] = np.arange(self.n_slots) < k
+        w.others_pos[i] = 0.0
+        w.others_heading[i] = 0.0
+        w.others_speed[i] = 0.0
+        w.others_dest[i] = np.nan
+        for j, v in enumerate(sc.vessels):
+            w.others_pos[i, j] = v.position
+            w.others_heading[i, j] = v.heading
+            w.others_speed[i, j] = v.speed
+            if v.destination is not None:
+                w.others_dest[i, j] = v.destination
+        self.steps[i] = 0
+        self.returns[i] = 0.0
+        self.max_steps[i] = sc.max_steps
+        self.channels[i] = sc.channel
+        self.scenarios[i] = sc
+
+    # --- stepping ------------------------------------------------------------------------
+    def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Step every environment by a rudder-window action ``(B,)`` in {0, 1, 2}."""
+        actions = np.asarray(actions)
+        if actions.shape != (self.n_envs,) or actions.min() < 0 or actions.max() >= self.n_actions:
+            raise ValueError(f"actions must be {self.n_envs} integers in 0..{self.n_actions - 1}")
+        self.rudder_index = states.next_rudder_index(self.rudder_index, actions)
+        return self._advance(states.RUDDER_VALUES[self.rudder_index])
+
+    def step_rudder(self, rudder_deg) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Step every environment with rudder angles ``(B,)`` [deg, clipped to ±35] set directly."""
+        rudder = np.clip(np.broadcast_to(np.asarray(rudder_deg, float), (self.n_envs,)),
+                         -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT)
+        self.rudder_index = states.feature_windows(rudder, 0, 0, 0)[..., 0]
+        return self._advance(rudder)
+
+    def _advance(self, rudder: np.ndarray):
+        self.world = W.step(self.world, rudder)
+        self.steps += 1
+        obs = self.observe()
+        events = self.events()
+        components = self.reward_fn(obs, events)
+        reward = np.sum([np.asarray(c, float) for c in components.values()], axis=0)
+        terminated = events["arrived"] | events["collided"] | events["left_channel"]
+        truncated = (self.steps >= self.max_steps) & ~terminated
+        terminal = np.zeros(self.n_envs, bool)
+        for name in self.absorbing:
+            terminal |= events[name]
+        self.returns += reward
+        info = {**events, "terminal": terminal, "reward_components": components,
+                "final_observation": obs.copy()}
+        done = np.flatnonzero(terminated | truncated)
+        info["episodes"] = {"index": done, "return": self.returns[done].copy(),
+                            "length": self.steps[done].copy(), "truncated": truncated[done],
+                            **{k: v[done] for k, v in events.items()}}
+        for i in done:
+            self.start(i, self.sampler(self.rngs[i]))
+        if len(done):
+            obs = obs.copy()
+            obs[done] = self.observe(done)
+        return obs, reward, terminated, truncated, info
+
+    # --- observations and events ------------------------------------------------------------
+    def observe(self, index=None) -> np.ndarray:
+        """The four features ``(B, 4)`` float32 (or of the environments at ``index``), clipped to the Box."""
+        w = self.world if index is None else self.world.take(index)
+        return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)
+
+    def events(self) -> dict[str, np.ndarray]:
+        """Arrival, collision and channel exit of every environment, ``(B,)`` bool each."""
+        left = np.zeros(self.n_envs, bool)
+        for poly_id, members in _group_by_channel(self.channels).items():
+            poly = self.channels[members[0]]
+            left[members] = ~points_in_polygon(self.world.own_pos[members], poly)
+        return {"arrived": W.arrived(self.world), "collided": W.collided(self.world),
+                "left_channel": left}
+
+
+def _group_by_channel(channels: list) -> dict[int, np.ndarray]:
+    """Indices of the environments sharing each channel polygon (by identity), open water left out."""
+    groups: dict[int, list[int]] = {}
+    for i, c in enumerate(channels):
+        if c is not None:
+            groups.setdefault(id(c), []).append(i)
+    return {k: np.array(v) for k, v in groups.items()}
+
+
+# ---------------------------------------------------------------------------------------------
+# A tiny environment with a known optimal policy, for testing learners
+# ---------------------------------------------------------------------------------------------
+
+
+class Corridor:
+    """``B`` corridors of ``length`` cells: start in the middle, reward 1 at the right end (absorbing).
+
+    Actions: 0 left, 1 stay, 2 right; a step costs ``step_cost``. Reaching the right end ends the
+    episode with reward 1 (absorbing); the left end is a wall. The optimal policy is "right" in
+    every cell, whatever the discount. Observation: the cell index, ``(B, 1)`` float32.
+    """
+
+    n_actions = 3
+    observation_size = 1
+
+    def __init__(self, n_envs: int = 8, length: int = 7, step_cost: float = 0.01, max_steps: int = 50):
+        self.n_envs, self.length, self.step_cost, self.max_steps = n_envs, length, step_cost, max_steps
+        self.obs_low = np.array([0.0], np.float32)
+        self.obs_high = np.array([length - 1.0], np.float32)
+
+    def reset(self, seed: int | None = None) -> np.ndarray:
+        self.rng = np.random.default_rng(seed)
+        self.pos = self.rng.integers(0, self.length - 1, self.n_envs)
+        self.steps = np.zeros(self.n_envs, int)
+        self.returns = np.zeros(self.n_envs)
+        return self.pos[:, None].astype(np.float32)
+
+    def step(self, actions):
+        self.pos = np.clip(self.pos + np.asarray(actions) - 1, 0, self.length - 1)
+        self.steps += 1
+        arrived = self.pos == self.length - 1
+        reward = np.where(arrived, 1.0, -self.step_cost)
+        truncated = (self.steps >= self.max_steps) & ~arrived
+        self.returns += reward
+        final = self.pos[:, None].astype(np.float32)
+        done = np.flatnonzero(arrived | truncated)
+        info = {"terminal": arrived, "final_observation": final,
+                "episodes": {"index": done, "return": self.returns[done].copy(),
+                             "length": self.steps[done].copy(), "arrived": arrived[done],
+                             "collided": np.zeros(len(done), bool), "truncated": truncated[done]}}
+        self.pos[done] = self.rng.integers(0, self.length - 1, len(done))
+        self.steps[done] = 0
+        self.returns[done] = 0.0
+        return self.pos[:, None].astype(np.float32), reward, arrived, truncated, info
