@@ -62,4 +62,6 @@ def kept_summary(table: pd.DataFrame) -> pd.DataFrame:
     """Kept and rejected runs side by side: count, mean and range of the grade."""
     out = table.groupby(table["kept"].map({True: "kept", False: "rejected"}))["grade"].agg(
         runs="count", mean_grade="mean", min_grade="min", max_grade="max")
-    return out.reindex(["kept", "rejected"]).fillna({"runs": 0}).astype({"runs": int})
+    out = out.reindex(["kept", "rejected"]).fillna({"runs": 0}).astype({"runs": int})
+    out.index.name = None
+    return out

@@ -1,7 +1,8 @@
 """Maximum-entropy inverse RL over the tabular MDP: linear (Ziebart 2008) and deep (Wulfmeier 2015).
 
-The thesis (§4.2) learns the reward of the 1715-state ship-steering MDP from the expert runs with
-Deep MaxEnt IRL, using Matthew Alger's Theano library. This module gives
+The thesis learns the reward of the 1715-state ship-steering MDP from the expert runs with Deep
+MaxEnt IRL (background §2.4.3, method §4.2.6, results §5.2), using Matthew Alger's Theano library.
+This module gives
 
 * :func:`maxent_irl`: linear MaxEnt IRL, ``reward = features @ theta`` (Ziebart et al. 2008);
 * :func:`deep_maxent_irl`: the reward is an MLP over state features (Wulfmeier et al. 2015), in
@@ -51,6 +52,7 @@ from shipstudy.mdp import (
     expected_svf,
     expected_value_difference,
     maxent_forward_backward,
+    solver_threads,
 )
 
 __all__ = [
@@ -70,6 +72,8 @@ ALGER_ADAGRAD_EPSILON = 1e-6
 """The Theano library's AdaGrad stabiliser (added to the root of the squared-gradient history)."""
 ALGER_MAX_SWEEPS = 1000
 """The Theano library's cap on value-iteration sweeps per epoch."""
+SPARSE_FEATURES_DENSITY = 0.1
+"""Features with at most this fraction of nonzeros (one-hot) enter the network as a sparse tensor."""
 
 
 @dataclass
@@ -141,6 +145,9 @@ class _Problem:
 
     phi: torch.Tensor
     """Features ``(n_states, n_features)``, float32."""
+    inputs: torch.Tensor
+    """The same, as a sparse COO tensor when at most :data:`SPARSE_FEATURES_DENSITY` is nonzero
+    (a one-hot first layer then costs a lookup, not a 1715 x 1715 product)."""
     op: TransitionOperator
     demos: np.ndarray
     """``(n_trajectories, length, 2)`` int."""
@@ -161,7 +168,9 @@ def _prepare(features, P, demos, horizon: int | None) -> _Problem:
     horizon = demos.shape[1] if horizon is None else int(horizon)
     if not 1 <= horizon <= demos.shape[1]:
         raise ValueError(f"horizon must be between 1 and the demo length {demos.shape[1]}, got {horizon}")
-    return _Problem(torch.from_numpy(phi), op, demos, horizon, empirical_svf(demos, op.n_states, horizon),
+    dense = torch.from_numpy(phi)
+    inputs = dense.to_sparse() if np.count_nonzero(phi) <= SPARSE_FEATURES_DENSITY * phi.size else dense
+    return _Problem(dense, inputs, op, demos, horizon, empirical_svf(demos, op.n_states, horizon),
                     start_distribution(demos, op.n_states))
 
 
@@ -200,6 +209,7 @@ def _mlp(n_features: int, hidden: tuple[int, ...]) -> nn.Module:
     return nn.Sequential(*layers)
 
 
+@solver_threads()
 def _fit_maxent(model: nn.Module, problem: _Problem, params: dict, progress: bool) -> IRLResult:
     """Gradient ascent of the demos' MaxEnt log-likelihood in the parameters of ``model``.
 
@@ -210,7 +220,7 @@ def _fit_maxent(model: nn.Module, problem: _Problem, params: dict, progress: boo
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
     history, began = _new_history(), time.perf_counter()
     for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
-        reward = model(pb.phi).squeeze(1)
+        reward = model(pb.inputs).squeeze(1)
         r = reward.detach().double().numpy()
         svf, log_policy = maxent_forward_backward(pb.op, r, params["gamma"], pb.start, horizon)
         grad = mu_demo - torch.from_numpy(svf) / horizon  # d log-likelihood per step / d reward
@@ -219,7 +229,7 @@ def _fit_maxent(model: nn.Module, problem: _Problem, params: dict, progress: boo
         optimiser.step()
         _record(history, epoch, _demo_log_likelihood(log_policy, pb.demos, horizon), grad, r, began)
     with torch.no_grad():
-        final = model(pb.phi).squeeze(1).double().numpy()
+        final = model(pb.inputs).squeeze(1).double().numpy()
     return IRLResult(reward=final, history=history, params=params)
 
 
@@ -390,6 +400,7 @@ def _alger_forward(phi: torch.Tensor, params: list[torch.Tensor]) -> tuple[torch
 
 
 @torch.no_grad()
+@solver_threads()
 def _alger_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, threshold: float) -> torch.Tensor:
     """The library's policy: hard-max VI judged on the last state, then a softmax (departures 1, 2).
 
@@ -420,6 +431,7 @@ def _alger_step(params: list[torch.Tensor], h, reward, d, lr: float, l1: float, 
             p += lr * g / (ALGER_ADAGRAD_EPSILON + g.abs())
 
 
+@solver_threads()
 def _fit_alger(problem: _Problem, params: dict, progress: bool) -> IRLResult:
     """Deep MaxEnt IRL as Alger's Theano library computes it (``params`` as :func:`deep_maxent_irl`'s)."""
     pb, horizon, gamma = problem, problem.horizon, params["gamma"]

@@ -48,6 +48,7 @@ TRAFFIC_COLUMNS = ("time_s", "vessel_id", "lat_deg", "lon_deg", "cog_deg", "sog_
 LOG_COLUMNS = ("run_id", "student_id", "grade_teacher_1", "grade_teacher_2")
 """Columns of Log.csv; the two grades numeric."""
 GRADE_COLUMNS = ("grade_teacher_1", "grade_teacher_2")
+_STRING_COLUMNS = ("vessel_id", "run_id", "student_id")
 GRADE_RANGE = (0.0, 10.0)
 """Grades lie in this range, both ends included (non-integer grades such as 7.5 allowed)."""
 KNOT = 1852.0 / 3600.0
@@ -180,13 +181,18 @@ def _where(label: str, row: int | None = None, column: str | None = None) -> str
     return text
 
 
-def _read_csv(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
-    """The file as a table of strings, with every expected column present (extra ones dropped)."""
+def _read_csv(path: Path, columns: tuple[str, ...], as_text: bool = False) -> pd.DataFrame:
+    """The file with every expected column present (extra ones dropped).
+
+    Numbers are parsed by pandas (a column holding anything else stays text, which
+    :func:`_typed` then examines); with ``as_text`` every cell is kept as its text.
+    """
     if not path.is_file():
         raise InputError(f"{path}: file missing; a run folder needs {DYNAMICS_FILE}, "
-                         f"{TRAFFIC_FILE} and {LOG_FILE}")
+                         f"{TRAFFIC_FILE} and {LOG_FILE} (or leave the run out: --skip-bad)")
     try:
-        df = pd.read_csv(path, dtype=str, keep_default_na=False)
+        dtype = str if as_text else {c: str for c in _STRING_COLUMNS}
+        df = pd.read_csv(path, dtype=dtype, keep_default_na=False)
     except pd.errors.EmptyDataError:
         raise InputError(f"{path}: file is empty (no header line); expected the columns "
                          f"{', '.join(columns)}") from None
@@ -199,13 +205,21 @@ def _read_csv(path: Path, columns: tuple[str, ...]) -> pd.DataFrame:
         extra = [c for c in df.columns if c not in columns]
         hint = f"; unexpected {', '.join(map(repr, extra))} (renamed?)" if extra else ""
         raise InputError(f"{path}: missing column {', '.join(map(repr, missing))}; expected "
-                         f"{', '.join(columns)}, found {', '.join(df.columns) or 'none'}{hint}")
+                         f"columns: {', '.join(columns)}; found: {', '.join(df.columns) or 'none'}"
+                         f"{hint}")
     return df[list(columns)]
 
 
-def _numeric(df: pd.DataFrame, column: str, label: str) -> np.ndarray:
+def _numeric(df: pd.DataFrame, column: str, path: Path) -> np.ndarray:
     """A column as finite floats; the first empty, NaN or non-numeric cell raises."""
-    raw = df[column].fillna("").astype(str).str.strip()  # a missing trailing field is NaN
+    if pd.api.types.is_numeric_dtype(df[column]):
+        values = df[column].to_numpy(dtype=float)
+        if np.isfinite(values).all():  # the usual case: every cell a finite number
+            return values
+    # Something else in the column: read the file's text again to say which cell and what.
+    label = str(path)
+    raw = _read_csv(path, tuple(df.columns), as_text=True)[column]
+    raw = raw.fillna("").astype(str).str.strip()  # a missing trailing field is NaN
     values = pd.to_numeric(raw, errors="coerce").to_numpy(dtype=float)
     bad = ~np.isfinite(values)
     if bad.any():
@@ -235,7 +249,8 @@ def _check_range(values: np.ndarray, column: str, label: str) -> None:
 
 
 def _check_strings(df: pd.DataFrame, column: str, label: str) -> np.ndarray:
-    values = df[column].fillna("").astype(str).str.strip().to_numpy()
+    codes, uniques = pd.factorize(df[column].fillna("").astype(str))  # few distinct ids: fast
+    values = np.array([u.strip() for u in uniques] + [""], dtype=object)[codes]
     empty = values == ""
     if empty.any():
         i = int(np.flatnonzero(empty)[0])
@@ -257,14 +272,14 @@ def _check_time(time: np.ndarray, label: str) -> None:
                          f"one row per second")
 
 
-def _typed(df: pd.DataFrame, columns: tuple[str, ...], label: str) -> pd.DataFrame:
+def _typed(df: pd.DataFrame, columns: tuple[str, ...], path: Path) -> pd.DataFrame:
     """Numeric columns converted and range-checked; string columns checked non-empty."""
-    out = {}
+    out, label = {}, str(path)
     for c in columns:
-        if c in ("vessel_id", "run_id", "student_id"):
+        if c in _STRING_COLUMNS:
             out[c] = _check_strings(df, c, label)
             continue
-        out[c] = _numeric(df, c, label)
+        out[c] = _numeric(df, c, path)
         if c in _RANGES:
             _check_range(out[c], c, label)
     return pd.DataFrame(out)
@@ -276,11 +291,12 @@ def _typed(df: pd.DataFrame, columns: tuple[str, ...], label: str) -> pd.DataFra
 
 def read_dynamics(path: Path, trajectory_length: int = DEFAULT_TRAJECTORY_LENGTH) -> pd.DataFrame:
     """ShipDynamics.csv as a typed, validated table (see the module docstring for the checks)."""
-    dyn = _typed(_read_csv(path, DYNAMICS_COLUMNS), DYNAMICS_COLUMNS, str(path))
+    dyn = _typed(_read_csv(path, DYNAMICS_COLUMNS), DYNAMICS_COLUMNS, path)
     need = trajectory_length + 1
     if len(dyn) < need:
         raise InputError(f"{path}: the run is too short, {len(dyn)} data rows; a run needs at "
-                         f"least {need} (one trajectory of {trajectory_length} steps); "
+                         f"least {need} (one trajectory of {trajectory_length} steps and the "
+                         f"sample after it); "
                          f"leave it out (--skip-bad) or log a longer run")
     _check_time(dyn["time_s"].to_numpy(), str(path))
     for c in ("cog_deg", "heading_deg"):
@@ -292,34 +308,35 @@ def read_traffic(path: Path, times: np.ndarray) -> pd.DataFrame:
     """Traffic.csv typed and validated against the own ship's ``times`` ``(T,)`` [s].
 
     Every vessel must have exactly one row for each ShipDynamics time and no other. The result
-    is sorted by (vessel_id, time_s) with an added column ``t_index`` (the row in ShipDynamics).
+    is sorted by (vessel_id, time_s) with added columns ``t_index`` (the row in ShipDynamics)
+    and ``v_index`` (the vessel's place in the sorted vessel ids).
     """
     label = str(path)
-    tra = _typed(_read_csv(path, TRAFFIC_COLUMNS), TRAFFIC_COLUMNS, label)
-    t = tra["time_s"].to_numpy()
-    idx = np.clip(np.searchsorted(times, t), 0, len(times) - 1)
+    tra = _typed(_read_csv(path, TRAFFIC_COLUMNS), TRAFFIC_COLUMNS, path)
+    t, T = tra["time_s"].to_numpy(), len(times)
+    idx = np.clip(np.searchsorted(times, t), 0, T - 1)
     unknown = times[idx] != t
     if unknown.any():
         i = int(np.flatnonzero(unknown)[0])
         raise InputError(f"{_where(label, i, 'time_s')}: time {t[i]:g} of vessel "
                          f"{tra['vessel_id'].iloc[i]!r} is not a time of {DYNAMICS_FILE}; "
                          f"Traffic times must match ShipDynamics times")
-    tra["t_index"] = idx
-    dup = tra.duplicated(["vessel_id", "t_index"]).to_numpy()
-    if dup.any():
-        i = int(np.flatnonzero(dup)[0])
+    vessel_ids, vessel = np.unique(tra["vessel_id"].to_numpy(dtype=str), return_inverse=True)
+    key = vessel * T + idx
+    order = np.argsort(key, kind="stable")
+    repeat = order[1:][key[order][1:] == key[order][:-1]]  # later rows of a (vessel, time) pair
+    if len(repeat):
+        i = int(repeat.min())
         raise InputError(f"{_where(label, i, 'time_s')}: vessel {tra['vessel_id'].iloc[i]!r} has "
                          f"a second row for time {t[i]:g}; one row per vessel per second")
-    counts = tra.groupby("vessel_id", sort=True).size()
-    for vessel, n in counts.items():
-        if n != len(times):
-            have = np.zeros(len(times), bool)
-            have[tra.loc[tra["vessel_id"] == vessel, "t_index"].to_numpy()] = True
-            gap = times[~have]
-            raise InputError(f"{label}: vessel {vessel!r} has no row for time {gap[0]:g} "
-                             f"({len(gap)} of the {len(times)} {DYNAMICS_FILE} times missing); "
-                             f"Traffic times must match ShipDynamics times")
-    return tra.sort_values(["vessel_id", "t_index"], kind="stable").reset_index(drop=True)
+    have = np.zeros((len(vessel_ids), T), bool)
+    have[vessel, idx] = True
+    for k in np.flatnonzero(~have.all(axis=1)):
+        gap = times[~have[k]]
+        raise InputError(f"{label}: vessel {str(vessel_ids[k])!r} has no row for time {gap[0]:g} "
+                         f"({len(gap)} of the {T} {DYNAMICS_FILE} times missing); "
+                         f"Traffic times must match ShipDynamics times")
+    return tra.assign(t_index=idx, v_index=vessel).iloc[order].reset_index(drop=True)
 
 
 def read_log(path: Path, run_id: str) -> dict:
@@ -339,7 +356,7 @@ def read_log(path: Path, run_id: str) -> dict:
         what = "no Log entry (header only)" if len(df) == 0 else f"{len(df)} Log entries"
         raise InputError(f"{path}: run {run_id!r} has {what}; a run needs exactly one row "
                          f"{', '.join(LOG_COLUMNS)}")
-    log = _typed(df, LOG_COLUMNS, str(path)).iloc[0].to_dict()
+    log = _typed(df, LOG_COLUMNS, path).iloc[0].to_dict()
     if log["run_id"] != run_id:
         raise InputError(f"{_where(str(path), 0, 'run_id')}: says {log['run_id']!r} but the "
                          f"folder is {run_id!r}; the Log entry must belong to its run folder")
@@ -374,9 +391,9 @@ def _build_run(run_id: str, dyn: pd.DataFrame, tra: pd.DataFrame, log: dict) -> 
     cog, speed = course_and_speed(x, y, t)
     own = dyn.assign(x_m=x, y_m=y, cog_calc_deg=cog, sog_calc_kn=speed / KNOT, speed_ms=speed)
 
-    vessel_ids = tuple(sorted(tra["vessel_id"].unique()))
+    vessel_ids = tuple(str(v) for v in np.unique(tra["vessel_id"].to_numpy(dtype=str)))
     n, T = len(vessel_ids), len(t)
-    col = pd.Index(vessel_ids).get_indexer(tra["vessel_id"])
+    col = tra["v_index"].to_numpy()
     ox, oy = geo.to_local(tra["lat_deg"].to_numpy(), tra["lon_deg"].to_numpy())
     pos = np.zeros((T, n, 2))
     pos[tra["t_index"].to_numpy(), col] = np.stack([ox, oy], axis=-1)
@@ -385,7 +402,7 @@ def _build_run(run_id: str, dyn: pd.DataFrame, tra: pd.DataFrame, log: dict) -> 
         x_m=ox, y_m=oy,
         cog_calc_deg=o_course[tra["t_index"].to_numpy(), col],
         sog_calc_kn=o_speed[tra["t_index"].to_numpy(), col] / KNOT,
-    ).drop(columns="t_index")
+    ).drop(columns=["t_index", "v_index"])
     return Run(run_id=run_id, own=own, traffic=tra, log=log, vessel_ids=vessel_ids,
                others_pos=pos, others_course=o_course, others_speed=o_speed)
 

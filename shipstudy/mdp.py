@@ -1,9 +1,9 @@
 """Tabular MDP tools over plain arrays: value iteration, soft value iteration, visitation frequencies.
 
-This is the planning half of the thesis's Deep MaxEnt IRL (§4.2, the learning stage built on the
-1715-state grid of §4.2.1): the IRL stage (:mod:`shipstudy.irl`) calls these functions once per
-epoch, and the evaluation uses them to score a learned reward. Nothing here knows about ships;
-it sees arrays only.
+This is the planning half of the thesis's Deep MaxEnt IRL (background §2.4.3, method §4.2.6, over
+the 1715-state grid of §4.2.1 and the transition matrix of §4.2.4): the IRL stage
+(:mod:`shipstudy.irl`) calls these functions once per epoch, and the evaluation uses them to score
+a learned reward. Nothing here knows about ships; it sees arrays only.
 
 Conventions, used by every function below:
 
@@ -29,6 +29,7 @@ size and density. A fit that solves the same MDP every epoch should prepare it o
 from __future__ import annotations
 
 import warnings
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,6 +41,29 @@ SPARSE_MAX_DENSITY = 0.1
 """Largest fraction of nonzero entries of ``P`` for which the sparse path is chosen automatically."""
 ROW_SUM_TOL = 1e-6
 """Tolerance on ``sum_s' P[s, a, s'] = 1``."""
+DTYPE = torch.float64
+"""Floating-point type of every product (tests compare against hand arithmetic to 1e-12)."""
+SOLVER_THREADS: int | None = 1
+"""Torch threads inside the Bellman and visitation loops (and the IRL fits that call them); None
+keeps the caller's setting.
+
+For the study's MDP each product touches about 1e5 nonzeros, too few to gain from a second
+thread, and on a busy 2-core machine a second OpenMP thread stalls every step
+(``benchmarks/irl.py`` times both)."""
+
+
+@contextmanager
+def solver_threads():
+    """Run the enclosed torch code with :data:`SOLVER_THREADS` threads, then restore the caller's."""
+    before, wanted = torch.get_num_threads(), SOLVER_THREADS
+    if wanted is None or wanted == before:
+        yield
+        return
+    torch.set_num_threads(wanted)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -102,7 +126,7 @@ def _check_transitions(P: np.ndarray) -> None:
         raise ValueError(f"rows P[s, a, :] must sum to 1 (worst deviation {worst:.3g})")
 
 
-def _csr(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple, dtype) -> torch.Tensor:
+def _csr(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple) -> torch.Tensor:
     """A torch CSR matrix from coordinates whose ``rows`` are sorted."""
     crow = np.zeros(shape[0] + 1, dtype=np.int64)
     np.cumsum(np.bincount(rows, minlength=shape[0]), out=crow[1:])
@@ -111,28 +135,27 @@ def _csr(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple, dty
         return torch.sparse_csr_tensor(
             torch.from_numpy(crow),
             torch.from_numpy(cols.astype(np.int64)),
-            torch.from_numpy(vals).to(dtype),
+            torch.from_numpy(vals).to(DTYPE),
             size=shape,
             check_invariants=True,
         )
 
 
-def as_operator(P, sparse: bool | None = None, dtype: torch.dtype = torch.float64) -> TransitionOperator:
+def as_operator(P, sparse: bool | None = None) -> TransitionOperator:
     """Prepare ``P`` for repeated products (build once per MDP, reuse every epoch).
 
     Args:
         P: ``(n_states, n_actions, n_states)`` array, or an operator (returned as it is unless
-            ``sparse`` or ``dtype`` ask for another form).
+            ``sparse`` asks for the other form).
         sparse: force the sparse (True) or dense (False) path; None chooses sparse when ``P``
             has at least :data:`SPARSE_MIN_SIZE` entries of which at most
             :data:`SPARSE_MAX_DENSITY` are nonzero.
-        dtype: floating-point type of the products.
 
     Returns:
         The :class:`TransitionOperator`.
     """
     if isinstance(P, TransitionOperator):
-        if (sparse is None or sparse == P.sparse) and dtype == P.dtype:
+        if sparse is None or sparse == P.sparse:
             return P
         P = P.to_numpy()
     P = np.asarray(P, dtype=float)
@@ -142,13 +165,13 @@ def as_operator(P, sparse: bool | None = None, dtype: torch.dtype = torch.float6
     if sparse is None:
         sparse = P.size >= SPARSE_MIN_SIZE and np.count_nonzero(flat) <= SPARSE_MAX_DENSITY * P.size
     if not sparse:
-        matrix = torch.from_numpy(flat).to(dtype)
+        matrix = torch.from_numpy(flat).to(DTYPE)
         return TransitionOperator(n_states, n_actions, matrix, matrix.t().contiguous(), False)
     rows, cols = np.nonzero(flat)
     vals = flat[rows, cols]
     order = np.lexsort((rows, cols))  # sort by column, then row: the transpose's row order
-    matrix = _csr(rows, cols, vals, flat.shape, dtype)
-    matrix_t = _csr(cols[order], rows[order], vals[order], flat.shape[::-1], dtype)
+    matrix = _csr(rows, cols, vals, flat.shape)
+    matrix_t = _csr(cols[order], rows[order], vals[order], flat.shape[::-1])
     return TransitionOperator(n_states, n_actions, matrix, matrix_t, True)
 
 
@@ -208,7 +231,18 @@ def _hard_max(q: torch.Tensor) -> torch.Tensor:
     return q.amax(dim=0)
 
 
+def _stop(tol: float, gamma: float, v: torch.Tensor) -> float:
+    """Largest sweep-to-sweep change that leaves the values within ``tol`` of the fixed point.
+
+    A change below ``tol * (1 - gamma) / gamma`` bounds the error by ``tol``; ``tol`` is relative
+    to the largest ``|V|`` where that exceeds 1, so that rounding cannot stall the iteration.
+    """
+    scale = max(1.0, float(v.abs().max()))
+    return tol * scale * (1.0 - gamma) / max(gamma, 1e-12)
+
+
 @torch.no_grad()
+@solver_threads()
 def _backup(op, reward, gamma, horizon, soft, tol, max_iter) -> tuple[torch.Tensor, torch.Tensor]:
     """Values and Q (actions first) by repeated Bellman backups; see :func:`value_iteration`."""
     combine = _soft_max if soft else _hard_max
@@ -226,13 +260,12 @@ def _backup(op, reward, gamma, horizon, soft, tol, max_iter) -> tuple[torch.Tens
     if not 0.0 <= gamma < 1.0:
         raise ValueError("the infinite-horizon problem needs 0 <= gamma < 1; give a horizon otherwise")
     v = torch.zeros(op.n_states, dtype=op.dtype)
-    stop = tol * (1.0 - gamma) / max(gamma, 1e-12)  # a step below this leaves |V - V*| < tol
     for _ in range(max_iter):
         q = reward + gamma * op.expect(v)
         v_new = combine(q)
         step = float((v_new - v).abs().max())
         v = v_new
-        if step <= stop:
+        if step <= _stop(tol, gamma, v):
             return v, reward + gamma * op.expect(v)
     raise RuntimeError(f"value iteration did not converge in {max_iter} sweeps (last step {step:.3g})")
 
@@ -247,7 +280,8 @@ def value_iteration(
         reward: ``(n_states,)``.
         gamma: discount factor.
         horizon: None for the discounted infinite-horizon problem, else the number of steps ``T``.
-        tol: infinite horizon only: stop when the values are within ``tol`` of the fixed point.
+        tol: infinite horizon only: stop when the values are within ``tol`` of the fixed point
+            (relative to the largest ``|V|`` where that exceeds 1).
         max_iter: infinite horizon only: most sweeps before RuntimeError.
 
     Returns:
@@ -307,6 +341,7 @@ def optimal_policy(P, reward, gamma: float, *, tol: float = 1e-10) -> np.ndarray
 
 
 @torch.no_grad()
+@solver_threads()
 def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, horizon: int) -> torch.Tensor:
     """Expected visits ``sum_{t<T} D_t`` for an actions-first policy; see :func:`expected_svf`."""
     if policy.dim() == 3 and policy.shape[0] != horizon:
@@ -365,6 +400,7 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int) -> tup
 
 
 @torch.no_grad()
+@solver_threads()
 def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_iter: int = 1_000_000) -> np.ndarray:
     """Discounted value of a stationary policy, by iterating its Bellman equation to convergence.
 
@@ -373,7 +409,8 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
         policy: ``(n_states,)`` int or ``(n_states, n_actions)``.
         reward: ``(n_states,)``.
         gamma: discount factor, below 1.
-        tol: stop when the values are within ``tol`` of the fixed point.
+        tol: stop when the values are within ``tol`` of the fixed point (relative to the
+            largest ``|V|`` where that exceeds 1).
 
     Returns:
         ``V_policy``, ``(n_states,)``.
@@ -383,12 +420,11 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
     if pi.dim() != 2 or not 0.0 <= gamma < 1.0:
         raise ValueError("policy_value needs a stationary policy and 0 <= gamma < 1")
     v = torch.zeros(op.n_states, dtype=op.dtype)
-    stop = tol * (1.0 - gamma) / max(gamma, 1e-12)
     for _ in range(max_iter):
         v_new = r + gamma * (pi * op.expect(v)).sum(dim=0)
         step = float((v_new - v).abs().max())
         v = v_new
-        if step <= stop:
+        if step <= _stop(tol, gamma, v):
             return v.numpy()
     raise RuntimeError(f"policy evaluation did not converge in {max_iter} sweeps")
 

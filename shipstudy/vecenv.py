@@ -30,15 +30,15 @@ shape (the tiny :class:`Corridor` included).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 
 from shipstudy import states
-from shipstudy.geo import points_in_polygon
+from shipstudy.geo import heading_vector, points_in_polygon
 from shipstudy.sim import dynamics, world as W
-from shipstudy.sim.scenario import Scenario
+from shipstudy.sim.scenario import Scenario, Vessel
 
 OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
 """Lower bounds of the four features (rudder [deg], destination angle [deg], D_CPA [m], max-D_CPA angle [deg]);
@@ -178,22 +178,33 @@ class ShipVecEnv:
         self.scenarios[i] = sc
 
     # --- stepping ------------------------------------------------------------------------
-    def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
-        """Step every environment by a rudder-window action ``(B,)`` in {0, 1, 2}."""
+    def step(self, actions, auto_reset: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Step every environment by a rudder-window action ``(B,)`` in {0, 1, 2}.
+
+        With ``auto_reset=False`` ended environments are left as they are (and go on moving if
+        stepped again) until :meth:`restart` starts them anew.
+        """
         actions = np.asarray(actions)
         if actions.shape != (self.n_envs,) or actions.min() < 0 or actions.max() >= self.n_actions:
             raise ValueError(f"actions must be {self.n_envs} integers in 0..{self.n_actions - 1}")
         self.rudder_index = states.next_rudder_index(self.rudder_index, actions)
-        return self._advance(states.RUDDER_VALUES[self.rudder_index])
+        return self._advance(states.RUDDER_VALUES[self.rudder_index], auto_reset)
 
-    def step_rudder(self, rudder_deg) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+    def step_rudder(self, rudder_deg, auto_reset: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
         """Step every environment with rudder angles ``(B,)`` [deg, clipped to ±35] set directly."""
         rudder = np.clip(np.broadcast_to(np.asarray(rudder_deg, float), (self.n_envs,)),
                          -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT)
         self.rudder_index = states.feature_windows(rudder, 0, 0, 0)[..., 0]
-        return self._advance(rudder)
+        return self._advance(rudder, auto_reset)
 
-    def _advance(self, rudder: np.ndarray):
+    def restart(self, index) -> np.ndarray:
+        """Start the environments at ``index`` on new scenarios; returns their observations ``(k, 4)``."""
+        index = np.asarray(index, int)
+        for i in index:
+            self.start(i, self.sampler(self.rngs[i]))
+        return self.observe(index)
+
+    def _advance(self, rudder: np.ndarray, auto_reset: bool = True):
         self.world = W.step(self.world, rudder)
         self.steps += 1
         obs = self.observe()
@@ -212,11 +223,9 @@ class ShipVecEnv:
         info["episodes"] = {"index": done, "return": self.returns[done].copy(),
                             "length": self.steps[done].copy(), "truncated": truncated[done],
                             **{k: v[done] for k, v in events.items()}}
-        for i in done:
-            self.start(i, self.sampler(self.rngs[i]))
-        if len(done):
+        if auto_reset and len(done):
             obs = obs.copy()
-            obs[done] = self.observe(done)
+            obs[done] = self.restart(done)
         return obs, reward, terminated, truncated, info
 
     # --- observations and events ------------------------------------------------------------
@@ -233,6 +242,66 @@ class ShipVecEnv:
             left[members] = ~points_in_polygon(self.world.own_pos[members], poly)
         return {"arrived": W.arrived(self.world), "collided": W.collided(self.world),
                 "left_channel": left}
+
+
+class DecisionInterval:
+    """The agent decides every ``k`` seconds: its action in the first second, ``hold`` in the others.
+
+    As the DQN of Mnih et al. (2015) acts on every 4th frame, a decision here spans ``k`` one-second
+    simulator steps: the rudder moves by at most one window per decision. The reward of a decision
+    is the discounted sum ``r_0 + gamma r_1 + ... + gamma^(k-1) r_(k-1)`` of the seconds up to the
+    episode's end, and the learner discounts by ``gamma ** k`` per decision, so the return is the
+    one-second one. An episode that ends inside an interval ends the transition there; that
+    environment is restarted when the interval is over (its ship goes on, unseen, until then).
+
+    Args:
+        env: a :class:`ShipVecEnv` (anything with ``step(actions, auto_reset)`` and ``restart``).
+        k: seconds per decision.
+        gamma: discount per second.
+        hold: the action of the other seconds (1 = keep the rudder window).
+    """
+
+    def __init__(self, env: ShipVecEnv, k: int, gamma: float, hold: int = states.KEEP):
+        self.env, self.k, self.gamma, self.hold = env, int(k), float(gamma), int(hold)
+        self.n_envs, self.n_actions = env.n_envs, env.n_actions
+        self.observation_size, self.obs_low, self.obs_high = env.observation_size, env.obs_low, env.obs_high
+
+    def reset(self, seed: int | None = None) -> np.ndarray:
+        return self.env.reset(seed)
+
+    def step(self, actions):
+        B = self.n_envs
+        total, discount = np.zeros(B), 1.0
+        ended = np.zeros(B, bool)
+        flags = {k: np.zeros(B, bool) for k in ("terminated", "truncated", "terminal", "arrived",
+                                                 "collided", "left_channel")}
+        final = np.zeros((B, self.observation_size), np.float32)
+        episodes = []
+        for j in range(self.k):
+            a = actions if j == 0 else np.full(B, self.hold)
+            obs, r, term, trunc, info = self.env.step(a, auto_reset=False)
+            live = ~ended
+            total += np.where(live, discount * r, 0.0)
+            discount *= self.gamma
+            for name, x in (("terminated", term), ("truncated", trunc), ("terminal", info["terminal"]),
+                            ("arrived", info["arrived"]), ("collided", info["collided"]),
+                            ("left_channel", info["left_channel"])):
+                flags[name] |= x & live
+            now = (term | trunc) & live
+            final[now] = obs[now]
+            ep = info["episodes"]
+            keep = live[ep["index"]]
+            episodes.append({name: v[keep] for name, v in ep.items()})
+            ended |= now
+        final[~ended] = obs[~ended]
+        done = np.flatnonzero(ended)
+        obs = obs.copy()
+        if len(done):
+            obs[done] = self.env.restart(done)
+        info = {"final_observation": final, "terminal": flags["terminal"],
+                "episodes": {name: np.concatenate([e[name] for e in episodes]) for name in episodes[0]},
+                **{k: flags[k] for k in ("arrived", "collided", "left_channel")}}
+        return obs, total, flags["terminated"], flags["truncated"], info
 
 
 def _group_by_channel(channels: list) -> dict[int, np.ndarray]:
@@ -289,3 +358,119 @@ class Corridor:
         self.steps[done] = 0
         self.returns[done] = 0.0
         return self.pos[:, None].astype(np.float32), reward, arrived, truncated, info
+
+
+# ---------------------------------------------------------------------------------------------
+# Training situations: random encounters and channel situations from the school's runs
+# ---------------------------------------------------------------------------------------------
+
+DESTINATION_RANGE = (2000.0, 5000.0)
+"""Distance of a random encounter's destination from the own ship's start [m]."""
+OTHER_SPEED_RANGE = (3.0, 8.0)
+"""Speeds of the other ships of a random encounter [m/s]."""
+MEETING_FRACTION = (0.25, 0.8)
+"""Where on the own ship's direct route an other ship is aimed at, as a share of the route."""
+MEETING_SPREAD = 300.0
+"""Standard deviation of the miss distance an other ship is aimed with, across its course [m]."""
+MIN_START_DISTANCE = 1000.0
+"""Other ships start at least this far from the own ship [m]."""
+TURN_RATE_GUESS = 1.0
+"""Mean turn rate assumed when timing a meeting after the own ship's first turn [deg/s]."""
+
+
+def encounter(rng: np.random.Generator, n_vessels: int | None = None, max_vessels: int = 3) -> Scenario:
+    """A random open-water encounter: own ship, destination 2-5 km away, 0-3 ships converging.
+
+    Like :func:`shipstudy.sim.scenario.random_encounter` (random heading, destination in any
+    direction), but the other ships keep straight courses that cross the own ship's direct route
+    to the destination at about the time the own ship gets there, each from a random direction,
+    at a random speed and with a random miss distance (:data:`MEETING_SPREAD`): converging ships,
+    not ships parked on the destination.
+
+    Args:
+        rng: the generator drawn from.
+        n_vessels: number of other ships; None draws 0 to ``max_vessels`` uniformly.
+
+    Returns:
+        The :class:`~shipstudy.sim.scenario.Scenario` (local frame, own ship at the origin).
+    """
+    n = int(rng.integers(0, max_vessels + 1)) if n_vessels is None else int(n_vessels)
+    heading = float(rng.uniform(0.0, 360.0))
+    dist = float(rng.uniform(*DESTINATION_RANGE))
+    dest_angle = float(rng.uniform(-180.0, 180.0))
+    dest = heading_vector(heading + dest_angle, dist)
+    vessels = []
+    while len(vessels) < n:
+        frac = rng.uniform(*MEETING_FRACTION)
+        t_meet = frac * dist / dynamics.OWN_SPEED + abs(dest_angle) / TURN_RATE_GUESS
+        course = float(rng.uniform(0.0, 360.0))
+        speed = float(rng.uniform(*OTHER_SPEED_RANGE))
+        miss = rng.normal(0.0, MEETING_SPREAD) * heading_vector(course + 90.0, 1.0)
+        start = frac * dest - heading_vector(course, speed * t_meet) + miss
+        if np.hypot(*start) >= MIN_START_DISTANCE:
+            vessels.append(Vessel(start, course, speed))
+    steps = int(3 * dist / dynamics.OWN_SPEED) + 300
+    return Scenario(Vessel(np.zeros(2), heading, dynamics.OWN_SPEED, dest), vessels, steps, None, 0.0,
+                    f"encounter-{n}", "<random>")
+
+
+def encounter_sampler(n_vessels: int | None = None, max_vessels: int = 3) -> Sampler:
+    """A sampler of :func:`encounter` scenarios with ``n_vessels`` ships (None: 0 to ``max_vessels``)."""
+    return lambda rng: encounter(rng, n_vessels, max_vessels)
+
+
+def encounter_parameters() -> dict:
+    """The constants of :func:`encounter`, for the parameters of an artifact trained on encounters."""
+    return {"destination_range_m": DESTINATION_RANGE, "other_speed_range_mps": OTHER_SPEED_RANGE,
+            "meeting_fraction": MEETING_FRACTION, "meeting_spread_m": MEETING_SPREAD,
+            "min_start_distance_m": MIN_START_DISTANCE, "turn_rate_guess_deg_s": TURN_RATE_GUESS,
+            "own_speed_mps": dynamics.OWN_SPEED}
+
+
+@dataclass
+class ChannelSituations:
+    """Starting situations in the channel taken from the school's runs (a scenario sampler).
+
+    One situation per run and start second: the own ship where the student's was, on its
+    heading, bound for the student's position 2-5 km further along the run's track; the other
+    ships where the run's traffic was at that second, on their courses and speeds, which they keep.
+    """
+
+    runs: list
+    """The :class:`shipstudy.logs.Run` s drawn from."""
+    channel: np.ndarray
+    """Channel polygon ``(m, 2)`` [m], e.g. ``shipstudy.maps.channel_polygon("eurogeul")``."""
+    distance_range: tuple[float, float] = DESTINATION_RANGE
+    """The destination lies this far ahead along the run's track [m]."""
+    step_factor: float = 3.0
+    """Step limit as a multiple of the straight-line time to the destination (plus 300 s)."""
+    description: dict = field(default_factory=dict)
+    """What the runs are (dataset, run ids), for an artifact's parameters."""
+
+    @property
+    def max_vessels(self) -> int:
+        return max(r.others_pos.shape[1] for r in self.runs)
+
+    def parameters(self) -> dict:
+        return {"distance_range_m": self.distance_range, "step_factor": self.step_factor,
+                "own_speed_mps": dynamics.OWN_SPEED, **self.description}
+
+    def __call__(self, rng: np.random.Generator) -> Scenario:
+        run = self.runs[int(rng.integers(len(self.runs)))]
+        pos = run.own_pos
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pos, axis=0).T))])
+        starts = np.flatnonzero(along[-1] - along >= self.distance_range[0])
+        t0 = int(starts[rng.integers(len(starts))]) if len(starts) else 0
+        t1 = min(int(np.searchsorted(along, along[t0] + rng.uniform(*self.distance_range))), len(pos) - 1)
+        others = [Vessel(run.others_pos[t0, j].copy(), float(run.others_course[t0, j]),
+                         float(run.others_speed[t0, j])) for j in range(run.others_pos.shape[1])]
+        steps = int(self.step_factor * np.hypot(*(pos[t1] - pos[t0])) / dynamics.OWN_SPEED) + 300
+        agent = Vessel(pos[t0].copy(), float(run.own["heading_deg"].iloc[t0]), dynamics.OWN_SPEED, pos[t1].copy())
+        return Scenario(agent, others, steps, self.channel, 0.0, f"channel-{run.run_id}", run.run_id)
+
+
+def mixture_sampler(samplers: list[tuple[float, Sampler]]) -> Sampler:
+    """A sampler drawing from one of ``samplers`` with the given weights, per episode."""
+    weights = np.array([w for w, _ in samplers], float)
+    weights /= weights.sum()
+    return lambda rng: samplers[int(rng.choice(len(samplers), p=weights))][1](rng)

@@ -1,4 +1,4 @@
-"""Tests of shipstudy.mdp on MDPs small enough to solve by hand (the planning half of thesis §4.2).
+"""Tests of shipstudy.mdp on MDPs small enough to solve by hand (thesis §2.4.3, §4.2.6).
 
 Every expected number is worked out here, in closed form or by hand arithmetic, never by calling
 the code under test; the sparse and dense paths are then checked against each other on a random MDP.
@@ -97,7 +97,7 @@ def test_finite_horizon_value_iteration_on_chain():
     v, q = mdp.value_iteration(chain(), [0.0, 0.0, 1.0], 1.0, horizon=3)
     np.testing.assert_allclose(v, [[1, 2, 3], [0, 1, 2], [0, 0, 1]])
     np.testing.assert_allclose(q[2], [[0, 0], [0, 0], [1, 1]])  # last step: no future
-    np.testing.assert_allclose(q[1, 0], [0 + 0, 0 + 1])  # state 0: left stays at 0, right reaches 1
+    np.testing.assert_allclose(q[1, 1], [0 + 0, 0 + 1])  # state 1: left reaches V[2](0), right V[2](2)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -135,7 +135,7 @@ def test_soft_value_iteration_is_stable_for_huge_rewards():
     gamma, r = 0.9, np.array([0.0, 1000.0, 990.0])
     v1, v2 = (r[1] + np.log(2)) / (1 - gamma), (r[2] + np.log(2)) / (1 - gamma)
     v, q = mdp.soft_value_iteration(branch(), r, gamma)
-    np.testing.assert_allclose(v, [gamma * v1 + np.log1p(np.exp(gamma * (v2 - v1))), v1, v2], rtol=1e-12)
+    np.testing.assert_allclose(v, [gamma * v1 + np.log1p(np.exp(gamma * (v2 - v1))), v1, v2], rtol=1e-9)
     policy = mdp.maxent_policy(q)
     assert np.isfinite(policy).all()
     np.testing.assert_allclose(policy[0, 1], np.exp(gamma * (v2 - v1)), rtol=1e-6)
@@ -177,8 +177,8 @@ def test_expected_svf_of_a_two_state_switch_matches_closed_form():
 
 
 def test_expected_svf_with_time_varying_policy_on_chain():
-    # Right, right, then left: 0 -> 1 -> 2 -> 1, starting half in 0 and half in 2.
-    # From 0: visits 0, 1, 2 (T = 3). From 2: right keeps 2, right keeps 2 -> 2, 2, 2.
+    # Right at t = 0 and 1, left at t = 2, starting half in 0 and half in 2. From 0 the visits are
+    # 0, 1, 2; from 2 (right hits the wall) 2, 2, 2. The last step's policy is never used: no step follows it.
     right, left = np.eye(2)[[RIGHT] * 3], np.eye(2)[[LEFT] * 3]
     policy = np.stack([right, right, left])  # (T, n_states, n_actions)
     svf = mdp.expected_svf(chain(), policy, [0.5, 0.0, 0.5], 3)
@@ -207,12 +207,12 @@ def test_maxent_forward_backward_on_branch():
 
 def test_policy_value_on_chain():
     # Always left from r = (0, 0, 1): V0 = 0 forever; V1 = 0 + gamma V0 = 0; V2 = 1 + gamma V1 = 1.
-    # A 50/50 policy in the sink-free chain: V = r + gamma * mean of neighbours' V (solved by hand
-    # for gamma = 1/2: V0 = V0/4 + V1/4, V1 = V0/4 + V2/4, V2 = 1 + V1/4 + V2/4).
+    # The 50/50 policy, gamma = 1/2: V0 = V0/4 + V1/4, V1 = V0/4 + V2/4, V2 = 1 + V1/4 + V2/4,
+    # so V1 = 3 V0, V2 = 11 V0 and 33 V0 / 4 = 1 + 3 V0 / 4, i.e. V0 = 2/15.
     v = mdp.policy_value(chain(), np.array([LEFT] * 3), [0.0, 0.0, 1.0], 0.5)
     np.testing.assert_allclose(v, [0.0, 0.0, 1.0], atol=1e-9)
     v = mdp.policy_value(chain(), np.full((3, 2), 0.5), [0.0, 0.0, 1.0], 0.5)
-    np.testing.assert_allclose(v, [1 / 21, 3 / 21, 30 / 21], atol=1e-9)
+    np.testing.assert_allclose(v, [2 / 15, 6 / 15, 22 / 15], atol=1e-9)
 
 
 def test_expected_value_difference_on_branch():

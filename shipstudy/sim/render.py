@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import matplotlib
 
-matplotlib.use("Agg", force=False)
+if "MPLBACKEND" not in os.environ:  # headless by default; keep an explicit choice (Jupyter's inline)
+    matplotlib.use("Agg", force=False)
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 

@@ -1,0 +1,399 @@
+"""Expert demonstrations: the kept runs as (state, action) trajectories on the 1715-state grid (thesis §4.2.5).
+
+For every kept run (:mod:`shipstudy.grading`):
+
+1. **Features per sample** (:func:`shipstudy.features.observe`, all samples of a run as one batch):
+   rudder, destination angle, D_CPA and max-D_CPA angle. The destination is the run's last
+   position (thesis §4.2.5); the own ship's heading is the logged one, its speed and the other
+   vessels' courses and speeds are recomputed from positions (:mod:`shipstudy.logs`).
+2. **State** of each sample: :func:`shipstudy.states.encode_many`.
+3. **Action** of each sample: the change of the rudder *window* from this sample to the next:
+   window index up = starboard (2), down = port (0), same = keep (1). A jump of more than one
+   window between two samples (a fast rudder movement) counts as one step in its direction,
+   the most the 3-action MDP can express. The last sample of a run has no next one and so no
+   action: a run of ``T`` samples gives ``T - 1`` (state, action) pairs.
+4. **Trajectories**: the pairs cut from the start of the run into non-overlapping pieces of
+   ``trajectory_length`` (100); the remainder at the end of each run (fewer than 100 pairs) is
+   left out of the trajectories, counted and reported (it stays in the per-sample arrays).
+5. **Mirroring** (``mirror=True``): every trajectory again with port and starboard swapped
+   (:func:`shipstudy.states.mirror_state`, :func:`shipstudy.states.mirror_action`), doubling the
+   data as the thesis did.
+
+The artifact ``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz`` also keeps the per-sample
+continuous features and actions of the kept runs (the behavioural-cloning baseline trains on
+them) and a seeded train/held-out split of the kept runs (the evaluation replays held-out runs).
+Its parameters record the dataset's fingerprint, seed, threshold, mirroring and length, so a
+stale artifact is rebuilt.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from tqdm.auto import tqdm
+
+from shipstudy import artifacts, config, features, geo, grading, logs, states
+from shipstudy.errors import InputError
+from shipstudy.sim.dynamics import COLLISION_DISTANCE
+
+HELD_OUT_FRACTION = 0.2
+"""Share of the kept runs held out from training, for evaluation (the rest: training)."""
+SPLIT_STREAM = 3
+"""Stream number mixed with the profile seed for the train/held-out split."""
+CHUNK = 2000
+"""Samples whose features are computed in one batch (bounds the memory of the D_CPA trace)."""
+FORMAT = 1
+"""Version of the artifact's layout; bumped when it changes, so old files are rebuilt."""
+SPLITS = ("all", "train", "held_out")
+CROSSING_SPEED = 3.0
+"""A vessel faster than this is under way, for :func:`crossing_sample` [m/s] (about 6 kn)."""
+
+
+# ----------------------------------------------------------------------------------------------
+# One run: features, states, actions
+
+
+def run_features(run: logs.Run) -> np.ndarray:
+    """The four features of every sample of a run, ``(T, 4)`` (rudder, dest angle, D_CPA, max-D_CPA angle).
+
+    Vectorised over time (in chunks of :data:`CHUNK` samples).
+    """
+    own = run.own
+    out = []
+    for lo in range(0, run.n_samples, CHUNK):
+        sl = slice(lo, lo + CHUNK)
+        out.append(features.observe(
+            own["rudder_deg"].to_numpy()[sl], run.own_pos[sl], own["heading_deg"].to_numpy()[sl],
+            own["speed_ms"].to_numpy()[sl], run.destination, run.others_pos[sl],
+            run.others_course[sl], run.others_speed[sl], run.valid[sl]))
+    return np.concatenate(out, axis=0)
+
+
+def rudder_actions(rudder_deg: np.ndarray) -> np.ndarray:
+    """Actions from a rudder sequence: the sign of the rudder-window change to the next sample.
+
+    Args:
+        rudder_deg: ``(T,)`` rudder angles [deg, positive to starboard].
+
+    Returns:
+        ``(T - 1,)`` int actions: 0 port (window down), 1 keep, 2 starboard (window up); a jump of
+        several windows counts as one step.
+    """
+    window = states.feature_windows(np.asarray(rudder_deg, float), 0.0, 0.0, 0.0)[..., 0]
+    return (np.sign(np.diff(window)) + 1).astype(np.int64)
+
+
+def run_samples(run: logs.Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(features, states, actions) of a run's samples that have an action (all but the last).
+
+    Returns:
+        ``features (T-1, 4)``, ``states (T-1,)`` int, ``actions (T-1,)`` int.
+    """
+    phi = run_features(run)
+    acts = rudder_actions(run.own["rudder_deg"].to_numpy())
+    phi = phi[:-1]
+    return phi, states.encode_observation(phi), acts
+
+
+def cut_trajectories(state_seq: np.ndarray, actions: np.ndarray, length: int) -> tuple[np.ndarray, int]:
+    """Non-overlapping (state, action) trajectories from the start of a sequence.
+
+    Args:
+        state_seq, actions: ``(n,)`` int each.
+        length: pairs per trajectory.
+
+    Returns:
+        ``(trajectories (n // length, length, 2), remainder)``: the pairs left at the end.
+    """
+    k = len(state_seq) // length
+    pairs = np.stack([state_seq, actions], axis=-1)[: k * length]
+    return pairs.reshape(k, length, 2).astype(np.int64), len(state_seq) - k * length
+
+
+def mirror_trajectories(trajectories: np.ndarray) -> np.ndarray:
+    """Trajectories ``(k, L, 2)`` with port and starboard swapped (states and actions)."""
+    out = np.empty_like(trajectories)
+    out[..., 0] = states.mirror_state(trajectories[..., 0])
+    out[..., 1] = states.mirror_action(trajectories[..., 1])
+    return out
+
+
+def mirror_features(phi: np.ndarray) -> np.ndarray:
+    """Features ``(..., 4)`` of the mirrored situations: the three angles negated, D_CPA kept."""
+    return np.asarray(phi, float) * np.array([-1.0, -1.0, 1.0, -1.0])
+
+
+# ----------------------------------------------------------------------------------------------
+# The whole set of kept runs
+
+
+def split_runs(n_runs: int, seed: int, held_out_fraction: float = HELD_OUT_FRACTION) -> np.ndarray:
+    """Seeded held-out mask over ``n_runs`` runs; at least one run on each side when ``n_runs >= 2``.
+
+    Returns:
+        ``(n_runs,)`` bool, True for held-out runs.
+    """
+    rng = np.random.default_rng(np.random.SeedSequence([seed, SPLIT_STREAM]))
+    n_held = int(round(held_out_fraction * n_runs))
+    if n_runs >= 2:
+        n_held = min(max(n_held, 1), n_runs - 1)
+    held = np.zeros(n_runs, bool)
+    held[rng.permutation(n_runs)[:n_held]] = True
+    return held
+
+
+def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirror: bool,
+          seed: int, held_out_fraction: float = HELD_OUT_FRACTION,
+          progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+    """Demonstrations of the runs kept at ``threshold``: the arrays and counts of the artifact.
+
+    Returns:
+        ``(arrays, meta)``. Arrays: ``trajectories (n_traj, L, 2)`` int (state, action);
+        ``trajectory_run (n_traj,)`` index into ``run_ids``; ``trajectory_start (n_traj,)`` sample
+        index in its run; ``trajectory_mirrored (n_traj,)`` bool; ``run_ids (n_kept,)`` str,
+        ``grades (n_kept,)``, ``held_out (n_kept,)`` bool; per sample (all kept runs, unmirrored):
+        ``features (N, 4)``, ``states (N,)``, ``actions (N,)``, ``sample_run (N,)``,
+        ``sample_time (N,)`` [s]. Meta: counts (``remainder_samples`` per run included).
+    """
+    kept = grading.kept_run_ids(dataset, threshold)
+    if not kept:
+        raise InputError(f"{dataset.path}: no run has a mean grade >= {threshold:g}; lower the "
+                         f"threshold or check the grades")
+    per_sample, trajs, remainders = [], [], {}
+    for i, run_id in enumerate(tqdm(kept, desc="demonstrations", disable=not progress, leave=False)):
+        run = dataset[run_id]
+        phi, s, a = run_samples(run)
+        per_sample.append((phi, s, a, np.full(len(s), i), run.time[:-1]))
+        t, remainders[run_id] = cut_trajectories(s, a, trajectory_length)
+        trajs.append((t, np.full(len(t), i), np.arange(len(t)) * trajectory_length))
+    traj = np.concatenate([t for t, _, _ in trajs])
+    run_index = np.concatenate([r for _, r, _ in trajs])
+    start = np.concatenate([b for _, _, b in trajs])
+    mirrored = np.zeros(len(traj), bool)
+    if mirror:
+        traj = np.concatenate([traj, mirror_trajectories(traj)])
+        run_index, start = np.tile(run_index, 2), np.tile(start, 2)
+        mirrored = np.repeat([False, True], len(mirrored))
+    cols = [np.concatenate(c) for c in zip(*per_sample)]
+    arrays = {
+        "trajectories": traj, "trajectory_run": run_index, "trajectory_start": start,
+        "trajectory_mirrored": mirrored, "run_ids": np.array(kept),
+        "grades": np.array([dataset[r].grade for r in kept]),
+        "held_out": split_runs(len(kept), seed, held_out_fraction),
+        "features": cols[0], "states": cols[1].astype(np.int64), "actions": cols[2],
+        "sample_run": cols[3].astype(np.int64), "sample_time": cols[4],
+    }
+    meta = {"n_runs": len(dataset), "n_kept": len(kept), "n_trajectories": int(len(traj)),
+            "n_samples": int(len(cols[1])), "remainder_samples": remainders,
+            "remainder_total": int(sum(remainders.values()))}
+    return arrays, meta
+
+
+def describe(meta: dict, params: dict) -> str:
+    """One line saying what the demonstrations hold and what was left out."""
+    mirrored = " (half of them mirrored)" if params["mirror"] else ""
+    return (f"{meta['n_kept']} of {meta['n_runs']} runs kept at grade >= {params['threshold']:g}: "
+            f"{meta['n_trajectories']} trajectories of {params['trajectory_length']}{mirrored}; "
+            f"{meta['remainder_total']} (state, action) pairs at run ends, shorter than a "
+            f"trajectory, left out of the trajectories")
+
+
+def artifact_path(prof: config.Profile, threshold: float, mirror: bool) -> Path:
+    """``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz``."""
+    return config.interim_path(f"demos-thr{threshold:g}-{'mirror' if mirror else 'plain'}.npz", prof)
+
+
+def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
+                  threshold: float | None = None, dataset_dir: Path | None = None,
+                  path: Path | None = None,
+                  dataset: logs.Dataset | None = None) -> tuple[dict[str, np.ndarray], dict]:
+    """The demonstrations artifact, built (and the school's data generated) if missing or stale.
+
+    Args:
+        prof: run profile (default: ``$PROFILE``).
+        mirror: add the mirrored trajectories.
+        threshold: mean grade to keep a run (default: the profile's).
+        dataset_dir: dataset folder (default: the profile's, generated by
+            :func:`shipstudy.school.ensure_dataset` if needed).
+        path: artifact file (default: :func:`artifact_path`).
+        dataset: the runs of ``dataset_dir`` already loaded (saves reading them again).
+
+    Returns:
+        ``(demos, record)``: the arrays of :func:`build` and ``{"params": ..., "meta": ...}``.
+    """
+    prof = prof or config.profile()
+    threshold = prof.grade_threshold if threshold is None else float(threshold)
+    if dataset_dir is None:
+        from shipstudy import school
+
+        dataset_dir = school.ensure_dataset(prof)
+    params = {"stage": "demonstrations", "format": FORMAT, "dataset": logs.fingerprint(dataset_dir),
+              "seed": prof.seed, "threshold": threshold, "mirror": bool(mirror),
+              "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION}
+
+    def make():
+        runs = dataset or logs.load_dataset(dataset_dir, trajectory_length=prof.trajectory_length)
+        return build(runs, threshold, prof.trajectory_length, mirror, prof.seed)
+
+    return artifacts.load_or_build(path or artifact_path(prof, threshold, mirror), params, make)
+
+
+def select(demos: dict[str, np.ndarray], split: str = "all") -> np.ndarray:
+    """The trajectories ``(k, L, 2)`` of one split: ``all``, ``train`` or ``held_out`` runs."""
+    if split not in SPLITS:
+        raise ValueError(f"unknown split {split!r}: choose one of {SPLITS}")
+    if split == "all":
+        return demos["trajectories"]
+    held = demos["held_out"][demos["trajectory_run"]]
+    return demos["trajectories"][held if split == "held_out" else ~held]
+
+
+def expert_samples(prof: config.Profile | None = None, split: str = "train", mirror: bool = False,
+                   threshold: float | None = None, **kwargs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Continuous (features, action) pairs of the experts, for behavioural cloning.
+
+    Args:
+        prof, threshold, kwargs: as :func:`load_or_build`.
+        split: ``all``, ``train`` or ``held_out`` runs.
+        mirror: add the mirrored pairs.
+
+    Returns:
+        ``features (N, 4)`` (rudder, dest angle, D_CPA, max-D_CPA angle), ``actions (N,)`` int,
+        ``run_ids (N,)`` str (the run of each pair).
+    """
+    if split not in SPLITS:
+        raise ValueError(f"unknown split {split!r}: choose one of {SPLITS}")
+    demos, _ = load_or_build(prof, mirror=True, threshold=threshold, **kwargs)
+    held = demos["held_out"][demos["sample_run"]]
+    take = np.ones(len(held), bool) if split == "all" else (held if split == "held_out" else ~held)
+    phi, acts = demos["features"][take], demos["actions"][take]
+    ids = demos["run_ids"][demos["sample_run"][take]]
+    if mirror:
+        phi = np.concatenate([phi, mirror_features(phi)])
+        acts = np.concatenate([acts, states.mirror_action(acts)])
+        ids = np.concatenate([ids, ids])
+    return phi, acts, ids
+
+
+def split_table(demos: dict[str, np.ndarray]) -> pd.DataFrame:
+    """The kept runs with their grade, split and number of trajectories (unmirrored)."""
+    plain = ~demos["trajectory_mirrored"]
+    n_traj = np.bincount(demos["trajectory_run"][plain], minlength=len(demos["run_ids"]))
+    return pd.DataFrame({"run_id": demos["run_ids"], "grade": demos["grades"],
+                         "split": np.where(demos["held_out"], "held_out", "train"),
+                         "trajectories": n_traj})
+
+
+def summary_table(demos: dict[str, np.ndarray]) -> pd.DataFrame:
+    """Per split (train, held_out, all): runs, trajectories, samples and the share of each action."""
+    rows = {}
+    for split in ("train", "held_out", "all"):
+        runs = np.ones(len(demos["run_ids"]), bool) if split == "all" else (
+            demos["held_out"] if split == "held_out" else ~demos["held_out"])
+        take = runs[demos["sample_run"]]
+        share = np.bincount(demos["actions"][take], minlength=states.N_ACTIONS) / max(take.sum(), 1)
+        rows[split] = {"runs": int(runs.sum()), "trajectories": len(select(demos, split)),
+                       "samples": int(take.sum()),
+                       **{f"share_{name}": float(x) for name, x in zip(states.ACTION_NAMES, share)}}
+    return pd.DataFrame(rows).T.astype({"runs": int, "trajectories": int, "samples": int})
+
+
+# ----------------------------------------------------------------------------------------------
+# What the experts do, and how kept runs compare with rejected ones
+
+
+def pattern_table(state_seq: np.ndarray) -> pd.DataFrame:
+    """The three patterns of the thesis's expert histograms (figs. 5.1-5.3), measured.
+
+    * share of samples with the rudder to the side of the destination (both off centre);
+    * share with the rudder to the side of the max-D_CPA angle (both off centre);
+    * mean |rudder| [deg] at D_CPA below 1050 m, and at D_CPA above 3450 m.
+    A share above 0.5 means the experts steer to that side more often than away from it.
+    """
+    v = states.decode_many(state_seq)
+    rud, dest, dcpa, safe = v[:, 0], v[:, 1], v[:, 2], v[:, 3]
+
+    def share(other):
+        both = (rud != 0) & (other != 0)
+        return float(np.mean(np.sign(rud[both]) == np.sign(other[both]))) if both.any() else np.nan, int(both.sum())
+
+    rows = [("rudder to the side of the destination", *share(dest)),
+            ("rudder to the side of the max-D_CPA angle", *share(safe))]
+    for name, mask in (("mean |rudder| [deg] at D_CPA < 1050 m", dcpa < 1050),
+                       ("mean |rudder| [deg] at D_CPA > 3450 m", dcpa > 3450)):
+        rows.append((name, float(np.abs(rud[mask]).mean()) if mask.any() else np.nan, int(mask.sum())))
+    return pd.DataFrame(rows, columns=["pattern", "value", "samples"])
+
+
+def crossing_sample(run: logs.Run, phi: np.ndarray, dcpa_below_m: float = 1050.0,
+                    min_crossing_deg: float = 45.0, skip_s: float = 60.0) -> int:
+    """A sample worth drawing as a crossing (thesis fig. 3.8).
+
+    The first sample (after the first ``skip_s`` seconds) whose D_CPA is below ``dcpa_below_m``
+    [m], with a max-D_CPA angle off 0, and whose most dangerous vessel (smallest DCPA ahead in
+    time) is under way (faster than :data:`CROSSING_SPEED`) on a course at least
+    ``min_crossing_deg`` [deg] off the own heading; failing that, the sample of the smallest D_CPA.
+
+    Args:
+        run: the run.
+        phi: its features ``(T, 4)`` (:func:`run_features`).
+    """
+    heading = run.own["heading_deg"].to_numpy()
+    d, tcpa = features.cpa(run.own_pos[:, None, :], heading[:, None],
+                           run.own["speed_ms"].to_numpy()[:, None], run.others_pos,
+                           run.others_course, run.others_speed)
+    d = np.where((tcpa >= 0) & (tcpa <= features.TCPA_HORIZON), d, np.inf)
+    if d.shape[1] == 0:
+        return int(np.argmin(phi[:, 2]))
+    k = np.argmin(d, axis=1)
+    t = np.arange(run.n_samples)
+    off = np.abs(geo.wrap_relative(run.others_course[t, k] - heading))
+    crossing = (off >= min_crossing_deg) & (run.others_speed[t, k] > CROSSING_SPEED) & (d[t, k] < dcpa_below_m)
+    hit = np.flatnonzero(crossing & (phi[:, 2] < dcpa_below_m) & (phi[:, 3] != 0.0)
+                         & (run.time - run.time[0] >= skip_s))
+    return int(hit[0]) if len(hit) else int(np.argmin(phi[:, 2]))
+
+
+def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESHOLD,
+                reward=None, progress: bool = True) -> pd.DataFrame:
+    """Per run: grade, kept, mean reward per sample, closest approach, collision.
+
+    Args:
+        dataset: the runs (kept and rejected).
+        threshold: the grade threshold.
+        reward: ``reward(rudder, dest_angle, dcpa, max_dcpa_angle) -> (...)`` on continuous features
+            (default: the school's hidden ground truth, :func:`shipstudy.groundtruth.reward`).
+
+    Returns:
+        DataFrame ``run_id, grade, kept, mean_reward, closest_m, collided, n_samples``.
+    """
+    if reward is None:
+        from shipstudy import groundtruth
+
+        reward = groundtruth.reward
+    table = grading.grade_table(dataset, threshold).set_index("run_id")
+    rows = []
+    for run in tqdm(dataset.runs, desc="run metrics", disable=not progress, leave=False):
+        phi = run_features(run)
+        gap = run.others_pos - run.own_pos[:, None, :]
+        closest = float(np.hypot(gap[..., 0], gap[..., 1]).min()) if gap.shape[1] else np.inf
+        rows.append({"run_id": run.run_id, "grade": table.loc[run.run_id, "grade"],
+                     "kept": bool(table.loc[run.run_id, "kept"]),
+                     "mean_reward": float(np.mean(reward(*phi.T))), "closest_m": closest,
+                     "collided": closest < COLLISION_DISTANCE, "n_samples": run.n_samples})
+    return pd.DataFrame(rows)
+
+
+def compare_kept_rejected(metrics: pd.DataFrame) -> pd.DataFrame:
+    """Kept against rejected runs: runs, mean reward per sample, collisions, closest approach."""
+    group = metrics["kept"].map({True: "kept", False: "rejected"})
+    out = metrics.groupby(group).agg(
+        runs=("run_id", "count"), mean_grade=("grade", "mean"),
+        mean_reward_per_sample=("mean_reward", "mean"), collisions=("collided", "sum"),
+        collision_rate=("collided", "mean"), median_closest_m=("closest_m", "median"),
+        min_closest_m=("closest_m", "min"))
+    out = out.reindex(["kept", "rejected"])
+    out.index.name = None
+    return out

@@ -1,0 +1,499 @@
+"""Deep Q-learning (DQN) over batched environments, readable top to bottom (thesis §2.5, §4.2.3).
+
+The thesis steers the ship with a DQN (Mnih et al. 2015) trained on the reward learned by Deep
+MaxEnt IRL: a Q-network over the four continuous features, a replay buffer, a target network,
+the Huber loss, and Boltzmann (softmax) exploration whose temperature falls during training
+(§2.5.1, §2.5.3). This module is that algorithm and nothing ship-specific: it trains on any
+batched environment with the interface of :class:`shipstudy.vecenv.ShipVecEnv` (``reset(seed)``,
+``step(actions)`` with ``info["final_observation"]``, ``info["terminal"]`` and
+``info["episodes"]``; ``obs_low`` / ``obs_high``, ``n_actions``, ``observation_size``), such as the
+ship environment or the tiny :class:`shipstudy.vecenv.Corridor`.
+
+One iteration of :func:`train`:
+
+1. every environment acts: Boltzmann sampling ``pi(a | s) ~ exp(Q(s, a) / temperature)``
+   (or epsilon-greedy), the temperature falling geometrically from ``temperature_start`` to
+   ``temperature_end`` over the first ``exploration_fraction`` of training;
+2. the ``B`` transitions go into the replay buffer, as ``n_step``-step transitions
+   (:class:`NStepCollector`; rows an environment marks with ``info["learn"] = False`` are left
+   out: the earlier baseline uses this while its autopilot steers);
+3. every ``train_frequency`` environment steps, one gradient step on a minibatch:
+   the TD target ``y = G + gamma^n * max_a' Q_target(s', a')`` with ``G`` the discounted
+   reward of the ``n`` steps (with ``double_q``,
+   ``Q_target(s', argmax_a' Q(s', a'))``; after a terminal transition ``terminal_value``, 0 by
+   default, in place of the max), the Huber loss between ``Q(s, a)`` and ``y``, Adam;
+4. every ``target_update_interval`` environment steps the target network copies the Q-network.
+
+``terminal`` marks only absorbing ends (collision, channel exit): a step-limit truncation, and for
+the ship task arrival too, bootstrap from the last observation.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import pandas as pd
+import torch
+from torch import nn
+from torch.nn import functional as F
+from tqdm.auto import tqdm
+
+
+@dataclass
+class DQNConfig:
+    """Hyper-parameters of one DQN training run (the seed included)."""
+
+    total_steps: int = 300_000
+    """Environment steps of training, all parallel environments together."""
+    n_envs: int = 32
+    """Environments stepped as one batch (``B``)."""
+    seed: int = 0
+    """Seeds the environments, the network initialisation, the exploration and the minibatches."""
+    gamma: float = 0.99
+    """Discount factor per environment step (per decision for the ship, see :class:`shipstudy.vecenv.DecisionInterval`)."""
+    n_step: int = 1
+    """Steps of real reward in each TD target before bootstrapping (n-step returns)."""
+    learning_rate: float = 5e-4
+    """Adam step size."""
+    hidden: tuple[int, ...] = (128, 128)
+    """Sizes of the Q-network's hidden layers (ReLU)."""
+    buffer_size: int = 200_000
+    """Capacity of the replay buffer [transitions]; the oldest are overwritten."""
+    batch_size: int = 256
+    """Transitions per gradient step."""
+    learning_starts: int = 5_000
+    """Environment steps taken before the first gradient step."""
+    train_frequency: int = 8
+    """Environment steps per gradient step."""
+    target_update_interval: int = 2_000
+    """Environment steps between copies of the Q-network into the target network."""
+    double_q: bool = True
+    """Choose the next action with the Q-network and value it with the target network (van Hasselt 2016)."""
+    terminal_value: float = 0.0
+    """Value of the absorbing state a terminal transition leads to (0: no more reward). A task whose
+    reward is shifted by a constant shifts this by the constant / (1 - gamma) to stay the same task."""
+    max_grad_norm: float = 10.0
+    """Gradients are clipped to this norm."""
+    exploration: str = "boltzmann"
+    """``"boltzmann"`` (softmax over Q / temperature, as the thesis) or ``"epsilon"`` (epsilon-greedy)."""
+    temperature_start: float = 1.0
+    """Boltzmann temperature at the start [units of Q]."""
+    temperature_end: float = 0.01
+    """Boltzmann temperature after the exploration phase [units of Q]."""
+    epsilon_start: float = 1.0
+    """Epsilon-greedy: share of random actions at the start."""
+    epsilon_end: float = 0.02
+    """Epsilon-greedy: share of random actions after the exploration phase."""
+    exploration_fraction: float = 0.5
+    """Share of training over which the temperature (or epsilon) falls to its end value."""
+    torch_threads: int = 1
+    """CPU threads for torch (small networks run fastest on one)."""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+# ---------------------------------------------------------------------------------------------
+# Q-network and replay buffer
+# ---------------------------------------------------------------------------------------------
+
+
+class QNetwork(nn.Module):
+    """An MLP from observations to one Q-value per action, with the observation scaling built in.
+
+    Each observation feature is mapped from ``[low, high]`` to ``[-1, 1]`` before the first layer,
+    so a checkpoint holds everything needed to act.
+    """
+
+    def __init__(self, observation_size: int, n_actions: int, hidden=(128, 128), obs_low=None, obs_high=None):
+        super().__init__()
+        low = torch.as_tensor(np.zeros(observation_size) - 1 if obs_low is None else obs_low, dtype=torch.float32)
+        high = torch.as_tensor(np.zeros(observation_size) + 1 if obs_high is None else obs_high, dtype=torch.float32)
+        self.register_buffer("centre", (high + low) / 2)
+        self.register_buffer("half_range", torch.clamp((high - low) / 2, min=1e-6))
+        layers, width = [], observation_size
+        for h in hidden:
+            layers += [nn.Linear(width, h), nn.ReLU()]
+            width = h
+        layers.append(nn.Linear(width, n_actions))
+        self.mlp = nn.Sequential(*layers)
+        self.observation_size, self.n_actions, self.hidden = observation_size, n_actions, tuple(hidden)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        """Q-values ``(batch, n_actions)`` of raw observations ``(batch, observation_size)``."""
+        return self.mlp((obs - self.centre) / self.half_range)
+
+    @torch.no_grad()
+    def q_values(self, obs: np.ndarray) -> np.ndarray:
+        """Q-values ``(batch, n_actions)`` of a NumPy batch of observations."""
+        return self(torch.as_tensor(np.asarray(obs, np.float32))).numpy()
+
+    def greedy(self, obs: np.ndarray) -> np.ndarray:
+        """Greedy actions ``(batch,)`` (ties to the lowest action)."""
+        return self.q_values(obs).argmax(axis=1)
+
+
+class ReplayBuffer:
+    """A ring buffer of transitions ``(obs, action, reward, next_obs, terminal, discount)`` in NumPy arrays.
+
+    ``reward`` is the discounted sum of the rewards the transition spans and ``discount`` the
+    factor its bootstrap value is multiplied by (``gamma`` for a one-step transition, ``gamma^m``
+    for one of ``m`` steps, see :class:`NStepCollector`).
+    """
+
+    def __init__(self, capacity: int, observation_size: int):
+        self.obs = np.zeros((capacity, observation_size), np.float32)
+        self.next_obs = np.zeros((capacity, observation_size), np.float32)
+        self.actions = np.zeros(capacity, np.int64)
+        self.rewards = np.zeros(capacity, np.float32)
+        self.terminal = np.zeros(capacity, np.float32)
+        self.discount = np.zeros(capacity, np.float32)
+        self.capacity, self.size, self.cursor = capacity, 0, 0
+
+    def add(self, obs, actions, rewards, next_obs, terminal, discount) -> None:
+        """Store a batch of ``n`` transitions (arrays with ``n`` rows)."""
+        n = len(actions)
+        idx = (self.cursor + np.arange(n)) % self.capacity
+        self.obs[idx], self.next_obs[idx], self.actions[idx] = obs, next_obs, actions
+        self.rewards[idx], self.terminal[idx], self.discount[idx] = rewards, terminal, discount
+        self.cursor = (self.cursor + n) % self.capacity
+        self.size = min(self.size + n, self.capacity)
+
+    def sample(self, batch_size: int, rng: np.random.Generator) -> tuple[torch.Tensor, ...]:
+        """A minibatch drawn uniformly with replacement, as torch tensors."""
+        i = rng.integers(0, self.size, batch_size)
+        return tuple(torch.from_numpy(a[i]) for a in
+                     (self.obs, self.actions, self.rewards, self.next_obs, self.terminal, self.discount))
+
+
+class NStepCollector:
+    """Turns the one-step transitions of ``B`` environments into ``n``-step ones (Sutton 1988).
+
+    Each environment keeps its last ``n`` (obs, action) pairs with their discounted return so far
+    ``G`` and discount ``D``. A new reward ``r`` adds ``D * r`` to every pending ``G`` and multiplies
+    ``D`` by ``gamma``. When ``n`` are pending the oldest leaves as the transition
+    ``(obs, action, G, next_obs, terminal=False, D = gamma^n)``; when the episode ends, all pending
+    ones leave with the episode's last observation (and its terminal flag). With ``n = 1`` this
+    is the plain one-step transition.
+    """
+
+    def __init__(self, n: int, gamma: float, n_envs: int, observation_size: int):
+        self.n, self.gamma = int(n), float(gamma)
+        self.obs = np.zeros((self.n, n_envs, observation_size), np.float32)
+        self.actions = np.zeros((self.n, n_envs), np.int64)
+        self.ret = np.zeros((self.n, n_envs))
+        self.disc = np.ones((self.n, n_envs))
+        self.count = np.zeros(n_envs, int)
+
+    def push(self, obs, actions, rewards, next_obs, ended, terminal, learn) -> tuple[np.ndarray, ...]:
+        """Add one step of every environment (rows with ``learn`` False are skipped); returns the
+        finished transitions ``(obs, actions, returns, next_obs, terminal, discount)``."""
+        envs = np.flatnonzero(learn)
+        slot = self.count[envs]
+        self.obs[slot, envs], self.actions[slot, envs] = obs[envs], actions[envs]
+        self.ret[slot, envs], self.disc[slot, envs] = 0.0, 1.0
+        self.count[envs] += 1
+        pending = np.arange(self.n)[:, None] < self.count[None, :]
+        self.ret += np.where(pending, self.disc * np.where(learn, rewards, 0.0)[None, :], 0.0)
+        self.disc = np.where(pending & learn[None, :], self.disc * self.gamma, self.disc)
+        out = []
+        flush = np.flatnonzero(learn & ended)  # every pending transition, to the episode's end
+        for j in range(self.n):
+            e = flush[self.count[flush] > j]
+            out.append((self.obs[j, e], self.actions[j, e], self.ret[j, e], next_obs[e], terminal[e],
+                        self.disc[j, e]))
+        self.count[flush] = 0
+        full = np.flatnonzero(learn & ~ended & (self.count == self.n))  # the oldest, n steps on
+        out.append((self.obs[0, full], self.actions[0, full], self.ret[0, full], next_obs[full],
+                    np.zeros(len(full), bool), self.disc[0, full]))
+        for a in (self.obs, self.actions, self.ret, self.disc):
+            a[:, full] = np.roll(a[:, full], -1, axis=0)
+        self.count[full] -= 1
+        return tuple(np.concatenate(parts) for parts in zip(*out))
+
+
+# ---------------------------------------------------------------------------------------------
+# Exploration
+# ---------------------------------------------------------------------------------------------
+
+
+def exploration_value(config: DQNConfig, step: int) -> float:
+    """Temperature (Boltzmann) or epsilon at environment step ``step``.
+
+    The temperature falls geometrically (it spans orders of magnitude), epsilon linearly, both over
+    the first ``exploration_fraction * total_steps`` steps, then stay at their end values.
+    """
+    frac = min(1.0, step / max(1.0, config.exploration_fraction * config.total_steps))
+    if config.exploration == "boltzmann":
+        return config.temperature_start * (config.temperature_end / config.temperature_start) ** frac
+    return config.epsilon_start + frac * (config.epsilon_end - config.epsilon_start)
+
+
+def explore(q_values: np.ndarray, value: float, kind: str, rng: np.random.Generator) -> np.ndarray:
+    """Exploratory actions ``(batch,)`` from Q-values ``(batch, n_actions)``.
+
+    Boltzmann: ``a ~ softmax(Q / temperature)``, sampled as ``argmax(Q / temperature + Gumbel noise)``.
+    Epsilon-greedy: a uniform random action with probability ``epsilon``, else the greedy one.
+    """
+    if kind == "boltzmann":
+        gumbel = -np.log(-np.log(rng.uniform(1e-12, 1.0, q_values.shape)))
+        return np.argmax(q_values / value + gumbel, axis=1)
+    if kind == "epsilon":
+        greedy = q_values.argmax(axis=1)
+        random = rng.integers(0, q_values.shape[1], len(q_values))
+        return np.where(rng.uniform(size=len(q_values)) < value, random, greedy)
+    raise ValueError(f"exploration must be 'boltzmann' or 'epsilon', got {kind!r}")
+
+
+# ---------------------------------------------------------------------------------------------
+# Training
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass
+class TrainResult:
+    """A trained Q-network with its learning curves."""
+
+    q_network: QNetwork
+    episodes: dict[str, np.ndarray]
+    """Per finished episode, in order: ``step`` (environment steps at its end), ``return``,
+    ``length``, ``arrived``, ``collided``, ``left_channel``, ``success`` (arrived, no collision)."""
+    losses: dict[str, np.ndarray]
+    """Sampled every 50 gradient steps: ``step``, ``loss`` (Huber), ``q_mean``, ``exploration``."""
+    seconds: float = 0.0
+    """Wall-clock time of training [s]."""
+    config: dict = field(default_factory=dict)
+
+
+def td_update(q_net: QNetwork, target: QNetwork, optimizer, batch, config: DQNConfig) -> tuple[float, float]:
+    """One gradient step on the Huber loss of the TD error; returns ``(loss, mean Q)``."""
+    obs, actions, rewards, next_obs, terminal, discount = batch
+    n = len(actions)
+    q_both = q_net(torch.cat([obs, next_obs]))  # one forward pass for Q(s, .) and Q(s', .)
+    with torch.no_grad():
+        next_q = target(next_obs)
+        if config.double_q:
+            best = q_both[n:].argmax(dim=1, keepdim=True)
+            next_value = next_q.gather(1, best).squeeze(1)
+        else:
+            next_value = next_q.max(dim=1).values
+        next_value = torch.where(terminal > 0, torch.full_like(next_value, config.terminal_value), next_value)
+        td_target = rewards + discount * next_value
+    q = q_both[:n].gather(1, actions.unsqueeze(1)).squeeze(1)
+    loss = F.smooth_l1_loss(q, td_target)
+    optimizer.zero_grad()
+    loss.backward()
+    nn.utils.clip_grad_norm_(q_net.parameters(), config.max_grad_norm)
+    optimizer.step()
+    return float(loss.detach()), float(q.detach().mean())
+
+
+def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN") -> TrainResult:
+    """Train a Q-network on a batched environment (see the module docstring for the loop).
+
+    Args:
+        env: a batched environment with ``config.n_envs`` environments.
+        config: the hyper-parameters.
+        progress: show a tqdm bar with the running success and collision rates.
+
+    Returns:
+        The :class:`TrainResult`.
+    """
+    # --- seeding: everything random below draws from these ----------------------------------
+    torch.set_num_threads(config.torch_threads)
+    torch.manual_seed(config.seed)
+    rng = np.random.default_rng(config.seed)
+    obs = env.reset(seed=config.seed)
+
+    q_net = QNetwork(env.observation_size, env.n_actions, config.hidden, env.obs_low, env.obs_high)
+    target = QNetwork(env.observation_size, env.n_actions, config.hidden, env.obs_low, env.obs_high)
+    target.load_state_dict(q_net.state_dict())
+    optimizer = torch.optim.Adam(q_net.parameters(), lr=config.learning_rate)
+    buffer = ReplayBuffer(config.buffer_size, env.observation_size)
+    B = env.n_envs
+    collector = NStepCollector(config.n_step, config.gamma, B, env.observation_size)
+    log = _Log()
+    n_iterations = math.ceil(config.total_steps / B)
+    updates_due, n_updates, start = 0.0, 0, time.perf_counter()
+    bar = tqdm(total=n_iterations * B, desc=description, disable=not progress, unit="step",
+               mininterval=0.5, smoothing=0.1)
+    for it in range(n_iterations):
+        step = it * B
+        # --- act and store -------------------------------------------------------------------
+        value = exploration_value(config, step)
+        actions = explore(q_net.q_values(obs), value, config.exploration, rng)
+        next_obs, rewards, terminated, truncated, info = env.step(actions)
+        ended = (terminated | truncated)[:, None]
+        real_next = np.where(ended, info["final_observation"], next_obs)
+        learn = info.get("learn", np.ones(B, bool))
+        buffer.add(*collector.push(obs, actions, rewards, real_next, ended[:, 0], info["terminal"], learn))
+        log.episodes(step + B, info["episodes"])
+        obs = next_obs
+        # --- learn ---------------------------------------------------------------------------
+        if step + B > config.learning_starts and buffer.size >= config.batch_size:
+            updates_due += B / config.train_frequency
+            while updates_due >= 1.0:
+                loss, q_mean = td_update(q_net, target, optimizer, buffer.sample(config.batch_size, rng), config)
+                if n_updates % 50 == 0:
+                    log.loss(step + B, loss, q_mean, value)
+                updates_due -= 1.0
+                n_updates += 1
+        if (step + B) // config.target_update_interval > step // config.target_update_interval:
+            target.load_state_dict(q_net.state_dict())
+        bar.update(B)
+        if progress and it % 50 == 0:
+            bar.set_postfix(log.postfix(), refresh=False)
+    bar.close()
+    return TrainResult(q_net, log.episode_arrays(), log.loss_arrays(), time.perf_counter() - start,
+                       config.to_dict())
+
+
+class _Log:
+    """Collects finished episodes and sampled losses during training."""
+
+    EPISODE_KEYS = ("step", "return", "length", "arrived", "collided", "left_channel", "success")
+
+    def __init__(self):
+        self.rows: dict[str, list] = {k: [] for k in self.EPISODE_KEYS}
+        self.loss_rows: dict[str, list] = {k: [] for k in ("step", "loss", "q_mean", "exploration")}
+
+    def episodes(self, step: int, ep: dict) -> None:
+        n = len(ep["index"])
+        if n == 0:
+            return
+        arrived = np.asarray(ep.get("arrived", np.zeros(n, bool)))
+        collided = np.asarray(ep.get("collided", np.zeros(n, bool)))
+        left = np.asarray(ep.get("left_channel", np.zeros(n, bool)))
+        for k, v in (("step", np.full(n, step)), ("return", ep["return"]), ("length", ep["length"]),
+                     ("arrived", arrived), ("collided", collided), ("left_channel", left),
+                     ("success", arrived & ~collided)):
+            self.rows[k].extend(np.asarray(v).tolist())
+
+    def loss(self, step: int, loss: float, q_mean: float, value: float) -> None:
+        for k, v in zip(self.loss_rows, (step, loss, q_mean, value)):
+            self.loss_rows[k].append(v)
+
+    def postfix(self, last: int = 200) -> dict:
+        s = self.rows["success"][-last:]
+        c = self.rows["collided"][-last:]
+        out = {"episodes": len(self.rows["step"])}
+        if s:
+            out.update(success=f"{np.mean(s):.2f}", collision=f"{np.mean(c):.2f}")
+        if self.loss_rows["loss"]:
+            out["loss"] = f"{self.loss_rows['loss'][-1]:.3g}"
+        return out
+
+    def episode_arrays(self) -> dict[str, np.ndarray]:
+        kinds = {"arrived": bool, "collided": bool, "left_channel": bool, "success": bool, "step": np.int64,
+                 "length": np.int64, "return": float}
+        return {k: np.asarray(v, dtype=kinds[k]) for k, v in self.rows.items()}
+
+    def loss_arrays(self) -> dict[str, np.ndarray]:
+        return {k: np.asarray(v, float) for k, v in self.loss_rows.items()}
+
+
+# ---------------------------------------------------------------------------------------------
+# Evaluation
+# ---------------------------------------------------------------------------------------------
+
+
+def evaluate(policy, env, seed: int) -> dict[str, np.ndarray]:
+    """The first episode of every environment of ``env`` under a greedy policy, run to its end.
+
+    Args:
+        policy: callable ``obs (B, d) -> actions (B,)``, e.g. ``QNetwork.greedy``.
+        env: a batched environment; each of its ``B`` environments plays one episode.
+        seed: seeds the environments' scenarios.
+
+    Returns:
+        Per episode ``(B,)``: ``return``, ``length``, ``arrived``, ``collided``, ``left_channel``,
+        ``truncated`` and ``success`` (arrived without collision).
+    """
+    obs = env.reset(seed=seed)
+    out: dict[str, np.ndarray] = {}
+    pending = np.ones(env.n_envs, bool)
+    while pending.any():
+        obs, _, _, _, info = env.step(policy(obs))
+        ep = info["episodes"]
+        first = pending[ep["index"]]
+        for k in ("return", "length", "arrived", "collided", "left_channel", "truncated"):
+            if k in ep:
+                out.setdefault(k, np.zeros(env.n_envs, np.asarray(ep[k]).dtype))[ep["index"][first]] = ep[k][first]
+        pending[ep["index"][first]] = False
+    out["success"] = out["arrived"] & ~out["collided"]
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Checkpoints and learning curves
+# ---------------------------------------------------------------------------------------------
+
+
+def to_arrays(result: TrainResult) -> dict[str, np.ndarray]:
+    """A training result as named arrays for an artifact (weights ``q/...``, curves ``episode/...``, ``loss/...``)."""
+    arrays = {f"q/{k}": v.detach().numpy().copy() for k, v in result.q_network.state_dict().items()}
+    arrays["q/shape"] = np.array([result.q_network.observation_size, result.q_network.n_actions,
+                                  *result.q_network.hidden])
+    arrays.update({f"episode/{k}": v for k, v in result.episodes.items()})
+    arrays.update({f"loss/{k}": v for k, v in result.losses.items()})
+    return arrays
+
+
+def q_network_from_arrays(arrays: dict[str, np.ndarray]) -> QNetwork:
+    """The Q-network saved by :func:`to_arrays`."""
+    obs_size, n_actions, *hidden = (int(x) for x in arrays["q/shape"])
+    net = QNetwork(obs_size, n_actions, tuple(hidden))
+    state = {k[2:]: torch.from_numpy(np.asarray(v)) for k, v in arrays.items()
+             if k.startswith("q/") and k != "q/shape"}
+    net.load_state_dict(state)
+    return net.eval()
+
+
+def curves_from_arrays(arrays: dict[str, np.ndarray], prefix: str) -> dict[str, np.ndarray]:
+    """The ``episode`` or ``loss`` curves saved by :func:`to_arrays`."""
+    return {k[len(prefix) + 1:]: v for k, v in arrays.items() if k.startswith(prefix + "/")}
+
+
+def learning_curves(episodes: dict[str, np.ndarray], n_bins: int = 20) -> pd.DataFrame:
+    """Mean return, success, collision and channel-exit rates of episodes binned by training step.
+
+    Args:
+        episodes: as :attr:`TrainResult.episodes`.
+        n_bins: number of equal step bins.
+
+    Returns:
+        A table with one row per non-empty bin: ``step`` (bin end), ``episodes``, ``return``,
+        ``success``, ``collision``, ``left_channel``.
+    """
+    df = pd.DataFrame({k: episodes[k] for k in ("step", "return", "success", "collided", "left_channel")})
+    if df.empty:
+        return pd.DataFrame(columns=["step", "episodes", "return", "success", "collision", "left_channel"])
+    edges = np.linspace(0, df["step"].max(), n_bins + 1)
+    df["bin"] = np.clip(np.searchsorted(edges, df["step"], side="left"), 1, n_bins)
+    g = df.groupby("bin")
+    out = pd.DataFrame({"step": edges[g.size().index].astype(int), "episodes": g.size().values,
+                        "return": g["return"].mean().values, "success": g["success"].mean().values,
+                        "collision": g["collided"].mean().values, "left_channel": g["left_channel"].mean().values})
+    return out.reset_index(drop=True)
+
+
+def plot_learning_curves(axes, curves: dict[str, pd.DataFrame]) -> None:
+    """Plot return and success / collision rates against training steps, one line per agent.
+
+    Args:
+        axes: two matplotlib axes (return; rates).
+        curves: agent name -> table from :func:`learning_curves`.
+    """
+    ax_ret, ax_rate = axes
+    for name, c in curves.items():
+        ax_ret.plot(c["step"], c["return"], label=name)
+        line, = ax_rate.plot(c["step"], c["success"], label=f"{name}: success")
+        ax_rate.plot(c["step"], c["collision"], ls="--", color=line.get_color(), label=f"{name}: collision")
+    ax_ret.set(xlabel="environment steps", ylabel="mean episode return", title="return")
+    ax_rate.set(xlabel="environment steps", ylabel="share of episodes", ylim=(-0.02, 1.02),
+                title="success (solid) and collision (dashed)")
+    ax_ret.legend(fontsize=8)
+    ax_rate.legend(fontsize=7)

@@ -1,0 +1,270 @@
+"""The synthetic navigation school: students, runs in lockstep, teachers' grades, CSV logs (thesis §3.1-3.2).
+
+:func:`generate` draws the school from one seed:
+
+1. the runs' exercises (:func:`shipstudy.school.traffic.sample_plan`, one random stream per run);
+2. the students (about one run in ten is a student's second run) and their skills;
+3. all runs sailed together, one second per step, as one batch :class:`~shipstudy.sim.world.World`
+   (``B`` = runs), the students deciding as a batch (:class:`~shipstudy.school.students.Helm`);
+   a run ends when its own ship crosses the destination's line across the channel;
+4. the teachers' grades (:mod:`shipstudy.school.teachers`);
+5. per run the folder ``run_NNN/`` with ``ShipDynamics.csv``, ``Traffic.csv`` and ``Log.csv``
+   (:mod:`shipstudy.school.writer`), and ``school.json`` at the top: the parameters and version
+   that made the folder (the loader ignores files at the top of a dataset folder).
+
+:func:`ensure_dataset` is what the notebooks call: it generates the profile's dataset when it is
+missing or was made with other parameters, and never touches a folder without ``school.json``
+(a user's real logs, used as they are).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from shipstudy import config
+from shipstudy.errors import InputError
+from shipstudy.sim import dynamics, world as W
+from shipstudy.school import students as S, teachers as T, traffic, writer
+from shipstudy.school.route import Route, eurogeul
+
+GENERATOR_VERSION = "1"
+"""Changes whenever the generator would write different files for the same parameters."""
+MANIFEST = "school.json"
+"""File at the top of a generated dataset recording what made it."""
+REPEAT_SHARE = 0.1
+"""Share of the runs sailed by a student's second attempt."""
+QUALITY_BETA = (2.2, 2.0)
+"""Beta-distribution parameters of the students' quality in [0, 1]."""
+LEARNING = 0.08
+"""Quality a student gains for a second run."""
+MAX_TIME_FACTOR = 1.6
+"""A run is cut after this many times its straight-line sailing time."""
+
+
+@dataclass
+class Recording:
+    """The runs sailed in lockstep, one row per second. ``T`` steps, ``B`` runs, ``n`` ship slots."""
+
+    own_pos: np.ndarray
+    """``(T, B, 2)`` [m]."""
+    own_heading: np.ndarray
+    """``(T, B)`` [deg]."""
+    own_rudder: np.ndarray
+    """``(T, B)`` [deg], the rudder held over the second ending at each row (0 at row 0)."""
+    others_pos: np.ndarray
+    """``(T, B, n, 2)`` [m]."""
+    others_heading: np.ndarray
+    """``(T, B, n)`` [deg]."""
+    last: np.ndarray
+    """``(B,)`` index of each run's last row."""
+    finished: np.ndarray
+    """``(B,)`` whether the run reached its destination line (else it was cut)."""
+
+
+def initial_world(plans: list[traffic.RunPlan]) -> W.World:
+    """One batch world of all runs, the other ships padded to the largest count."""
+    n = max((len(p.kinds) for p in plans), default=0)
+    B = len(plans)
+    pos, heading, speed = np.zeros((B, n, 2)), np.zeros((B, n)), np.zeros((B, n))
+    valid = np.zeros((B, n), bool)
+    for b, p in enumerate(plans):
+        k = len(p.kinds)
+        pos[b, :k], heading[b, :k], speed[b, :k], valid[b, :k] = p.pos, p.heading, p.speed, True
+    return W.make_world(np.array([p.own_pos for p in plans]), [p.own_heading for p in plans],
+                        dynamics.OWN_SPEED, np.array([p.destination for p in plans]),
+                        others_pos=pos, others_heading=heading, others_speed=speed, valid=valid)
+
+
+def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
+             rng: np.random.Generator, max_steps: int, progress: bool = True) -> Recording:
+    """Sail all runs together until every one has crossed its destination line or ``max_steps``.
+
+    Args:
+        plans: the runs' exercises ``(B)``; skills: their students' skills ``(B,)``.
+        route: the channel; rng: the decisions' random stream.
+        max_steps: longest run [s].
+        progress: show a tqdm bar.
+    """
+    world = initial_world(plans)
+    B = world.batch_size
+    finish = np.array([p.finish_along for p in plans])
+    helm = S.Helm(skills, rng, route.lane(), world.own_rudder)
+    rows = {k: [] for k in ("own_pos", "own_heading", "own_rudder", "others_pos", "others_heading")}
+    last = np.full(B, max_steps)
+    done = np.zeros(B, bool)
+    bar = tqdm(total=max_steps, desc="sailing", unit="s", disable=not progress, leave=False)
+    for t in range(max_steps + 1):
+        for k in rows:
+            rows[k].append(getattr(world, k))
+        ended = ~done & ((route.coordinates(world.own_pos)[0] >= finish) | W.arrived(world))
+        last[ended], done = t, done | ended
+        if done.all() or t == max_steps:
+            break
+        world = W.step(world, helm.step(t, world, np.flatnonzero(~done)))
+        bar.update(1)
+    bar.close()
+    return Recording(**{k: np.stack(v) for k, v in rows.items()}, last=last, finished=done)
+
+
+def plan_students(rng: np.random.Generator, n_runs: int) -> tuple[list[str], list[S.Skill]]:
+    """Student id and skill of each run: most students sail once, some twice (a little better)."""
+    n_repeat = int(round(REPEAT_SHARE * n_runs)) if n_runs > 2 else 0
+    n_students = n_runs - n_repeat
+    quality = rng.beta(*QUALITY_BETA, n_students)
+    who = np.concatenate([np.arange(n_students), rng.choice(n_students, n_repeat, replace=False)])
+    who = who[rng.permutation(n_runs)]
+    seen: set[int] = set()
+    ids, skills = [], []
+    for s in who.tolist():
+        q = quality[s] + (LEARNING if s in seen else 0.0)
+        seen.add(s)
+        ids.append(f"S{s + 1:03d}")
+        skills.append(S.sample_skill(rng, q))
+    return ids, skills
+
+
+def _params(n_runs: int, seed: int, route_length_m: float | None, max_steps: int | None) -> dict:
+    return {"generator": "shipstudy.school", "version": GENERATOR_VERSION, "n_runs": int(n_runs),
+            "seed": int(seed), "route_length_m": route_length_m, "max_steps": max_steps}
+
+
+def _clear(out_dir: Path) -> None:
+    """Remove an earlier generated school from ``out_dir``; refuse to touch anything else."""
+    manifest = out_dir / MANIFEST
+    if manifest.exists():
+        for run_id in json.loads(manifest.read_text()).get("runs", []):
+            shutil.rmtree(out_dir / run_id, ignore_errors=True)
+        manifest.unlink()
+    others = [p.name for p in out_dir.iterdir()] if out_dir.exists() else []
+    if others:
+        raise InputError(f"{out_dir}: the folder holds files not written by the school generator "
+                         f"({', '.join(sorted(others)[:3])}...); give an empty or new folder")
+
+
+def _write_runs(out_dir: Path, rec: Recording, plans, run_ids, student_ids, grades,
+                progress: bool) -> dict:
+    """Write every run's three files; the row counts."""
+    rows = {"dynamics": 0, "traffic": 0}
+    for b, run_id in enumerate(tqdm(run_ids, desc="writing runs", disable=not progress, leave=False)):
+        folder = out_dir / run_id
+        folder.mkdir(parents=True, exist_ok=True)
+        end = int(rec.last[b]) + 1
+        k = len(plans[b].kinds)
+        writer.write_dynamics(folder / "ShipDynamics.csv", rec.own_pos[:end, b],
+                              rec.own_heading[:end, b], rec.own_rudder[:end, b])
+        writer.write_traffic(folder / "Traffic.csv", rec.others_pos[:end, b, :k],
+                             rec.others_heading[:end, b, :k], plans[b].vessel_ids)
+        writer.write_log(folder / "Log.csv", run_id, student_ids[b], grades[b])
+        rows["dynamics"] += end
+        rows["traffic"] += end * k
+    return rows
+
+
+def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bool = True,
+             route_length_m: float | None = None, max_steps: int | None = None) -> dict:
+    """Generate the synthetic navigation school into ``out_dir``.
+
+    Args:
+        out_dir: dataset folder; created if missing. An earlier generated school there is
+            replaced; a folder holding anything else is refused.
+        n_runs: number of runs (thesis: 135).
+        seed: the school's seed; the same seed gives identical files.
+        progress: show tqdm bars.
+        route_length_m: own-ship route length [m] (default: the whole channel section, ~41 km);
+            a short route makes a small, fast school (tests).
+        max_steps: cut runs after this many seconds (default: 1.6 x the straight sailing time).
+
+    Returns:
+        The summary (also recorded in ``school.json``): runs, students, rows, run lengths,
+        grades, collisions.
+
+    Raises:
+        InputError: ``out_dir`` holds files the generator did not write.
+    """
+    out_dir = Path(out_dir)
+    _clear(out_dir)
+    route = eurogeul()
+    ss_plans, ss_students, ss_helm, ss_teachers = np.random.SeedSequence(seed).spawn(4)
+    plans = [traffic.sample_plan(np.random.default_rng(s), route, route_length_m)
+             for s in ss_plans.spawn(n_runs)]
+    student_ids, skills = plan_students(np.random.default_rng(ss_students), n_runs)
+    longest = max(p.finish_along - route.coordinates(p.own_pos)[0] for p in plans)
+    limit = max_steps or int(np.ceil(MAX_TIME_FACTOR * longest / dynamics.OWN_SPEED))
+    rec = simulate(plans, S.SkillArrays.of(skills), route, np.random.default_rng(ss_helm), limit,
+                   progress)
+    metrics = [T.run_metrics(rec.own_pos[: rec.last[b] + 1, b], rec.own_rudder[: rec.last[b] + 1, b],
+                             rec.others_pos[: rec.last[b] + 1, b, : len(p.kinds)], route.polygon)
+               for b, p in enumerate(plans)]
+    rng_t = np.random.default_rng(ss_teachers)
+    grades = T.grades(np.array([T.mark(m) for m in metrics]), T.sample_teachers(rng_t), rng_t)
+    run_ids = [f"run_{i + 1:03d}" for i in range(n_runs)]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = _write_runs(out_dir, rec, plans, run_ids, student_ids, grades, progress)
+    summary = _summary(rec, rows, student_ids, grades, metrics)
+    manifest = {"params": _params(n_runs, seed, route_length_m, max_steps), "runs": run_ids,
+                "summary": summary}
+    (out_dir / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+    return {**summary, "out_dir": str(out_dir)}
+
+
+def _summary(rec: Recording, rows: dict, student_ids, grades, metrics) -> dict:
+    """Counts of a generated school."""
+    length = rec.last.astype(float)
+    mean_grade = grades.mean(axis=1)
+    return {
+        "n_runs": len(student_ids), "n_students": len(set(student_ids)),
+        "rows_dynamics": rows["dynamics"], "rows_traffic": rows["traffic"],
+        "length_s": {"mean": round(float(length.mean()), 1), "min": int(length.min()),
+                     "max": int(length.max())},
+        "runs_not_finished": int((~rec.finished).sum()),
+        "grade_mean": round(float(mean_grade.mean()), 2),
+        "share_mean_grade_ge_7": round(float((mean_grade >= 7.0).mean()), 3),
+        "runs_with_collision": int(sum(m.collisions > 0 for m in metrics)),
+        "min_distance_m_median": round(float(np.median([m.min_distance_m for m in metrics])), 1),
+    }
+
+
+def summary_text(summary: dict) -> str:
+    """A few lines describing a generated school."""
+    s = summary
+    return (f"{s['n_runs']} runs by {s['n_students']} students in {s.get('out_dir', '')}\n"
+            f"rows: {s['rows_dynamics']} ShipDynamics, {s['rows_traffic']} Traffic; run length "
+            f"{s['length_s']['mean']:.0f} s (min {s['length_s']['min']}, max {s['length_s']['max']})\n"
+            f"mean grade {s['grade_mean']:.2f}; {100 * s['share_mean_grade_ge_7']:.0f} % of runs at "
+            f"mean grade >= 7; {s['runs_with_collision']} runs with a collision; median closest "
+            f"approach {s['min_distance_m_median']:.0f} m")
+
+
+def ensure_dataset(prof: config.Profile | None = None, out_dir: Path | str | None = None,
+                   progress: bool = True) -> Path:
+    """The profile's dataset folder, generated if missing or stale; a user's folder is used as is.
+
+    Args:
+        prof: run profile (default ``$PROFILE``): ``n_runs`` and ``seed``.
+        out_dir: dataset folder (default :func:`shipstudy.config.raw_dir`, which follows
+            ``$SHIPSTUDY_RAW``).
+        progress: show tqdm bars while generating.
+
+    Returns:
+        The folder. A folder with runs but no ``school.json`` is somebody's real data and is
+        returned untouched; one with a ``school.json`` of other parameters or generator version
+        is regenerated.
+    """
+    prof = prof or config.profile()
+    out_dir = Path(out_dir) if out_dir is not None else config.raw_dir(prof)
+    manifest = out_dir / MANIFEST
+    if out_dir.is_dir() and any(out_dir.iterdir()) and not manifest.exists():
+        return out_dir
+    want = _params(prof.n_runs, prof.seed, None, None)
+    if manifest.exists() and json.loads(manifest.read_text()).get("params") == want:
+        return out_dir
+    why = "stale (made with other parameters)" if manifest.exists() else "missing"
+    print(f"generating the navigation school in {out_dir}: dataset {why}")
+    print(summary_text(generate(out_dir, prof.n_runs, prof.seed, progress)))
+    return out_dir

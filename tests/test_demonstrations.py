@@ -1,0 +1,185 @@
+"""Expert demonstrations: actions from rudder windows, features against a per-sample reference,
+trajectories, mirroring, the split and the artifact."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from shipstudy import config, demonstrations as dm, features, geo, logs, states
+
+from conftest import write_dataset, write_run
+
+
+def test_actions_from_hand_built_rudder_sequence():
+    # Rudder windows (values -27 -15 -6 0 6 15 27, edges at the midpoints 3, 10.5, 21 by |x|,
+    # an |x| on an edge staying in the inner window):
+    rudder = [0, 0, 6, 6, 15, 27, 27, 15, 0, -27, -27, 3.0, 3.1, 2.0, -3.0, -3.1]
+    window = [3, 3, 4, 4, 5, 6, 6, 5, 3, 0, 0, 3, 4, 3, 3, 2]
+    np.testing.assert_array_equal(states.feature_windows(np.array(rudder, float), 0, 0, 0)[:, 0],
+                                  window)
+    # up = starboard 2, down = port 0, same = keep 1; jumps of 2 or 3 windows count as one step.
+    expected = [1, 2, 1, 2, 2, 1, 0, 0, 0, 1, 2, 2, 0, 1, 0]
+    np.testing.assert_array_equal(dm.rudder_actions(rudder), expected)
+    assert dm.rudder_actions([5.0]).shape == (0,)
+
+
+def test_run_features_match_per_sample_reference(dataset_dir):
+    run = logs.read_run(dataset_dir / "run_001")
+    fast = dm.run_features(run)
+    own = run.own
+    for t in range(0, run.n_samples, 7):
+        ref = features.observe(own["rudder_deg"].iloc[t], run.own_pos[t], own["heading_deg"].iloc[t],
+                               own["speed_ms"].iloc[t], run.own_pos[-1], run.others_pos[t],
+                               run.others_course[t], run.others_speed[t])
+        np.testing.assert_allclose(fast[t], ref, rtol=1e-12, atol=1e-9)
+    # Chunked computation gives the same as one batch.
+    old = dm.CHUNK
+    try:
+        dm.CHUNK = 17
+        np.testing.assert_array_equal(dm.run_features(run), fast)
+    finally:
+        dm.CHUNK = old
+
+
+def test_run_samples_drop_the_last_sample(dataset_dir):
+    run = logs.read_run(dataset_dir / "run_001")
+    phi, s, a = dm.run_samples(run)
+    assert phi.shape == (149, 4) and s.shape == a.shape == (149,)
+    np.testing.assert_array_equal(s, states.encode_observation(dm.run_features(run)[:-1]))
+    # The action is the rudder-window step to the next sample's state.
+    w = states.window_indices(states.encode_observation(dm.run_features(run)))[:, 0]
+    np.testing.assert_array_equal(a, np.sign(np.diff(w)) + 1)
+
+
+def test_cut_trajectories_and_remainder():
+    s, a = np.arange(250), np.arange(250) % 3
+    traj, rest = dm.cut_trajectories(s, a, 100)
+    assert traj.shape == (2, 100, 2) and rest == 50
+    np.testing.assert_array_equal(traj[1, :, 0], np.arange(100, 200))
+    np.testing.assert_array_equal(traj[1, :, 1], np.arange(100, 200) % 3)
+    traj, rest = dm.cut_trajectories(s[:99], a[:99], 100)
+    assert traj.shape == (0, 100, 2) and rest == 99
+
+
+def test_mirroring_twice_is_identity_and_swaps_sides():
+    rng = np.random.default_rng(0)
+    traj = np.stack([rng.integers(0, states.N_STATES, (5, 100)), rng.integers(0, 3, (5, 100))], -1)
+    once = dm.mirror_trajectories(traj)
+    np.testing.assert_array_equal(dm.mirror_trajectories(once), traj)
+    np.testing.assert_array_equal(once[..., 1], 2 - traj[..., 1])
+    v, m = states.decode_many(traj[..., 0]), states.decode_many(once[..., 0])
+    np.testing.assert_array_equal(m, v * [-1, -1, 1, -1])
+
+
+def test_mirrored_scene_gives_mirrored_features(tmp_path):
+    """A run reflected east-west has the mirrored rudder, destination angle and D_CPA features."""
+    run = logs.read_run(write_run(tmp_path, "run_001", seed=4))
+    twin = logs.read_run(write_run(tmp_path / "m", "run_001", seed=4, mirror=True))
+    phi, phi_m = dm.run_features(run), dm.run_features(twin)
+    expected = dm.mirror_features(phi)
+    np.testing.assert_allclose(phi_m[:-2, :3], expected[:-2, :3], atol=0.2)  # cm rounding
+    # The max-D_CPA angle is mirrored too, except where a tie is broken to starboard.
+    assert np.mean(phi_m[:, 3] == expected[:, 3]) > 0.9
+
+
+def test_build_shapes_and_mirror(dataset_dir):
+    ds = logs.load_dataset(dataset_dir, progress=False)
+    plain, meta = dm.build(ds, 7.0, 100, mirror=False, seed=0, progress=False)
+    both, _ = dm.build(ds, 7.0, 100, mirror=True, seed=0, progress=False)
+    # Two runs kept (8.5 and exactly 7); 150 samples -> 149 pairs -> 1 trajectory, 49 left.
+    assert list(plain["run_ids"]) == ["run_001", "run_002"]
+    assert plain["trajectories"].shape == (2, 100, 2) and plain["trajectories"].dtype == np.int64
+    assert meta["remainder_samples"] == {"run_001": 49, "run_002": 49}
+    assert meta["remainder_total"] == 98 and meta["n_samples"] == 298
+    assert both["trajectories"].shape == (4, 100, 2)
+    np.testing.assert_array_equal(both["trajectories"][:2], plain["trajectories"])
+    np.testing.assert_array_equal(both["trajectories"][2:], dm.mirror_trajectories(plain["trajectories"]))
+    np.testing.assert_array_equal(both["trajectory_mirrored"], [False, False, True, True])
+    np.testing.assert_array_equal(both["trajectory_run"], [0, 1, 0, 1])
+    # Trajectories are the first 100 (state, action) pairs of each run, in order.
+    _, s, a = dm.run_samples(ds["run_002"])
+    np.testing.assert_array_equal(plain["trajectories"][1], np.stack([s[:100], a[:100]], -1))
+    assert plain["features"].shape == (298, 4)
+
+
+def test_split_is_seeded_and_keeps_both_sides():
+    a, b = dm.split_runs(10, seed=3), dm.split_runs(10, seed=3)
+    np.testing.assert_array_equal(a, b)
+    assert a.sum() == 2
+    assert any((dm.split_runs(10, seed=s) != a).any() for s in range(4, 10))
+    for n in (2, 3, 4):
+        held = dm.split_runs(n, seed=0)
+        assert 1 <= held.sum() <= n - 1
+    assert dm.split_runs(1, seed=0).sum() == 0
+
+
+def test_artifact_rebuilt_when_the_data_change(tmp_path, capsys):
+    root = write_dataset(tmp_path / "school", {f"run_{i:03d}": (8.0, 8.0) for i in range(1, 6)})
+    prof = config.profile("quick")
+    out = tmp_path / "demos.npz"
+    demos, record = dm.load_or_build(prof, dataset_dir=root, path=out)
+    assert "building demos.npz" in capsys.readouterr().out
+    assert record["params"]["threshold"] == 7.0 and record["params"]["mirror"] is True
+    assert demos["trajectories"].shape == (10, 100, 2)
+    assert demos["held_out"].sum() == 1  # 20 % of 5 runs
+    dm.load_or_build(prof, dataset_dir=root, path=out)
+    assert "building" not in capsys.readouterr().out  # fresh: reused
+    pd.DataFrame([{"run_id": "run_005", "student_id": "S", "grade_teacher_1": 2.0,
+                   "grade_teacher_2": 3.0}]).to_csv(root / "run_005" / "Log.csv", index=False)
+    demos, _ = dm.load_or_build(prof, dataset_dir=root, path=out)
+    assert "stale" in capsys.readouterr().out
+    assert demos["trajectories"].shape == (8, 100, 2)
+
+
+def test_expert_samples_and_selection(tmp_path):
+    root = write_dataset(tmp_path / "school", {f"run_{i:03d}": (9.0, 8.0) for i in range(1, 6)})
+    prof = config.profile("quick")
+    kw = dict(dataset_dir=root, path=tmp_path / "demos.npz")
+    phi, acts, ids = dm.expert_samples(prof, split="train", **kw)
+    phi_h, _, ids_h = dm.expert_samples(prof, split="held_out", **kw)
+    assert phi.shape == (4 * 149, 4) and acts.shape == ids.shape == (4 * 149,)
+    assert phi_h.shape == (149, 4) and set(ids).isdisjoint(ids_h)
+    phi2, acts2, _ = dm.expert_samples(prof, split="train", mirror=True, **kw)
+    assert len(phi2) == 2 * len(phi)
+    np.testing.assert_array_equal(acts2[len(acts):], 2 - acts)
+    demos, _ = dm.load_or_build(prof, **kw)
+    assert len(dm.select(demos, "train")) + len(dm.select(demos, "held_out")) == len(demos["trajectories"])
+    assert len(dm.select(demos, "held_out")) == 2  # one run, its trajectory and its mirror
+    table = dm.split_table(demos)
+    assert list(table["split"]).count("held_out") == 1 and table["trajectories"].sum() == 5
+    with pytest.raises(ValueError, match="unknown split"):
+        dm.select(demos, "test")
+
+
+def test_pattern_table_hand_worked():
+    s = [states.encode(15, 32, 150, -6),   # rudder starboard, destination starboard, safe port
+         states.encode(-6, -12, 150, -15),  # all to port
+         states.encode(0, 67, 3750, 0),     # rudder centred: not counted in the shares
+         states.encode(27, -67, 3750, 6)]   # rudder starboard, destination port, safe starboard
+    table = dm.pattern_table(np.array(s)).set_index("pattern")
+    assert table["value"].iloc[0] == pytest.approx(2 / 3) and table["samples"].iloc[0] == 3
+    assert table["value"].iloc[1] == pytest.approx(2 / 3)
+    assert table["value"].iloc[2] == pytest.approx((15 + 6) / 2)
+    assert table["value"].iloc[3] == pytest.approx(27 / 2)
+
+
+def test_run_metrics_with_a_given_reward(dataset_dir):
+    ds = logs.load_dataset(dataset_dir, progress=False)
+    metrics = dm.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), progress=False)
+    for run in ds:
+        row = metrics.set_index("run_id").loc[run.run_id]
+        assert row["mean_reward"] == pytest.approx(-np.abs(run.own["rudder_deg"]).mean())
+        gap = run.others_pos - run.own_pos[:, None]
+        assert row["closest_m"] == pytest.approx(np.hypot(gap[..., 0], gap[..., 1]).min())
+    table = dm.compare_kept_rejected(metrics)
+    assert list(table.index) == ["kept", "rejected"] and table.loc["kept", "runs"] == 2
+
+
+def test_crossing_sample_meets_its_criteria(dataset_dir):
+    run = logs.read_run(dataset_dir / "run_001")
+    phi = dm.run_features(run)
+    i = dm.crossing_sample(run, phi)
+    assert 60 <= i < run.n_samples  # the vessels of the fixture cross the own ship's course
+    assert phi[i, 2] < 1050 and phi[i, 3] != 0

@@ -1,0 +1,349 @@
+"""Scenario evaluation: metrics against hand-built tracks, intervals against slow references,
+scenario families, and the ``evaluate`` command (thesis §5.3, §5.4)."""
+
+from __future__ import annotations
+
+import json
+import math
+from statistics import NormalDist
+
+import numpy as np
+import pytest
+import yaml
+
+from shipstudy import __main__ as cli
+from shipstudy import colregs, config, evaluate, families, features, geo
+from shipstudy.sim import scenario as sim_scenario
+from shipstudy.sim.scenario import ScenarioError
+
+QUICK = config.profile("quick")
+
+
+class Autopilot:
+    """A test controller: rudder towards the destination, damped by the yaw rate (continuous)."""
+
+    name, discrete = "test-autopilot", False
+
+    def reset(self, env):
+        self.resets = getattr(self, "resets", 0) + 1
+
+    def act(self, observation, env=None):
+        yaw_rate = float(env.unwrapped.world.own_yaw_rate[0])
+        return float(np.clip(0.6 * observation[1] - 12.0 * yaw_rate, -20.0, 20.0))
+
+
+class KeepRudder:
+    """A test agent that never moves the rudder (discrete action 1)."""
+
+    name, discrete = "keep-rudder", True
+
+    def reset(self, env):
+        pass
+
+    def act(self, observation, env=None):
+        return 1
+
+
+HAND_SCENARIO = """\
+name: hand-written
+frame: local
+agent: {position: [0, 0], heading: 45, speed: 9.26, destination: [0, 2500], rudder: 0}
+vessels:
+  - {position: [3000, -3000], heading: 180, speed: 6.0}
+max_steps: 800
+"""
+
+
+# --- metrics on hand-built tracks -----------------------------------------------------------------
+
+def straight(start, heading_deg, speed, n=301):
+    h = np.radians(heading_deg)
+    return np.asarray(start, float) + np.outer(np.arange(n) * speed, [np.sin(h), np.cos(h)])
+
+
+def test_closest_approach_and_min_dcpa_of_a_known_pass():
+    # North at 10 m/s from (0, 0); south at 10 m/s along x = 300 from (300, 2000): abeam at
+    # t = 100 s, 300 m apart; on straight courses the predicted CPA is 300 m all along.
+    own = straight([0, 0], 0.0, 10.0)
+    other = straight([300, 2000], 180.0, 10.0)
+    far = straight([-9000, 0], 0.0, 1.0)
+    track = evaluate.track_from_positions(own, np.stack([other, far], axis=1))
+    assert evaluate.min_distance(track) == pytest.approx(300.0)
+    assert evaluate.min_dcpa(track) == pytest.approx(300.0)
+    track.valid[:] = [False, True]                         # padding slots are ignored
+    assert evaluate.min_distance(track) == pytest.approx(np.hypot(9000, 0), rel=1e-6)
+    empty = evaluate.track_from_positions(own)
+    assert math.isnan(evaluate.min_distance(empty)) and math.isnan(evaluate.min_dcpa(empty))
+
+
+def test_path_ratio_of_an_l_shaped_track():
+    east = np.stack([np.linspace(0, 3000, 31), np.zeros(31)], axis=1)
+    north = np.stack([np.full(40, 3000.0), np.linspace(100, 4000, 40)], axis=1)
+    path = np.concatenate([east, north])
+    assert evaluate.path_length(path) == pytest.approx(7000.0)
+    assert evaluate.path_ratio(path) == pytest.approx(7.0 / 5.0)   # a 3-4-5 triangle
+    assert evaluate.path_ratio(straight([0, 0], 33.0, 9.0)) == pytest.approx(1.0)
+
+
+def test_rudder_activity_counts_moves():
+    rudder = np.array([0, 0, 6, 6, 6, 15, 15, 6, 6, 0], float)  # 4 moves in 9 s
+    assert evaluate.rudder_changes(rudder) == 4
+    assert evaluate.rudder_changes_per_minute(rudder, dt=1.0) == pytest.approx(4 / (9 / 60))
+    creep = np.array([0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4])       # moves once 1 deg is reached
+    assert evaluate.rudder_changes(creep) == 2
+    assert evaluate.rudder_changes_per_minute(np.zeros(1)) == 0.0
+
+
+# --- intervals -----------------------------------------------------------------------------------
+
+def wilson_by_bisection(k, n, level=0.95):
+    """Slow reference: the p where the score test |k/n - p| = z sqrt(p (1 - p) / n) is on the edge."""
+    z = NormalDist().inv_cdf(0.5 + level / 2)
+    phat = k / n
+    inside = lambda p: abs(phat - p) <= z * math.sqrt(p * (1 - p) / n)  # noqa: E731
+
+    def edge(lo, hi, lo_inside):
+        for _ in range(100):
+            mid = (lo + hi) / 2
+            if inside(mid) == lo_inside:
+                lo = mid
+            else:
+                hi = mid
+        return (lo + hi) / 2
+
+    lower = 0.0 if k == 0 else edge(0.0, phat, False)
+    upper = 1.0 if k == n else edge(phat, 1.0, True)
+    return lower, upper
+
+
+@pytest.mark.parametrize("k, n", [(8, 10), (0, 6), (6, 6), (1, 50), (37, 50)])
+def test_wilson_interval_matches_the_score_test(k, n):
+    lo, hi = evaluate.wilson_interval(k, n)
+    ref_lo, ref_hi = wilson_by_bisection(k, n)
+    assert lo == pytest.approx(ref_lo, abs=1e-9) and hi == pytest.approx(ref_hi, abs=1e-9)
+
+
+def test_bootstrap_interval_is_seeded_and_near_the_normal_one():
+    x = np.random.default_rng(3).normal(10.0, 2.0, 400)
+    a = evaluate.bootstrap_interval(x, seed=1)
+    assert a == evaluate.bootstrap_interval(x, seed=1)
+    half = 1.96 * x.std(ddof=1) / np.sqrt(x.size)
+    assert a[0] == pytest.approx(x.mean() - half, abs=0.2 * half)
+    assert a[1] == pytest.approx(x.mean() + half, abs=0.2 * half)
+    assert all(math.isnan(v) for v in evaluate.bootstrap_interval([1.0], seed=0))
+
+
+# --- scenario families ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", families.names())
+def test_family_loads_and_its_variants_are_deterministic(name):
+    fam = families.load(name)
+    first, again = fam.sample(4, seed=7), families.load(name).sample(4, seed=7)
+    other_seed = fam.variant(0, seed=8)
+    for a, b in zip(first, again):
+        assert np.array_equal(a.agent.position, b.agent.position) and a.agent.heading == b.agent.heading
+        assert all(np.array_equal(u.position, v.position) for u, v in zip(a.vessels, b.vessels))
+    assert np.array_equal(fam.variant(3, seed=7).agent.position, first[3].agent.position)
+    moved = [other_seed.agent.heading != first[0].agent.heading] + [
+        not np.array_equal(u.position, v.position) for u, v in zip(other_seed.vessels, first[0].vessels)]
+    assert any(moved), "another seed should give another variant"
+
+
+@pytest.mark.parametrize("name", families.names())
+def test_family_variants_hold_the_encounters_they_promise(name):
+    fam = families.load(name)
+    assert fam.expect is not None and len(fam.expect) == len(fam.base.vessels)
+    for s in fam.sample(25, seed=0):
+        kinds = [colregs.classify(s.agent.position, s.agent.heading, v.position, v.heading, v.speed)
+                 for v in s.vessels]
+        assert kinds == fam.expect
+        if fam.require_dcpa is not None:
+            assert families.initial_dcpa(s) < fam.require_dcpa
+        assert np.hypot(*(s.agent.destination - s.agent.position)) > 2000.0
+
+
+def test_rotterdam_run_lies_in_the_eurogeul():
+    fam = families.load("rotterdam")
+    assert fam.base.channel is not None and set(fam.stages) == {
+        "overtaking a group", "crossing a flow", "passing stationary ships"}
+    flow = set(fam.stages["crossing a flow"])
+    for s in fam.sample(10, seed=0):
+        inside = [s.agent.position, s.agent.destination] + [
+            v.position for k, v in enumerate(s.vessels) if k not in flow]
+        assert geo.points_in_polygon(np.array(inside), s.channel).all()
+        assert np.hypot(*(s.agent.destination - s.agent.position)) > 35_000.0
+
+
+def test_open_water_starts_up_to_120_deg_off_the_destination():
+    fam = families.load("open-water")
+    angles = [float(features.destination_angle(s.agent.position, s.agent.heading, s.agent.destination))
+              for s in fam.sample(200, seed=0)]
+    assert -120.0 <= min(angles) < -100.0 and 100.0 < max(angles) <= 120.0
+    nominal = fam.nominal()
+    assert features.destination_angle(nominal.agent.position, nominal.agent.heading,
+                                      nominal.agent.destination) == pytest.approx(-90.0)
+
+
+def family_dict(variants, **extra):
+    return {"family": "test", "base": yaml.safe_load(HAND_SCENARIO), "variants": variants, **extra}
+
+
+def test_variant_operations_do_what_they_say():
+    base = families.parse(family_dict([])).base
+    v = base.vessels[0]                                    # at (3000, -3000) heading south at 6 m/s
+    moved = families.parse(family_dict([{"ships": [0], "advance": [100, 100]},
+                                        {"ships": [0], "lateral": [50, 50]}])).variant(0)
+    assert moved.vessels[0].position == pytest.approx(v.position + [-50.0, -100.0])
+    pivot = v.position + geo.heading_vector(v.heading, v.speed) * 200.0
+    turned = families.parse(family_dict([{"ships": [0], "turn": [30, 30], "pivot_s": 200}])).variant(0)
+    w = turned.vessels[0]
+    assert w.heading == pytest.approx(210.0)
+    assert w.position + geo.heading_vector(w.heading, w.speed) * 200.0 == pytest.approx(pivot)
+    rotated = families.parse(family_dict([{"rotate": [90, 90]}])).variant(0)
+    assert rotated.agent.destination == pytest.approx([2500.0, 0.0], abs=1e-9)
+    assert rotated.vessels[0].heading == pytest.approx(270.0)
+
+
+@pytest.mark.parametrize("variants, extra, message", [
+    ([{"ships": [0], "spin": [0, 1]}], {}, "exactly one of"),
+    ([{"ships": [3], "turn": [0, 1]}], {}, "ships must list"),
+    ([{"ships": [0], "turn": [2, 1]}], {}, "low <= high"),
+    ([{"ships": [0], "advance": [0, 1], "pivot_s": 10}], {}, "pivot_s"),
+    ([], {"expect": ["head-on", "overtaking"]}, "'expect'"),
+    ([], {"colour": "red"}, "unknown key 'colour'"),
+    ([{"ships": [0], "turn": [-1, 1]}], {"require": {"dcpa_below": 1.0}}, "no variant"),
+])
+def test_malformed_family_is_refused_with_the_reason(variants, extra, message):
+    with pytest.raises(ScenarioError, match=message):
+        families.parse(family_dict(variants, **extra), "test.yaml").variant(0)
+
+
+def test_rotate_is_refused_with_a_channel():
+    obj = family_dict([{"rotate": [0, 360]}])
+    obj["base"]["channel"] = [[-5000, -5000], [5000, -5000], [5000, 5000], [-5000, 5000]]
+    with pytest.raises(ScenarioError, match="channel"):
+        families.parse(obj, "test.yaml")
+
+
+def test_a_plain_scenario_file_is_a_family_of_one(tmp_path):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    fam = families.load(path)
+    assert fam.name == "hand-written" and fam.variants == []
+    assert np.array_equal(fam.variant(5, 1).agent.destination, [0.0, 2500.0])
+    assert sim_scenario.load(path).max_steps == 800        # the base format reads it unchanged
+
+
+# --- evaluate --------------------------------------------------------------------------------------
+
+def test_evaluate_a_hand_written_scenario_file(tmp_path):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    agent = Autopilot()
+    result = evaluate.evaluate(agent, path, episodes=2, seed=0, prof=QUICK, progress=False)
+    assert agent.resets == 2 and result["family"] == "hand-written"
+    rec = result["episodes"][0]
+    assert rec["reached"] and not rec["collided"] and not rec["left_channel"]
+    # 45 deg off at the start, so a little longer than straight; 2.25 km at 9.26 m/s takes >= 243 s.
+    assert 1.0 < rec["path_ratio"] < 1.15
+    assert 243.0 <= rec["time_to_destination_s"] < 400.0
+    assert rec["min_distance_m"] > 2000.0 and rec["encounters"] == []
+    agg = result["aggregates"]
+    assert agg["reached"]["k"] == 2 and agg["reached"]["lo"] == pytest.approx(
+        evaluate.wilson_interval(2, 2)[0])
+    again = evaluate.evaluate(Autopilot(), path, episodes=2, seed=0, prof=QUICK, progress=False)
+    assert json.dumps(evaluate.json_safe(again)) == json.dumps(evaluate.json_safe(result))
+
+
+def test_evaluate_measures_a_collision_and_the_encounter():
+    fam = families.load("head-on")
+    result = evaluate.evaluate(KeepRudder(), fam, episodes=1, seed=0, prof=QUICK, progress=False)
+    rec = result["episodes"][0]
+    (enc,) = rec["encounters"]
+    assert rec["collided"] and rec["min_distance_m"] < 150.0 and not rec["reached"]
+    assert math.isnan(rec["path_ratio"]) and rec["rudder_changes_per_min"] == 0.0
+    assert enc["type"] == "head-on" and enc["compliant"] is False
+    assert result["aggregates"]["colregs"]["head-on"]["compliant"]["k"] == 0
+
+
+def test_tables_and_reading_follow_the_numbers(tmp_path):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    results = [evaluate.evaluate(a, f, episodes=2, seed=0, prof=QUICK, progress=False)
+               for a in (Autopilot(), KeepRudder()) for f in (path, "head-on")]
+    pooled = evaluate.table(results, by_agent=True)
+    assert list(pooled.index) == ["test-autopilot", "keep-rudder"]
+    assert pooled.loc["keep-rudder", "collided"].startswith("50 %")  # 2 of 4 episodes
+    text = evaluate.reading(results, agent="keep-rudder")
+    assert "0 of 4" in text and "**not" in text               # no success anywhere: not supported
+    out = evaluate.write_results(results, QUICK, tmp_path / "results.md", agent="keep-rudder")
+    body = out.read_text()
+    assert "| agent | family |" in body and "head-on" in body and text in body
+
+
+def test_json_safe_writes_no_nan():
+    safe = evaluate.json_safe({"a": float("nan"), "b": [np.inf, 1.0], "c": np.float64(2), "d": np.bool_(True)})
+    assert safe == {"a": None, "b": [None, 1.0], "c": 2.0, "d": True}
+    json.dumps(safe, allow_nan=False)
+
+
+def test_stage_moments_bracket_the_closest_approach():
+    own = straight([0, 0], 0.0, 10.0)                      # north at 10 m/s for 300 s
+    buoys = np.tile([[[100.0, 1000.0], [-100.0, 2500.0], [0.0, 9000.0]]], (len(own), 1, 1))
+    track = evaluate.track_from_positions(own, buoys)
+    moments = evaluate.stage_moments(track, {"first": [0], "second": [1], "far": [2]}, lead_s=60)
+    assert moments == {"first": (40, 160), "second": (190, 300), "far": None}
+
+
+def test_evaluate_all_keeps_agent_and_family_order(tmp_path):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    results = evaluate.evaluate_all([KeepRudder(), Autopilot()], [path, "overtaking"], episodes=1,
+                                    seed=0, prof=QUICK, progress=False)
+    assert [(r["agent"], r["family"]) for r in results] == [
+        ("keep-rudder", "hand-written"), ("keep-rudder", "overtaking"),
+        ("test-autopilot", "hand-written"), ("test-autopilot", "overtaking")]
+    assert [r["vessels"] for r in results] == [1, 1, 1, 1]
+
+
+# --- the command line -------------------------------------------------------------------------------
+
+def one_line_error(capsys, argv) -> str:
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "\n" not in err
+    return err
+
+
+def test_malformed_scenario_file_exits_2_with_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(HAND_SCENARIO.replace("speed: 6.0", "speed: fast"))
+    err = one_line_error(capsys, ["evaluate", "--agent", "irl-dqn", "--scenario", str(bad)])
+    assert "bad.yaml" in err and "speed" in err
+    bad.write_text("agent: [unclosed\n  - x: : :\n")
+    assert "not valid YAML" in one_line_error(capsys, ["evaluate", "--agent", "x", "--scenario", str(bad)])
+    assert "no such scenario" in one_line_error(
+        capsys, ["evaluate", "--agent", "x", "--scenario", str(tmp_path / "missing.yaml")])
+
+
+def test_unknown_agent_exits_2_with_one_line(tmp_path, capsys):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    err = one_line_error(capsys, ["evaluate", "--agent", "no-such-agent", "--scenario", str(path)])
+    assert "no-such-agent" in err
+
+
+def test_evaluate_command_prints_the_table_and_writes_json(tmp_path, capsys, monkeypatch):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    monkeypatch.setattr(evaluate, "load_agent", lambda name, prof=None: Autopilot())
+    out = tmp_path / "eval.json"
+    assert cli.main(["evaluate", "--agent", "whatever", "--scenario", str(path), "--episodes", "2",
+                     "--seed", "3", "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "hand-written" in printed and "path ratio" in printed
+    data = json.loads(out.read_text())
+    (res,) = data["results"]
+    assert res["seed"] == 3 and len(res["episodes"]) == 2 and res["aggregates"]["reached"]["k"] == 2
+    assert res["episodes"][0]["min_dcpa_m"] is not None
+    assert "NaN" not in out.read_text() and "Infinity" not in out.read_text()

@@ -1,0 +1,254 @@
+"""Tests of shipstudy.irl: MaxEnt IRL against MDPs whose reward is known (thesis §2.4.3, §4.2.6).
+
+The metrics and the Theano-library variant's update rules are checked against hand arithmetic;
+the fits are checked by what they recover: a linear reward by linear MaxEnt, a reward no linear
+model can express by deep MaxEnt (and not by linear MaxEnt). Budgets are tiny and seeded.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from shipstudy import irl, mdp
+
+STAY, UP, DOWN, WEST, EAST = range(5)
+
+
+def slippery_grid(n: int, slip: float = 0.2) -> np.ndarray:
+    """``n x n`` grid, state ``row * n + col``; each move succeeds with ``1 - slip``, else the ship stays."""
+    moves = {STAY: (0, 0), UP: (-1, 0), DOWN: (1, 0), WEST: (0, -1), EAST: (0, 1)}
+    P = np.zeros((n * n, 5, n * n))
+    for row in range(n):
+        for col in range(n):
+            s = row * n + col
+            for a, (dr, dc) in moves.items():
+                r2, c2 = min(max(row + dr, 0), n - 1), min(max(col + dc, 0), n - 1)
+                P[s, a, r2 * n + c2] += 1.0 - slip
+                P[s, a, s] += slip
+    return P
+
+
+def coordinates(n: int) -> np.ndarray:
+    """Features ``(n * n, 2)``: row and column scaled to [-1, 1]."""
+    rows, cols = np.divmod(np.arange(n * n), n)
+    return np.stack([rows, cols], axis=1) / ((n - 1) / 2) - 1.0
+
+
+def sample_demos(P, reward, gamma, n_traj, length, seed) -> np.ndarray:
+    """Trajectories ``(n_traj, length, 2)`` of an expert acting by the MaxEnt policy of ``reward``."""
+    rng = np.random.default_rng(seed)
+    _, q = mdp.soft_value_iteration(P, reward, gamma, horizon=length)
+    policy = mdp.maxent_policy(q)
+    demos = np.zeros((n_traj, length, 2), dtype=np.int64)
+    for k in range(n_traj):
+        s = rng.integers(P.shape[0])
+        for t in range(length):
+            a = rng.choice(P.shape[1], p=policy[t, s])
+            demos[k, t] = s, a
+            s = rng.choice(P.shape[0], p=P[s, a])
+    return demos
+
+
+def branch() -> np.ndarray:
+    """State 0 leads to 1 (action 0) or to 2 (action 1); states 1 and 2 are absorbing."""
+    P = np.zeros((3, 2, 3))
+    P[0, 0, 1] = P[0, 1, 2] = 1.0
+    P[1, :, 1] = P[2, :, 2] = 1.0
+    return P
+
+
+@pytest.fixture(scope="module")
+def ring_world():
+    """Objectworld-like: reward 1 on a ring of radius 3 around the centre of a 9 x 9 grid.
+
+    The features are the two coordinates; the reward depends on the distance to the centre, which
+    is not monotone in either, so no linear reward over the features expresses it.
+    """
+    n, gamma = 9, 0.9
+    P = slippery_grid(n)
+    rows, cols = np.divmod(np.arange(n * n), n)
+    true = (np.abs(np.hypot(rows - 4, cols - 4) - 3.0) < 0.75).astype(float)
+    demos = sample_demos(P, 5.0 * true, gamma, n_traj=64, length=20, seed=0)
+    return mdp.as_operator(P), coordinates(n), true, demos, gamma
+
+
+# ---------------------------------------------------------------------------------------------
+# Demo statistics and recovery metrics, by hand
+# ---------------------------------------------------------------------------------------------
+
+
+def test_empirical_svf_and_start_distribution_by_hand():
+    demos = np.array([[[0, 1, 9], [2, 0, 9], [2, 1, 9]], [[1, 0, 9], [2, 0, 9], [0, 0, 9]]])
+    np.testing.assert_allclose(irl.empirical_svf(demos, 4), [1.0, 0.5, 1.5, 0.0])  # counts / 2 trajectories
+    np.testing.assert_allclose(irl.empirical_svf(demos, 4, horizon=1), [0.5, 0.5, 0.0, 0.0])
+    np.testing.assert_allclose(irl.start_distribution(demos, 4), [0.5, 0.5, 0.0, 0.0])
+
+
+def test_reward_correlation_by_hand():
+    assert irl.reward_correlation([1, 2, 3], [2, 4, 6]) == pytest.approx(1.0)
+    assert irl.reward_correlation([1, 2, 3], [3, 2, 1]) == pytest.approx(-1.0)
+    # Centred: (-1, 0, 1) and (-1, 1, 0): dot 1, norms^2 2 and 2 -> 1/2.
+    assert irl.reward_correlation([1, 2, 3], [1, 3, 2]) == pytest.approx(0.5)
+    assert np.isnan(irl.reward_correlation([1, 2, 3], [5, 5, 5]))
+
+
+def test_action_agreement_by_hand():
+    q = np.array([[0.0, 1.0], [2.0, 1.0], [0.5, 0.5]])  # argmax: 1, 0, 0 (tie -> lowest)
+    demos = np.array([[[0, 1], [1, 1], [2, 0], [2, 1]]])  # agree, disagree, agree, disagree
+    assert irl.action_agreement(q, demos) == pytest.approx(0.5)
+    assert irl.action_agreement(np.array([1, 1, 1]), demos) == pytest.approx(0.75)
+
+
+# ---------------------------------------------------------------------------------------------
+# The gradient the fits follow
+# ---------------------------------------------------------------------------------------------
+
+
+def test_expected_svf_is_the_gradient_of_the_soft_value():
+    # d E_start[V_0] / d r(s) = E[visits to s] for gamma = 1, so mu_demo - E[mu] is the gradient of
+    # the MaxEnt log-likelihood mu_demo . r - E_start[V_0]. Central finite differences, by hand.
+    rng = np.random.default_rng(0)
+    P = rng.dirichlet(np.ones(6) * 0.5, size=(6, 3))
+    r, start, T, h = rng.normal(size=6), rng.dirichlet(np.ones(6)), 7, 1e-6
+
+    def log_z(reward):
+        v, _ = mdp.soft_value_iteration(P, reward, 1.0, horizon=T)
+        return start @ v[0]
+
+    numeric = [(log_z(r + h * e) - log_z(r - h * e)) / (2 * h) for e in np.eye(6)]
+    svf, _ = mdp.maxent_forward_backward(P, r, 1.0, start, T)
+    np.testing.assert_allclose(svf, numeric, rtol=1e-6)
+
+
+def test_log_likelihood_curve_is_the_objective_for_deterministic_dynamics():
+    # Deterministic dynamics and gamma = 1: the demos' action log-likelihood telescopes to
+    # (mu_demo . r - E_start[V_0]) / T. With lr = 0 the reward stays at its initial value.
+    P, phi = branch(), np.eye(3)
+    demos = np.array([[[0, 0], [1, 0], [1, 1]], [[0, 1], [2, 0], [2, 0]]])
+    fit = irl.maxent_irl(phi, P, demos, 1.0, epochs=1, lr=0.0, seed=3, return_history=True)
+    v, _ = mdp.soft_value_iteration(P, fit.reward, 1.0, horizon=3)
+    objective = (irl.empirical_svf(demos, 3) @ fit.reward - irl.start_distribution(demos, 3) @ v[0]) / 3
+    assert fit.history["log_likelihood"][0] == pytest.approx(objective, rel=1e-6)
+
+
+# ---------------------------------------------------------------------------------------------
+# Recovery
+# ---------------------------------------------------------------------------------------------
+
+
+def test_linear_maxent_recovers_a_linear_reward():
+    n, gamma = 6, 0.9
+    P, phi = slippery_grid(n), coordinates(n)
+    true = phi @ np.array([1.0, 0.5])
+    demos = sample_demos(P, 5.0 * true, gamma, n_traj=48, length=15, seed=1)
+    learned = irl.maxent_irl(phi, P, demos, gamma, epochs=80, lr=0.1, seed=0)
+    assert irl.reward_correlation(true, learned) > 0.99
+    assert mdp.expected_value_difference(P, true, learned, gamma) < 1e-6
+
+
+def test_maxent_with_one_hot_features_prefers_the_demonstrated_sink():
+    demos = np.array([[[0, 0], [1, 0], [1, 1], [1, 0]]] * 5)  # always 0 -> 1, then stay
+    reward = irl.maxent_irl(np.eye(3), branch(), demos, 0.9, epochs=50, lr=0.1, seed=0)
+    assert reward[1] > reward[2] + 0.5
+
+
+def test_deep_irl_beats_linear_on_a_nonlinear_reward(ring_world):
+    op, phi, true, demos, gamma = ring_world
+    linear = irl.maxent_irl(phi, op, demos, gamma, epochs=100, lr=0.1, seed=0)
+    deep = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=150, lr=0.01, hidden=(32, 32), l2=1e-4, seed=0)
+    evd_linear = mdp.expected_value_difference(op, true, linear, gamma)
+    evd_deep = mdp.expected_value_difference(op, true, deep, gamma)
+    # Acting at random on this grid loses about 5 of the best 8.8: linear MaxEnt is as bad, deep is not.
+    assert evd_linear > 3.0
+    assert evd_deep < 0.25 * evd_linear
+    assert irl.reward_correlation(true, deep) > irl.reward_correlation(true, linear) + 0.3
+
+
+def test_deep_irl_with_one_hot_features_finds_the_ring(ring_world):
+    op, _, true, demos, gamma = ring_world
+    reward = irl.deep_maxent_irl(np.eye(op.n_states), op, demos, gamma, epochs=100, lr=0.003, seed=0)
+    ring = true > 0
+    assert reward[ring].mean() > reward[~ring].mean() + 1.0
+    assert mdp.expected_value_difference(op, true, reward, gamma) < 0.5
+
+
+def test_history_records_a_closing_visitation_gap(ring_world):
+    op, phi, _, demos, gamma = ring_world
+    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=120, seed=0, return_history=True)
+    assert isinstance(fit, irl.IRLResult) and fit.reward.shape == (op.n_states,)
+    assert all(len(curve) == 120 for curve in fit.history.values())
+    assert fit.history["svf_gap"][-1] < 0.5 * fit.history["svf_gap"][0]
+    assert fit.history["log_likelihood"][-1] > fit.history["log_likelihood"][0]
+    assert fit.params["method"] == "deep_maxent/wulfmeier" and fit.params["horizon"] == 20
+
+
+def test_fits_are_reproducible_by_seed(ring_world):
+    op, phi, _, demos, gamma = ring_world
+    a, b, c = (irl.deep_maxent_irl(phi, op, demos, gamma, epochs=5, seed=s) for s in (7, 7, 8))
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+
+
+def test_inputs_are_validated(ring_world):
+    op, phi, _, demos, gamma = ring_world
+    with pytest.raises(ValueError, match="variant"):
+        irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, variant="theano")
+    with pytest.raises(ValueError, match="horizon"):
+        irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, horizon=demos.shape[1] + 1)
+    with pytest.raises(ValueError, match="features"):
+        irl.maxent_irl(phi[:-1], op, demos, gamma, epochs=1)
+    with pytest.raises(ValueError, match="out of range"):
+        irl.maxent_irl(phi, op, demos + np.array([0, 5]), gamma, epochs=1)
+
+
+# ---------------------------------------------------------------------------------------------
+# The Theano library's variant
+# ---------------------------------------------------------------------------------------------
+
+
+def test_alger_variant_returns_a_finite_z_scored_reward(ring_world):
+    op, phi, _, demos, gamma = ring_world
+    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=20, lr=0.01, hidden=(4, 4), l2=0.1, seed=0,
+                              variant="alger", l1=0.1, return_history=True)
+    assert np.isfinite(fit.reward).all()
+    assert fit.reward.mean() == pytest.approx(0.0, abs=1e-9)
+    assert fit.reward.std() == pytest.approx(1.0, rel=1e-9)
+    assert len(fit.history["svf_gap"]) == 20
+    one_hot = irl.deep_maxent_irl(np.eye(op.n_states), op, demos, gamma, epochs=3, hidden=(), variant="alger")
+    assert np.isfinite(one_hot).all() and one_hot.std() == pytest.approx(1.0)
+
+
+def test_alger_update_is_a_sign_step_with_the_penalty_value_subtracted():
+    # Two states, features 0 and 1, one sigmoid unit: with two states the z-scored reward is +-1
+    # whatever the weights, so the hidden gradient is 0 (up to rounding) and only the penalty's
+    # value is left: g = -2 (l1 (|W| + |b|) + l2 (W^2 + b^2)) < 0 for each hidden tensor, so W and b
+    # both fall by lr, W = -0.5 away from zero (weight decay, -l2 W > 0, would raise it).
+    # The output weight's gradient is h^T d = h(0) - h(1) for d = (1, -1), a sign step of lr.
+    w, b, alpha = torch.tensor([[-0.5]]), torch.tensor([0.2]), torch.tensor([1.5])
+    phi, d = torch.tensor([[0.0], [1.0]], dtype=torch.float64), torch.tensor([1.0, -1.0], dtype=torch.float64)
+    params = [p.double().requires_grad_() for p in (w, b, alpha)]
+    h, reward = irl._alger_forward(phi, params)
+    np.testing.assert_allclose(reward.detach().numpy(), [1.0, -1.0])  # alpha > 0, h falls with phi
+    irl._alger_step(params, h.detach(), reward, d, 0.01, 0.1, 0.1)
+    sign_h = np.sign(1 / (1 + np.exp(-0.2)) - 1 / (1 + np.exp(0.3)))  # h(0) - h(1) > 0
+    np.testing.assert_allclose([p.item() for p in params], [-0.5 - 0.01, 0.2 - 0.01, 1.5 + 0.01 * sign_h], atol=1e-6)
+    # Without penalties the hidden gradient is 0 and g / (1e-6 + |g|) leaves W and b where they were.
+    params = [p.double().requires_grad_() for p in (w, b, alpha)]
+    h, reward = irl._alger_forward(phi, params)
+    irl._alger_step(params, h.detach(), reward, d, 0.01, 0.0, 0.0)
+    np.testing.assert_allclose([p.item() for p in params[:2]], [-0.5, 0.2])
+
+
+def test_alger_value_iteration_stops_when_the_last_state_settles():
+    # Branch MDP, reward (0, 1, 0) on arrival; state 2 (the last) is a zero-reward sink, so its value
+    # does not change in the first sweep and iteration stops there: v = (1, 1, 0), the library's
+    # v(s) = max_a sum_s' P (r(s') + gamma v(s')) after one sweep from 0. Then
+    # Q(0, .) = (r(1) + gamma v(1), r(2) + gamma v(2)) = (1 + gamma, 0): far from the converged
+    # (1 / (1 - gamma), 0).
+    gamma = 0.9
+    op = mdp.as_operator(branch())
+    log_policy = irl._alger_policy(op, torch.tensor([0.0, 1.0, 0.0], dtype=torch.float64), gamma, 1e-2)
+    p_to_1 = 1.0 / (1.0 + np.exp(-(1.0 + gamma)))
+    np.testing.assert_allclose(np.exp(log_policy[:, 0].numpy()), [p_to_1, 1 - p_to_1], rtol=1e-12)

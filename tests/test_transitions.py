@@ -1,0 +1,306 @@
+"""Transition estimation (thesis §4.2.4): the compiled kernel against the foundation and by hand,
+the estimator against its per-sample reference, reproducibility, the never-sampled rule, the audit."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from shipstudy import config, states, transitions as T
+from shipstudy.sim import dynamics, world as W
+
+# Chi-square critical values at p = 0.001 (standard tables), by degrees of freedom.
+CHI2_999 = {4: 18.467, 6: 22.458}
+
+
+def _foundation(sits: T.Situations):
+    """Features and states before/after one step, by the NumPy foundation on a batched World."""
+    world = sits.to_world()
+    obs0 = W.observe(world)
+    obs1 = W.observe(W.step(world, sits.next_rudder()))
+    return obs0, obs1, states.encode_observation(obs0), states.encode_observation(obs1)
+
+
+# --- the kernel against the foundation ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("design", ["plain", "stratified"])
+def test_kernel_matches_foundation_on_random_situations(design):
+    sits = T.draw_situations(np.random.default_rng(11), 3000, design)
+    rng = np.random.default_rng(12)
+    sits.yaw_rate = rng.uniform(-1.5, 1.5, len(sits))  # also yaw rates off the sampling rule
+    s0, s1, feats = T.transition_states(sits, with_features=True)
+    obs0, obs1, r0, r1 = _foundation(sits)
+    np.testing.assert_array_equal(s0, r0)
+    np.testing.assert_array_equal(s1, r1)
+    np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-7)
+    assert len(set(r0.tolist())) > 300  # the situations cover many states
+
+
+def test_kernel_matches_foundation_on_edge_situations():
+    # Ships on, just short of (arrives: stops on it) and just beyond the destination; headings
+    # by the wrap at north; a rudder at the port limit moved further to port (clipped).
+    dest = np.array([3000.0, 1000.0])
+    others = np.array([dest, dest - [3.0, 0.0], dest - [0.0, 7.0]])
+    sits = T.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
+                       [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
+    s0, s1, feats = T.transition_states(sits, with_features=True)
+    obs0, obs1, r0, r1 = _foundation(sits)
+    np.testing.assert_array_equal(s0, r0)
+    np.testing.assert_array_equal(s1, r1)
+    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-7)
+    assert (feats[1, 1, 0], feats[1, 0, 0]) == (-27.0, -27.0)
+
+
+# --- hand-worked situations ----------------------------------------------------------------------
+
+
+def test_clear_water_turn_to_starboard_by_hand():
+    # Own heading east (90 deg) with 15 deg rudder and its steady yaw rate K * 15 = 0.75 deg/s,
+    # destination 4 km dead ahead; the ships 4.8-4.9 km astern, steering for the destination at
+    # 6 m/s: the own ship pulls away, so TCPA < 0 for every trace heading and each D_CPA is the
+    # present distance, above the 4200 m cap: a flat trace, max-D_CPA angle 0.
+    others = [[-4900.0, 0.0], [-4800.0, 50.0], [-4800.0, -50.0]]
+    sits = T.make_situations(90.0, 0.75, 5, states.STARBOARD, [4000.0, 0.0], others)
+    s0, s1, feats = T.transition_states(sits, with_features=True)
+    assert s0[0] == states.encode(15.0, 0.0, 4200.0, 0.0)
+    np.testing.assert_allclose(feats[0, 0], [15.0, 0.0, 4200.0, 0.0], atol=1e-9)
+    # Starboard: rudder 27 deg held 1 s. Closed-form Nomoto: psi = 90 + K d t + (r0 - K d) T (1 - e^-t/T).
+    K, Tn = dynamics.NOMOTO_K, dynamics.NOMOTO_T
+    h1 = 90.0 + K * 27 + (0.75 - K * 27) * Tn * (1 - math.exp(-1 / Tn))
+    assert h1 == pytest.approx(90.76, abs=0.001)
+    mean = math.radians((90.0 + h1) / 2)
+    x1, y1 = 9.26 * math.sin(mean), 9.26 * math.cos(mean)
+    dest_angle = math.degrees(math.atan2(4000.0 - x1, -y1)) - h1  # about -0.76 deg: centre window
+    np.testing.assert_allclose(feats[0, 1], [27.0, dest_angle, 4200.0, 0.0], atol=1e-9)
+    assert s1[0] == states.encode(27.0, 0.0, 4200.0, 0.0)
+
+
+def test_head_on_meeting_turning_to_port_by_hand():
+    # Own heading north, rudder amidships, destination 4 km ahead. One ship 4.5 km ahead heading
+    # south for the destination at 6 m/s: closing at 15.26 m/s, TCPA = 294.9 s, D_CPA = 0. Turning
+    # by theta, the miss distance 4500 * 9.26 |sin theta| / |v_rel| grows with |theta|: the trace
+    # is a V with equal maxima at -20 and +20 deg, and the starboard one wins the tie. The other
+    # two ships are 4.8-4.9 km astern, pulling away (capped).
+    others = [[0.0, 4500.0], [0.0, -4900.0], [50.0, -4800.0]]
+    sits = T.make_situations(0.0, 0.0, 3, states.PORT, [0.0, 4000.0], others)
+    s0, s1, feats = T.transition_states(sits, with_features=True)
+    np.testing.assert_allclose(feats[0, 0], [0.0, 0.0, 0.0, 20.0], atol=1e-6)
+    assert s0[0] == states.encode(0.0, 0.0, 0.0, 20.0)
+    # Port: rudder -6 deg for 1 s from zero yaw rate turns the heading through north to
+    # h1 = -0.3 + 0.3 * 30 * (1 - e^(-1/30)) = -0.00495 deg (359.995 wrapped); the destination
+    # is then 0.00495 deg to starboard (the 9.26 m advance is along the track, to 1e-5 deg).
+    h1 = dynamics.nomoto_heading_closed_form(1.0, 0.0, 0.0, -6.0)
+    assert h1 == pytest.approx(-0.00495, abs=1e-5)
+    # D_CPA after the step: the ship 6 m closer (4494 m north), the own ship 9.26 m along the
+    # mean heading h1 / 2, relative velocity (-9.26 sin h1, -6 - 9.26 cos h1); TCPA ~ 294 s is
+    # inside [0, 900], so D_CPA = |p x v| / |v|, about 0.24 m: still the 150 m window.
+    theta = math.radians(h1)
+    px, py = -9.26 * math.sin(theta / 2), 4494.0 - 9.26 * math.cos(theta / 2)
+    vx, vy = -9.26 * math.sin(theta), -6.0 - 9.26 * math.cos(theta)
+    miss = abs(px * vy - py * vx) / math.hypot(vx, vy)
+    assert miss == pytest.approx(4484.74 * math.sin(-theta) * 9.26 / 15.26, rel=0.01)
+    np.testing.assert_allclose(feats[0, 1], [-6.0, -h1, miss, 20.0], atol=1e-4)
+    assert s1[0] == states.encode(-6.0, 0.0, 0.0, 20.0)
+
+
+# --- fast estimator against the per-sample reference ---------------------------------------------
+
+
+@pytest.mark.parametrize("design", ["plain", "stratified"])
+def test_fast_and_reference_give_identical_states_on_the_same_samples(design):
+    sits = T.sample_situations(1500, seed=5, design=design)
+    fast = T.transition_states(sits)
+    ref = T.reference_states(sits)
+    np.testing.assert_array_equal(fast[0], ref[0])
+    np.testing.assert_array_equal(fast[1], ref[1])
+
+
+def _chi2_two_sample(a: np.ndarray, b: np.ndarray) -> float:
+    table = np.stack([a, b]).astype(float)
+    table = table[:, table.sum(axis=0) > 0]
+    expected = table.sum(axis=1, keepdims=True) * table.sum(axis=0) / table.sum()
+    return float(((table - expected) ** 2 / expected).sum())
+
+
+def test_reference_estimator_agrees_statistically_with_the_fast_one():
+    # The reference draws its situations one at a time from the foundation's random encounter,
+    # so its random numbers differ: compare distributions. Each feature's window distribution of
+    # s, and the kind of move (which of dest angle / D_CPA / max-D_CPA angle windows changed).
+    _, ref = T.reference_estimate(2500, seed=3)
+    fast = T.count_transitions(200_000, seed=4, progress=False)
+
+    def summaries(counts):
+        per_state = counts.sum(axis=(1, 2)).reshape(states.SHAPE)
+        marg = [per_state.sum(axis=tuple(j for j in range(4) if j != k)) for k in range(4)]
+        s, a, s1 = np.nonzero(counts)
+        changed = (states.window_indices(s)[:, 1:] != states.window_indices(s1)[:, 1:]) @ [1, 2, 4]
+        moves = np.bincount(changed, weights=counts[s, a, s1], minlength=8)
+        # rudder of s' is exactly the action's window: deterministic
+        assert (states.window_indices(s1)[:, 0] == states.next_rudder_index(states.window_indices(s)[:, 0], a)).all()
+        return marg, np.array([moves[0], moves[1:].sum()])
+
+    (m_ref, mv_ref), (m_fast, mv_fast) = summaries(ref), summaries(fast)
+    assert ref.sum() == 2500
+    for k, (mr, mf) in enumerate(zip(m_ref, m_fast)):
+        assert _chi2_two_sample(mr, mf) < CHI2_999[len(mr) - 1], states.FEATURE_NAMES[k]
+    assert _chi2_two_sample(mv_ref, mv_fast) < 10.83  # 1 dof, p = 0.001
+
+
+# --- reproducibility -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("design", [T.DESIGNS["plain"],
+                                    replace(T.DESIGNS["stratified"], pilot_samples=20_000)])
+def test_same_seed_same_counts_whatever_chunk_size_and_threads(design):
+    n = 3 * T.BLOCK_SIZE + 1234
+    one = T.count_transitions(n, 9, design, chunk_size=T.BLOCK_SIZE, n_workers=1, progress=False)
+    two = T.count_transitions(n, 9, design, chunk_size=4 * T.BLOCK_SIZE, n_workers=2, progress=False)
+    np.testing.assert_array_equal(one, two)
+    assert one.sum() == n
+    # A smaller budget counts the first samples of the larger one.
+    fewer = T.count_transitions(n - 20_000, 9, design, progress=False)
+    assert (fewer <= one).all() and fewer.sum() == n - 20_000
+    other = T.count_transitions(n, 10, design, progress=False)
+    assert not np.array_equal(one, other)
+
+
+# --- the matrix and the never-sampled rule ------------------------------------------------------
+
+
+def test_rows_sum_to_one_and_never_sampled_pairs_follow_the_rudder_shift_rule():
+    P, counts = T.estimate(20_000, seed=2, progress=False)
+    assert P.shape == (states.N_STATES, states.N_ACTIONS, states.N_STATES)
+    np.testing.assert_allclose(P.sum(axis=2), 1.0, atol=1e-12)
+    unsampled = T.unsampled_pairs(counts)
+    assert 0 < len(unsampled) < states.N_STATES * states.N_ACTIONS  # 20k samples leave gaps
+    for s, a in unsampled[:50]:
+        target = np.flatnonzero(P[s, a])
+        assert len(target) == 1 and P[s, a, target[0]] == 1.0
+        w, w1 = states.window_indices(s), states.window_indices(target[0])
+        assert w1[0] == states.next_rudder_index(w[0], a)  # rudder moved by the action
+        assert (w1[1:] == w[1:]).all()  # the other features held
+    sampled = counts.sum(axis=2) > 0
+    np.testing.assert_allclose(P[sampled], (counts / np.maximum(counts.sum(2, keepdims=True), 1))[sampled])
+
+
+def test_rudder_shift_rule_at_the_limits():
+    fb = T.fallback_next_state()
+    hard_port = states.encode(-27.0, 12.0, 750.0, -6.0)
+    assert fb[hard_port, states.PORT] == hard_port  # cannot go further
+    assert fb[hard_port, states.STARBOARD] == states.encode(-15.0, 12.0, 750.0, -6.0)
+    assert (fb[:, states.KEEP] == np.arange(states.N_STATES)).all()
+    counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
+    counts[hard_port, states.KEEP, 7] = 3
+    counts[hard_port, states.KEEP, 9] = 1
+    P = T.transition_matrix(counts)
+    assert P[hard_port, states.KEEP, 7] == 0.75 and P[hard_port, states.KEEP, 9] == 0.25
+    assert P[hard_port, states.STARBOARD, fb[hard_port, states.STARBOARD]] == 1.0
+
+
+# --- the stratified design ----------------------------------------------------------------------------
+
+
+def test_stratified_destination_angle_is_uniform_over_windows_and_within_them():
+    sits = T.draw_situations(np.random.default_rng(1), 70_000, "stratified")
+    world = sits.to_world()
+    angle = W.observe(world)[:, 1]
+    windows = states.feature_windows(0.0, angle, 0.0, 0.0)[:, 1]
+    per_window = np.bincount(windows, minlength=7)
+    assert _chi2_two_sample(per_window, np.full(7, 10_000)) < CHI2_999[6]
+    inner = angle[windows == 4]  # window 12 deg: (6, 22], uniform inside
+    np.testing.assert_allclose(np.histogram(inner, bins=4, range=(6, 22))[0] / inner.size, 0.25, atol=0.03)
+
+
+def test_thinning_keeps_rare_states_and_the_share_asked_for():
+    design = T.DESIGNS["stratified"]
+    accept = T.acceptance_table(design, seed=0)
+    assert accept.shape == (states.N_STATES,) and (accept > 0).all() and (accept <= 1).all()
+    sits = T.sample_situations(50_000, seed=0, design=design)
+    s0, s1 = T.transition_states(sits, accept=accept)
+    kept = s1 >= 0
+    assert kept.mean() == pytest.approx(design.keep_rate, abs=0.05)
+    np.testing.assert_array_equal(kept, sits.u < accept[s0])  # thinning depends on the state only
+    ref = T.reference_states(sits.take(np.flatnonzero(kept)[:300]))
+    np.testing.assert_array_equal(ref[1], s1[kept][:300])
+
+
+def test_stratified_design_covers_better_and_estimates_the_same_rows():
+    # Both knobs reweight by the state alone, so the rows must agree within sampling noise.
+    table, counts = T.compare_designs(300_000, seed=1, progress=False)
+    plain, strat = table.loc["plain"], table.loc["stratified"]
+    assert strat["samples"] == plain["samples"] == 300_000
+    assert strat["pairs_below"] < 0.5 * plain["pairs_below"]
+    assert strat["states_below"] < plain["states_below"]
+    assert strat["kl_to_uniform"] < 0.5 * plain["kl_to_uniform"]
+    test = T.homogeneity_test(counts["plain"], counts["stratified"], min_samples=30)
+    assert test["pairs"] > 100 and test["p_value"] > 1e-3
+
+
+# --- audit numbers -----------------------------------------------------------------------------------
+
+
+def test_coverage_of_hand_built_counts():
+    counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
+    counts[np.arange(states.N_STATES), 1, np.arange(states.N_STATES)] = 40  # uniform, keep only
+    cov = T.coverage(counts)
+    assert cov["kl_to_uniform"] == pytest.approx(0.0, abs=1e-12)
+    assert cov["effective_states"] == pytest.approx(states.N_STATES)
+    assert cov["states_below"] == 0 and cov["pairs_below"] == cov["pairs_unsampled"] == 2 * states.N_STATES
+    counts[:] = 0
+    counts[5, 0, 6] = 100
+    cov = T.coverage(counts)
+    assert cov["kl_to_uniform"] == pytest.approx(math.log(states.N_STATES))
+    assert cov["effective_states"] == pytest.approx(1.0)
+    table = T.state_table(counts)
+    assert table.loc[5, "samples"] == 100 and not table.loc[5, "reliable"]
+    assert table.loc[5, "worst_row_error"] == np.inf  # actions 1 and 2 never sampled
+    counts[5, 1:, 6] = 50
+    table = T.state_table(counts)
+    assert table.loc[5, "reliable"] and table.loc[5, "worst_row_error"] == 0.0  # certain rows
+    counts[5, 2, 7] = 50  # row (5, 2): two next states, 50 each
+    expected = 0.5 * 2 * math.sqrt(2 * 0.25 / (math.pi * 100))
+    assert T.state_table(counts).loc[5, "worst_row_error"] == pytest.approx(expected)
+
+
+def test_homogeneity_test_tells_same_from_different_rows():
+    rng = np.random.default_rng(0)
+    p = rng.dirichlet(np.ones(6), size=200)
+    q = np.roll(p, 1, axis=1)
+
+    def sample(prob):
+        counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int64)
+        for s in range(200):
+            counts[s, 0, :6] = rng.multinomial(500, prob[s])
+        return counts
+
+    a, b = sample(p), sample(p)
+    assert T.homogeneity_test(a, b)["p_value"] > 1e-3
+    assert T.homogeneity_test(a, sample(q))["p_value"] < 1e-9
+
+
+# --- the stored artifact ----------------------------------------------------------------------------
+
+
+def test_load_or_build_stores_and_reuses_the_counts(tmp_path, monkeypatch):
+    monkeypatch.setattr(config, "INTERIM", tmp_path)
+    prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
+    P, counts, record = T.load_or_build(prof, verbose=False)
+    assert T.artifact_path(prof).exists() and record["params"]["n_samples"] == 5000
+    assert record["meta"]["n_unsampled_pairs"] == len(T.unsampled_pairs(counts))
+    np.testing.assert_array_equal(counts, T.count_transitions(5000, 3, progress=False))
+    np.testing.assert_allclose(P.sum(axis=2), 1.0)
+    stamp = T.artifact_path(prof).stat().st_mtime_ns
+    P2, counts2, _ = T.load_or_build(prof, verbose=False)
+    assert T.artifact_path(prof).stat().st_mtime_ns == stamp  # loaded, not rebuilt
+    np.testing.assert_array_equal(counts2, counts)
+    np.testing.assert_array_equal(P2, P)
+
+
+def test_bad_budget_is_refused():
+    with pytest.raises(ValueError, match="n_samples"):
+        T.count_transitions(-1, 0)
+    with pytest.raises(ValueError, match="design"):
+        T.count_transitions(10, 0, design="clever")
