@@ -202,7 +202,7 @@ def time_numpy_epochs(P, phi, demos, gamma, horizon, n_epochs, hidden) -> tuple[
     return statistics.median(times), np.abs(check - first).max()
 
 
-def main() -> None:
+def parse_args() -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--epochs", type=int, default=200)
     parser.add_argument("--horizon", type=int, default=100)
@@ -215,13 +215,26 @@ def main() -> None:
     parser.add_argument("--nnz", type=int, default=20)
     parser.add_argument("--gamma", type=float, default=0.9)
     parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args()
+    return parser.parse_args()
+
+
+def fit_runs(phi, op, demos, gamma, epochs, horizon) -> dict:
+    """The fits timed for one state representation, by name."""
+    common = dict(epochs=epochs, horizon=horizon, return_history=True)
+    return {
+        "deep (wulfmeier)": lambda: irl.deep_maxent_irl(phi, op, demos, gamma, **common),
+        "linear maxent": lambda: irl.maxent_irl(phi, op, demos, gamma, **common),
+        "deep (alger)": lambda: irl.deep_maxent_irl(phi, op, demos, gamma, hidden=(3, 3), variant="alger", **common),
+    }
+
+
+def main() -> None:
+    args = parse_args()
     torch.set_num_threads(args.threads)
     if args.solver_threads is not None:
         mdp.SOLVER_THREADS = args.solver_threads or args.threads
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads ({mdp.SOLVER_THREADS} in the MDP solver), "
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads ({mdp.SOLVER_THREADS} in the IRL fits), "
           f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f} at start")
-
     P, demos, source = load_problem(args)
     print(f"inputs: {source}")
     began = time.perf_counter()
@@ -234,32 +247,25 @@ def main() -> None:
     irl.deep_maxent_irl(representations["4-feature"], op, demos, g, epochs=2, horizon=h)  # warm up torch
 
     print(f"full fits ({e} epochs, horizon {h}), medians of {args.repeats}:")
-    rows = []
+    deep = {}
     for name, phi in representations.items():
-        runs = {
-            "deep (wulfmeier)": lambda: irl.deep_maxent_irl(phi, op, demos, g, epochs=e, horizon=h, return_history=True),
-            "linear maxent": lambda: irl.maxent_irl(phi, op, demos, g, epochs=e, horizon=h, return_history=True),
-            "deep (alger)": lambda: irl.deep_maxent_irl(phi, op, demos, g, epochs=e, horizon=h, hidden=(3, 3),
-                                                         variant="alger", return_history=True),
-        }
-        for method, run in runs.items():
+        for method, run in fit_runs(phi, op, demos, g, e, h).items():
             t = time_fit(run, args.repeats)
-            rows.append((name, method, t))
+            deep[name] = deep.get(name, t)  # the first method is deep (wulfmeier)
             print(f"  {name:9s} {method:17s} epoch {t['epoch'] * 1e3:6.1f} ms   fit {t['fit']:6.2f} s wall, "
                   f"{t['cpu']:6.2f} s CPU   (load {os.getloadavg()[0]:.1f})")
-
     solver = time_solver_threads(op, demos, g, h, args.threads)
-    print("one MaxEnt forward-backward: " + ", ".join(f"{n} solver thread(s) {s * 1e3:.1f} ms" for n, s in solver.items()))
+    timings = ", ".join(f"{n} solver thread(s) {seconds * 1e3:.1f} ms" for n, seconds in solver.items())
+    print(f"one MaxEnt forward-backward: {timings}")
 
     print(f"NumPy loop reference ({args.numpy_epochs} epochs, 4-feature, deep (wulfmeier)) ...")
     np_epoch, gap = time_numpy_epochs(P, representations["4-feature"], demos, g, h, args.numpy_epochs, (32, 32))
     print(f"  NumPy loops: epoch {np_epoch:.2f} s, fit ({e} epochs, extrapolated) {np_epoch * e:.0f} s; "
           f"its E[mu] matches shipstudy.mdp to {gap:.1e}")
-    for name, method, t in rows:
-        if method == "deep (wulfmeier)":
-            verdict = "meets" if t["fit"] < FLOOR_SECONDS else "MISSES"
-            print(f"  {name}: torch epoch {np_epoch / t['epoch']:.0f}x faster than the NumPy loops; "
-                  f"full fit {t['fit']:.2f} s wall {verdict} the {FLOOR_SECONDS:.0f} s floor")
+    for name, t in deep.items():
+        verdict = "meets" if t["fit"] < FLOOR_SECONDS else "MISSES"
+        print(f"  {name} deep (wulfmeier): torch epoch {np_epoch / t['epoch']:.0f}x faster than the NumPy loops; "
+              f"full fit {t['fit']:.2f} s wall ({t['cpu']:.2f} s CPU) {verdict} the {FLOOR_SECONDS:.0f} s floor")
     print(f"load average {os.getloadavg()[0]:.2f} at end")
 
 

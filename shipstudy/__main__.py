@@ -27,23 +27,17 @@ COMMANDS = {
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     parser = argparse.ArgumentParser(prog="python -m shipstudy", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
+    chosen = next((a for a in argv if not a.startswith("-")), None)
     for name, (module, help_text) in COMMANDS.items():
         p = sub.add_parser(name, help=help_text)
-        p.set_defaults(_module=module)
-        try:
+        if name == chosen:  # import only the chosen command's stage: one broken stage breaks no other
             importlib.import_module(module).add_arguments(p)
-        except ModuleNotFoundError as err:
-            if err.name != module:
-                raise
-            p.set_defaults(_missing=True)
     args = parser.parse_args(argv)
-    if getattr(args, "_missing", False):
-        print(f"error: command {args.command!r} is not available in this version", file=sys.stderr)
-        return 2
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
+        return int(importlib.import_module(COMMANDS[args.command][0]).run(args) or 0)
     except InputError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

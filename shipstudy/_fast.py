@@ -8,12 +8,19 @@ a :class:`~shipstudy.sim.world.World` of one situation:
 2. one simulator step with the rudder the action selects (:func:`shipstudy.sim.world.step`);
 3. the four features and the state after the step.
 
+Between 1 and 2, a sample may be thinned out by its first state (the stratified design of
+:mod:`shipstudy.transitions`): it is kept when its uniform draw is below ``accept[state]``, and
+otherwise stops there with next state -1. The samples are split into contiguous lanes shared out
+among numba's threads; each lane owns its scratch arrays, so the threads share nothing they write.
+
 The arithmetic follows the foundation operation by operation, so the results agree to rounding:
 the deliberate differences save trigonometry: the own velocity on the 41 headings of the D_CPA
 trace is the velocity on the actual heading rotated by the trace angle (four products instead of
 ``sin`` and ``cos`` 41 times; exact at relative heading 0), and another ship's velocity is its
-speed times the unit vector to its destination instead of ``sin`` and ``cos`` of the bearing. ``tests/test_transitions.py``
-checks states equal and features ``allclose`` against the foundation on random situations.
+speed times the unit vector to its destination instead of ``sin`` and ``cos`` of the bearing.
+Both change results by rounding only (features agree to about 1e-11 m and deg).
+``tests/test_transitions.py`` checks states equal and features ``allclose`` against the
+foundation on random and edge situations.
 
 The situations are those of :mod:`shipstudy.transitions`: the own ship at the origin, the other
 ships steering straight at the own ship's destination.

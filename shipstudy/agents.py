@@ -199,15 +199,16 @@ class ShipTask:
 
     decision_interval: int = 5
     """Seconds per decision of the agent (the rudder moves at most one window per decision)."""
-    gamma: float = 0.99
-    """Discount per second (per decision: ``gamma ** decision_interval``)."""
+    gamma: float = 0.995
+    """Discount per second (per decision: ``gamma ** decision_interval``): a horizon of about 200 s,
+    the time of a turn and a crossing."""
     channel_penalty: float = -1.0
     """Reward on leaving the channel, in units of the scaled reward's range (thesis §4.2.2)."""
     channel_share: float = 0.3
     """Share of training episodes that are channel situations (when the school's runs exist)."""
     max_vessels: int = 3
     """Most other ships of a random encounter."""
-    n_envs: int = 64
+    n_envs: int = 32
     """Environments stepped as one batch."""
 
     def to_dict(self) -> dict:
@@ -237,38 +238,409 @@ def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = No
     return vecenv.DecisionInterval(base, task.decision_interval, task.gamma)
 
 
-def training_sampler(prof: config.Profile, task: ShipTask):
-    """The mixture of random encounters and (if the school's runs are there) channel situations.
+def channel_source(prof: config.Profile) -> dict | None:
+    """Which runs the channel situations come from: the kept runs of the training split.
 
     Returns:
-        ``(sampler, description)``: the sampler (with a ``max_vessels`` attribute) and a dict of
-        what it draws from, for the artifact's parameters.
+        ``{"dataset": fingerprint, "runs": [run ids], "map": "eurogeul"}``, or None when the school's
+        data cannot be made here (the DQNs then train on open-water encounters alone).
     """
-    encounters = vecenv.encounter_sampler(None, task.max_vessels)
-    channel = channel_situations(prof)
-    if channel is None or task.channel_share <= 0:
-        sampler, desc = encounters, {"channel": None}
-    else:
-        sampler = vecenv.mixture_sampler([(1.0 - task.channel_share, encounters), (task.channel_share, channel)])
-        desc = {"channel": channel.description}
-    sampler.max_vessels = max(task.max_vessels, channel.max_vessels if channel else 0)
-    return sampler, {**desc, "encounters": vecenv.encounter_parameters()}
-
-
-def channel_situations(prof: config.Profile) -> vecenv.ChannelSituations | None:
-    """Channel situations from the training split of the school's kept runs, or None without them."""
     try:
-        from shipstudy import demonstrations, logs, maps, school
+        from shipstudy import demonstrations
     except ImportError:
         return None
-    dataset_dir = school.ensure_dataset(prof)
     demos, record = demonstrations.load_or_build(prof)
-    train_ids = set(np.asarray(demos["run_ids"])[~np.asarray(demos["held_out"], bool)].tolist())
-    dataset = logs.load_dataset(dataset_dir, trajectory_length=prof.trajectory_length)
-    runs = [r for r in dataset.runs if r.run_id in train_ids]
-    if not runs:
-        return None
-    out = vecenv.ChannelSituations(runs, maps.channel_polygon("eurogeul"))
-    out.description = {"dataset": logs.fingerprint(dataset_dir), "runs": sorted(train_ids),
-                       "map": "eurogeul", **out.parameters()}
-    return out
+    held = np.asarray(demos["held_out"], bool)
+    runs = sorted(np.asarray(demos["run_ids"])[~held].tolist())
+    return {"dataset": record["params"]["dataset"], "runs": runs, "map": "eurogeul"} if runs else None
+
+
+def channel_situations(prof: config.Profile, source: dict) -> vecenv.ChannelSituations:
+    """The channel situations of :func:`channel_source`'s runs (reads the school's logs)."""
+    from shipstudy import logs, maps, school
+
+    dataset = logs.load_dataset(school.ensure_dataset(prof), trajectory_length=prof.trajectory_length)
+    runs = [r for r in dataset.runs if r.run_id in set(source["runs"])]
+    return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source)
+
+
+def situations_parameters(prof: config.Profile, task: ShipTask) -> dict:
+    """What the training episodes are drawn from, for an artifact's parameters."""
+    source = channel_source(prof) if task.channel_share > 0 else None
+    channel = None if source is None else vecenv.ChannelSituations([], None, description=source).parameters()
+    return {"encounters": vecenv.encounter_parameters(), "max_vessels": task.max_vessels,
+            "channel_share": task.channel_share if source else 0.0, "channel": channel}
+
+
+def training_sampler(prof: config.Profile, task: ShipTask, situations: dict):
+    """The mixture of random encounters and channel situations that :func:`situations_parameters` describes.
+
+    Returns:
+        ``(sampler, n_slots)``: the scenario sampler and the most other ships it gives.
+    """
+    encounters = vecenv.encounter_sampler(None, task.max_vessels)
+    if situations["channel"] is None:
+        return encounters, task.max_vessels
+    channel = channel_situations(prof, situations["channel"])
+    share = situations["channel_share"]
+    return (vecenv.mixture_sampler([(1.0 - share, encounters), (share, channel)]),
+            max(task.max_vessels, channel.max_vessels))
+
+
+def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, seed: int | None = None,
+               **overrides) -> dqn.DQNConfig:
+    """The DQN hyper-parameters of a ship agent for a budget of ``steps`` simulator seconds.
+
+    Args:
+        prof: the profile (budget ``prof.dqn_steps`` and seed when not given).
+        task: the task (decisions per second, discount).
+        steps: simulator steps of training, all environments together (default ``prof.dqn_steps``).
+        seed: default: derived from the profile's seed.
+        overrides: other :class:`~shipstudy.dqn.DQNConfig` fields.
+    """
+    seconds = prof.dqn_steps if steps is None else int(steps)
+    decisions = max(task.n_envs, seconds // task.decision_interval)
+    base = dqn.DQNConfig(
+        total_steps=decisions, n_envs=task.n_envs, seed=_seed(prof) if seed is None else int(seed),
+        gamma=task.gamma ** task.decision_interval, n_step=DQN_N_STEP,
+        terminal_value=-1.0 / (1.0 - task.gamma), learning_starts=min(2_000, decisions // 10),
+        buffer_size=200_000, batch_size=256, train_frequency=2, target_update_interval=500,
+        temperature_start=1.0, temperature_end=0.01)
+    return replace(base, **overrides)
+
+
+DQN_N_STEP = 3
+"""Decisions of real reward per TD target of the ship DQNs."""
+
+
+def _seed(prof: config.Profile) -> int:
+    return int(np.random.SeedSequence([prof.seed, SEED_STREAM]).generate_state(1)[0])
+
+
+EVAL_EPISODES = {"full": 200, "quick": 20}
+"""Held-out encounters per family (open water, one ship) a DQN is scored on after training, per profile."""
+EVAL_SEED = 2_024_001
+"""Seed of the held-out evaluation encounters (training draws from other generators)."""
+
+
+def evaluate_encounters(agent_policy, table: np.ndarray, task: ShipTask, n_vessels: int,
+                        episodes: int = 100, seed: int = EVAL_SEED) -> dict[str, float]:
+    """Success, collision and truncation rates of a greedy DQN policy on fresh random encounters.
+
+    Args:
+        agent_policy: ``obs (B, 4) -> actions (B,)`` (e.g. ``QNetwork.greedy``), one action per decision.
+        table: the reward per state (only for the returns).
+        n_vessels: other ships per encounter (0: open water).
+        episodes: number of episodes, played as one batch.
+        seed: seeds the encounters; not a training seed.
+
+    Returns:
+        ``{"success", "collision", "truncated", "mean_length_s"}``.
+    """
+    env = ship_env(table, vecenv.encounter_sampler(n_vessels, max(n_vessels, 1)), task, n_envs=episodes,
+                   n_slots=max(n_vessels, 1))
+    out = dqn.evaluate(agent_policy, env, seed)
+    return {"success": float(out["success"].mean()), "collision": float(out["collided"].mean()),
+            "truncated": float(out["truncated"].mean()), "mean_length_s": float(out["length"].mean())}
+
+
+def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Profile,
+                    progress: bool) -> tuple[dict, dict]:
+    """Train a ship DQN on a reward per state; arrays (checkpoint, curves) and meta (timing, evaluation)."""
+    task = ShipTask(**params["task"])
+    cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
+    sampler, n_slots = training_sampler(prof, task, params["situations"])
+    env = ship_env(table, sampler, task, n_slots=n_slots)
+    result = dqn.train(env, cfg, progress=progress, description=name)
+    episodes = prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))
+    meta = {"seconds": result.seconds, "steps_per_second": cfg.total_steps * task.decision_interval / result.seconds,
+            "evaluation": {f"{n}-ships": evaluate_encounters(result.q_network.greedy, table, task, n, episodes)
+                           for n in (0, 1)}}
+    return dqn.to_arrays(result), meta
+
+
+def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
+    """Train the earlier baseline's DQN (:mod:`shipstudy.penttinen`)."""
+    task = ShipTask(**params["task"])
+    cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
+    sampler, n_slots = training_sampler(prof, task, params["situations"])
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(task.n_envs, sampler, n_slots=n_slots))
+    result = dqn.train(env, cfg, progress=progress, description="penttinen")
+    return dqn.to_arrays(result), {"seconds": result.seconds,
+                                   "steps_per_second": cfg.total_steps / result.seconds}
+
+
+# ---------------------------------------------------------------------------------------------
+# Behavioural cloning and the tabular policies
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class BCConfig:
+    """Hyper-parameters of behavioural cloning."""
+
+    hidden: tuple[int, ...] = (64, 64)
+    """Hidden layers of the classifier (the Q-network's MLP, its outputs read as logits)."""
+    epochs: int = 30
+    """Passes over the expert samples."""
+    batch_size: int = 1024
+    """Samples per gradient step."""
+    learning_rate: float = 1e-3
+    """Adam step size."""
+    mirror: bool = True
+    """Add the mirrored samples (port and starboard swapped), as the demonstrations do."""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
+             progress: bool = False) -> tuple[dqn.QNetwork, np.ndarray]:
+    """A classifier from expert features ``(N, 4)`` to their actions ``(N,)`` by cross-entropy.
+
+    Returns:
+        ``(classifier, losses)``: the network (``greedy`` gives the most likely action) and the
+        mean training loss of every epoch ``(epochs,)``.
+    """
+    from tqdm.auto import tqdm
+
+    torch.set_num_threads(1)  # small networks: one thread is fastest, and it leaves the other core free
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    net = dqn.QNetwork(4, states.N_ACTIONS, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
+    x = torch.as_tensor(np.asarray(phi, np.float32))
+    y = torch.as_tensor(np.asarray(actions, np.int64))
+    losses = []
+    for _ in tqdm(range(cfg.epochs), desc="bc", disable=not progress):
+        order = torch.from_numpy(rng.permutation(len(y)))
+        total = 0.0
+        for start in range(0, len(y), cfg.batch_size):
+            i = order[start:start + cfg.batch_size]
+            loss = nn.functional.cross_entropy(net(x[i]), y[i])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += float(loss.detach()) * len(i)
+        losses.append(total / len(y))
+    return net.eval(), np.array(losses)
+
+
+def _train_bc(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
+    from shipstudy import demonstrations
+
+    cfg = BCConfig(**{**params["bc"], "hidden": tuple(params["bc"]["hidden"])})
+    phi, actions, _ = demonstrations.expert_samples(prof, split="train", mirror=cfg.mirror)
+    start = time.perf_counter()
+    net, losses = train_bc(phi, actions, cfg, params["seed"], progress)
+    held_phi, held_actions, _ = demonstrations.expert_samples(prof, split="held_out")
+    accuracy = float((net.greedy(held_phi) == held_actions).mean()) if len(held_actions) else float("nan")
+    arrays = {**dqn.network_arrays(net), "loss/epoch_loss": losses}
+    return arrays, {"seconds": time.perf_counter() - start, "samples": int(len(actions)),
+                    "held_out_accuracy": accuracy,
+                    "held_out_keep_share": float((held_actions == states.KEEP).mean()) if len(held_actions) else float("nan")}
+
+
+TABULAR_GAMMA = ShipTask.gamma
+"""Discount per second of the exact tabular policies (the ship DQNs' per-second discount)."""
+
+
+def _build_tabular(table: np.ndarray, prof: config.Profile) -> tuple[dict, dict]:
+    from shipstudy import mdp, transitions
+
+    P, _, _ = transitions.load_or_build(prof)
+    start = time.perf_counter()
+    values, q = mdp.value_iteration(P, table, TABULAR_GAMMA)
+    return {"policy": q.argmax(axis=1), "values": values, "q": q}, {"seconds": time.perf_counter() - start}
+
+
+# ---------------------------------------------------------------------------------------------
+# Rewards, parameters, building and loading by name
+# ---------------------------------------------------------------------------------------------
+
+
+def learned_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
+    """The Deep-IRL reward per state ``(N_STATES,)`` and its record, fitted first if needed.
+
+    From :func:`shipstudy.learned_reward.load_or_build_reward` (the study's default fit settings).
+    """
+    from shipstudy import learned_reward as stage
+
+    reward, record = stage.load_or_build_reward(prof)
+    return np.asarray(reward, float), record
+
+
+def ground_truth_reward(prof: config.Profile | None = None) -> tuple[np.ndarray, dict]:
+    """The school's hidden reward per state (:func:`shipstudy.groundtruth.reward_vector`), for references."""
+    from shipstudy import groundtruth
+
+    return groundtruth.reward_vector(), {"params": {"source": "shipstudy.groundtruth.reward_vector"}}
+
+
+def _reward_params(table: np.ndarray, record: dict) -> dict:
+    return {"fingerprint": reward_fingerprint(table), "record": (record or {}).get("params")}
+
+
+def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
+    task = ShipTask()
+    table, record = reward_fn(prof)
+    return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "task": task.to_dict(),
+             "dqn": dqn_config(prof, task, steps, seed).to_dict(),
+             "situations": situations_parameters(prof, task)}, table)
+
+
+def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None) -> dqn.DQNConfig:
+    """The earlier baseline's DQN hyper-parameters: one decision per second, 15 actions."""
+    total = max(task.n_envs, prof.dqn_steps if steps is None else int(steps))
+    return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs, seed=_seed(prof) + 1 if seed is None else int(seed),
+                         gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
+                         train_frequency=4, target_update_interval=1_000, temperature_start=1.0,
+                         temperature_end=0.01)
+
+
+def _penttinen_params(prof, steps, seed) -> dict:
+    task = replace(ShipTask(), decision_interval=1)
+    constants = {k: getattr(penttinen, k) for k in (
+        "RISK_DCPA_M", "RISK_TCPA_S", "DISTANCE_CAP_M", "AUTOPILOT_KP", "AUTOPILOT_KD", "AUTOPILOT_LIMIT",
+        "COLLISION_PENALTY", "CLOSING_WEIGHT", "COLREGS_PENALTY", "HEAD_ON_SECTOR_DEG", "ABAFT_BEAM_DEG",
+        "COURSE_WEIGHT", "CLEARED_BONUS")}
+    return {"agent": "penttinen", "format": FORMAT, "task": task.to_dict(), "reward": constants,
+            "dqn": penttinen_config(prof, task, steps, seed).to_dict(),
+            "situations": situations_parameters(prof, task)}
+
+
+def _bc_params(prof, steps, seed) -> dict:
+    from shipstudy import demonstrations
+
+    _, record = demonstrations.load_or_build(prof)
+    return {"agent": "bc", "format": FORMAT, "bc": BCConfig().to_dict(), "demonstrations": record["params"],
+            "seed": _seed(prof) + 2 if seed is None else int(seed)}
+
+
+def _tabular_params(name, prof, reward_fn) -> tuple[dict, np.ndarray]:
+    from shipstudy import transitions
+
+    table, record = reward_fn(prof)
+    return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "gamma": TABULAR_GAMMA,
+             "transitions": transitions.artifact_params(prof.n_transition_samples, prof.seed)}, table)
+
+
+def artifact_path(name: str, prof: config.Profile | None = None):
+    """``data/processed/PROFILE/agent-NAME.npz``."""
+    return config.processed_path(f"agent-{name}.npz", prof or config.profile())
+
+
+def _check_name(name: str) -> None:
+    if name not in AGENT_NAMES + EXTRA_AGENTS:
+        raise InputError(f"unknown agent {name!r}: choose one of {', '.join(AGENT_NAMES + EXTRA_AGENTS)}")
+
+
+def _plan(name: str, prof: config.Profile, steps=None, seed=None):
+    """``(params, build)`` of an agent's artifact: what determines it and how to make it."""
+    if name in ("irl-dqn", "gt-dqn"):
+        params, table = _dqn_params(name, prof, steps, seed, learned_reward if name == "irl-dqn" else ground_truth_reward)
+        return params, lambda progress: _train_ship_dqn(name, table, params, prof, progress)
+    if name == "penttinen":
+        params = _penttinen_params(prof, steps, seed)
+        return params, lambda progress: _train_penttinen(params, prof, progress)
+    if name == "bc":
+        params = _bc_params(prof, steps, seed)
+        return params, lambda progress: _train_bc(params, prof, progress)
+    params, table = _tabular_params(name, prof, learned_reward if name == "irl-tabular" else ground_truth_reward)
+    return params, lambda progress: _build_tabular(table, prof)
+
+
+def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
+    if name in ("irl-tabular", "oracle"):
+        return TabularAgent(arrays["policy"], name)
+    net = dqn.q_network_from_arrays(arrays)
+    if name == "bc":
+        return BCAgent(net)
+    if name == "penttinen":
+        return PenttinenAgent(net)
+    return QAgent(net, record["params"]["task"]["decision_interval"], name)
+
+
+def build(name: str, prof: config.Profile | None = None, steps: int | None = None, seed: int | None = None,
+          force: bool = False, progress: bool = True) -> tuple[dict, dict]:
+    """Train (or build) an agent's artifact unless an up-to-date one exists.
+
+    Args:
+        name: one of :data:`AGENT_NAMES` (or :data:`EXTRA_AGENTS`); ``expert`` needs no artifact.
+        prof: the profile (default ``$PROFILE``).
+        steps: DQN training budget in simulator steps (default ``prof.dqn_steps``).
+        seed: training seed (default derived from the profile's).
+        force: train again even if the artifact is up to date.
+        progress: tqdm bars.
+
+    Returns:
+        ``(arrays, record)`` of the artifact (``{}, {}`` for ``expert``).
+    """
+    _check_name(name)
+    prof = prof or config.profile()
+    if name == "expert":
+        return {}, {}
+    params, make = _plan(name, prof, steps, seed)
+    path = artifact_path(name, prof)
+    if force and path.exists():
+        path.unlink()
+    return artifacts.load_or_build(path, params, lambda: make(progress))
+
+
+def load(name: str, prof: config.Profile | None = None, train_if_missing: bool = True) -> Agent:
+    """The agent ``name``, trained first if its artifact is missing or stale (and ``train_if_missing``).
+
+    Raises:
+        InputError: for an unknown name (the message lists the names), or a missing or stale
+            artifact with ``train_if_missing=False``.
+    """
+    _check_name(name)
+    prof = prof or config.profile()
+    if name == "expert":
+        return ExpertAgent(_seed(prof) + 3)
+    params, _ = _plan(name, prof)
+    path = artifact_path(name, prof)
+    if not artifacts.is_fresh(path, params):
+        if not train_if_missing:
+            why = "missing" if artifacts.read_params(path) is None else "stale (made with other parameters)"
+            raise InputError(f"{path}: the {name!r} agent's artifact is {why}; train it with "
+                             f"`python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
+        arrays, record = build(name, prof)
+    else:
+        arrays, record = artifacts.load(path)
+    return _from_arrays(name, arrays, record)
+
+
+def training_record(name: str, prof: config.Profile | None = None) -> tuple[dict, dict]:
+    """The arrays (checkpoint, curves) and record of a trained agent, trained first if needed."""
+    load(name, prof)
+    return artifacts.load(artifact_path(name, prof or config.profile()))
+
+
+# ---------------------------------------------------------------------------------------------
+# Command line: python -m shipstudy train --agent NAME [--steps N] [--seed S]
+# ---------------------------------------------------------------------------------------------
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``python -m shipstudy train``."""
+    parser.add_argument("--agent", required=True, help=f"one of {', '.join(AGENT_NAMES + EXTRA_AGENTS)}")
+    parser.add_argument("--steps", type=int, default=None,
+                        help="DQN training budget in simulator steps (default: the profile's dqn_steps)")
+    parser.add_argument("--seed", type=int, default=None, help="training seed (default: from the profile's seed)")
+    parser.add_argument("--force", action="store_true", help="train again even if an up-to-date artifact exists")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Train the agent and print where it went and how it did."""
+    _check_name(args.agent)
+    if args.steps is not None and args.steps < 1:
+        raise InputError(f"--steps must be a positive number of simulator steps, got {args.steps}")
+    prof = config.profile()
+    _, record = build(args.agent, prof, args.steps, args.seed, args.force, progress=not args.quiet)
+    path = artifact_path(args.agent, prof)
+    print(f"{args.agent}: {path if args.agent != 'expert' else 'nothing to train (the school model)'}")
+    for key, value in (record or {}).get("meta", {}).items():
+        print(f"  {key}: {value}")
+    return 0

@@ -4,8 +4,10 @@ The thesis's students sailed the approach to Rotterdam in the Aboa Mare simulato
 takes the channel from the Dutch North Sea shipping-areas chart (``../shared/data/charts/``, see
 ``ORIGIN.md``): the feature ``DW route naar Europoort`` is the Eurogeul, the deep-water route
 into Rotterdam, drawn as two polygons. Its eastern polygon runs straight on a bearing of about
-80.5 deg for some 45 km before it bends north-east into the Maas precautionary area; a west-east
-section of it is the school's channel.
+82 deg for some 45 km before it bends into the Maas precautionary area; a 42.6 km west-east
+section of it is the school's channel. The fairway is 1.2 km wide (1199-1200 m measured across
+the route every kilometre), except where its south edge bulges out to about 3 km wide, 17-23 km
+from the section's west end.
 
 :func:`channel_section` clips that polygon between two cross lines perpendicular to the route
 and simplifies it with Douglas-Peucker (:func:`douglas_peucker`, written here); :func:`write_map`
@@ -241,7 +243,8 @@ def map_text(section: ChannelSection, chart: Path | str = DEFAULT_CHART,
         f"  Chart '{Path(chart).name}' (Dutch North Sea shipping areas 2021), feature '{FEATURE}'",
         f"  (the Eurogeul deep-water route into Rotterdam), its eastern polygon of",
         f"  {section.n_source_vertices} vertices cut between two cross lines perpendicular to the route",
-        f"  and simplified by Douglas-Peucker with a tolerance of {tolerance:g} m. Chart origin: {ORIGIN}.",
+        f"  and simplified by Douglas-Peucker with a tolerance of {tolerance:g} m. "
+        f"Chart origin: {ORIGIN}.",
         "route:",
         "  # centre of the channel at its west and east cuts [lat, lon]; own ships sail west to east",
         f"  west: [{wlat:.7f}, {wlon:.7f}]",

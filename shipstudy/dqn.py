@@ -259,10 +259,11 @@ class TrainResult:
 
     q_network: QNetwork
     episodes: dict[str, np.ndarray]
-    """Per finished episode, in order: ``step`` (environment steps at its end), ``return``,
+    """Per finished episode, in order: ``step`` (simulator steps at its end: learner steps times the
+    environment's ``steps_per_action``, 1 unless it says otherwise), ``return``,
     ``length``, ``arrived``, ``collided``, ``left_channel``, ``success`` (arrived, no collision)."""
     losses: dict[str, np.ndarray]
-    """Sampled every 50 gradient steps: ``step``, ``loss`` (Huber), ``q_mean``, ``exploration``."""
+    """Sampled every 50 gradient steps: ``step`` (simulator steps), ``loss`` (Huber), ``q_mean``, ``exploration``."""
     seconds: float = 0.0
     """Wall-clock time of training [s]."""
     config: dict = field(default_factory=dict)
@@ -314,11 +315,12 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     optimizer = torch.optim.Adam(q_net.parameters(), lr=config.learning_rate)
     buffer = ReplayBuffer(config.buffer_size, env.observation_size)
     B = env.n_envs
+    k = getattr(env, "steps_per_action", 1)  # simulator steps per learner step, for the curves
     collector = NStepCollector(config.n_step, config.gamma, B, env.observation_size)
     log = _Log()
     n_iterations = math.ceil(config.total_steps / B)
     updates_due, n_updates, start = 0.0, 0, time.perf_counter()
-    bar = tqdm(total=n_iterations * B, desc=description, disable=not progress, unit="step",
+    bar = tqdm(total=n_iterations * B * k, desc=description, disable=not progress, unit="step",
                mininterval=0.5, smoothing=0.1)
     for it in range(n_iterations):
         step = it * B
@@ -330,7 +332,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
         real_next = np.where(ended, info["final_observation"], next_obs)
         learn = info.get("learn", np.ones(B, bool))
         buffer.add(*collector.push(obs, actions, rewards, real_next, ended[:, 0], info["terminal"], learn))
-        log.episodes(step + B, info["episodes"])
+        log.episodes((step + B) * k, info["episodes"])
         obs = next_obs
         # --- learn ---------------------------------------------------------------------------
         if step + B > config.learning_starts and buffer.size >= config.batch_size:
@@ -338,12 +340,12 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
             while updates_due >= 1.0:
                 loss, q_mean = td_update(q_net, target, optimizer, buffer.sample(config.batch_size, rng), config)
                 if n_updates % 50 == 0:
-                    log.loss(step + B, loss, q_mean, value)
+                    log.loss((step + B) * k, loss, q_mean, value)
                 updates_due -= 1.0
                 n_updates += 1
         if (step + B) // config.target_update_interval > step // config.target_update_interval:
             target.load_state_dict(q_net.state_dict())
-        bar.update(B)
+        bar.update(B * k)
         if progress and it % 50 == 0:
             bar.set_postfix(log.postfix(), refresh=False)
     bar.close()
@@ -432,11 +434,16 @@ def evaluate(policy, env, seed: int) -> dict[str, np.ndarray]:
 # ---------------------------------------------------------------------------------------------
 
 
+def network_arrays(net: QNetwork) -> dict[str, np.ndarray]:
+    """A network's weights and shape as named arrays ``q/...`` (read back by :func:`q_network_from_arrays`)."""
+    arrays = {f"q/{k}": v.detach().numpy().copy() for k, v in net.state_dict().items()}
+    arrays["q/shape"] = np.array([net.observation_size, net.n_actions, *net.hidden])
+    return arrays
+
+
 def to_arrays(result: TrainResult) -> dict[str, np.ndarray]:
     """A training result as named arrays for an artifact (weights ``q/...``, curves ``episode/...``, ``loss/...``)."""
-    arrays = {f"q/{k}": v.detach().numpy().copy() for k, v in result.q_network.state_dict().items()}
-    arrays["q/shape"] = np.array([result.q_network.observation_size, result.q_network.n_actions,
-                                  *result.q_network.hidden])
+    arrays = network_arrays(result.q_network)
     arrays.update({f"episode/{k}": v for k, v in result.episodes.items()})
     arrays.update({f"loss/{k}": v for k, v in result.losses.items()})
     return arrays

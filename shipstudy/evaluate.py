@@ -402,50 +402,50 @@ def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = No
 def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
                  seed: int | None = None, prof: config.Profile | None = None,
                  progress: bool = True, workers: int = 1) -> list[dict]:
-    """:func:`evaluate` every agent (names or agents) on every family (default: all shipped).
+    """:func:`evaluate` every agent on every family (default: all shipped families).
+
+    An agent given by name is loaded afresh for each family, so that a family's numbers do not
+    depend on which families came before (an agent may carry a random stream from episode to
+    episode); the first load trains it if its artifact is missing.
 
     Args:
-        workers: with more than one and agents given by name, the (agent, family) evaluations
-            run in that many worker processes (each loads the agents from their artifacts, which
-            this process trains first if missing). Results are the same as with one worker.
+        agent_names: agent names (see :func:`load_agent`) or agent objects.
+        workers: with more than one, the (agent, family) evaluations of agents given by name run
+            in that many worker processes; the results are the same as with one.
 
     Returns:
         One result per (agent, family), agents outer, in the order given.
     """
     prof = prof or config.profile()
     family_list = [families.load(f) for f in (family_names or families.names())]
-    loaded = [load_agent(a, prof) if isinstance(a, str) else a for a in agent_names]
-    jobs = [(a, f) for a in range(len(loaded)) for f in family_list]
+    for a in agent_names:  # train what is missing here, once, before any worker starts
+        if isinstance(a, str):
+            load_agent(a, prof)
+    jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
     bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
     if workers <= 1 or not all(isinstance(a, str) for a in agent_names):
         out = []
-        for a, family in jobs:
-            out.append(evaluate(loaded[a], family, episodes, seed, prof, progress=False))
+        for job in jobs:
+            out.append(_evaluate_job(*job))
             bar.update()
-        bar.close()
-        return out
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+    else:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
 
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = [pool.submit(_evaluate_by_name, agent_names[a], family, episodes, seed, prof)
-                   for a, family in jobs]
-        for f in futures:
-            f.add_done_callback(lambda _: bar.update())
-        out = [f.result() for f in futures]
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = [pool.submit(_evaluate_job, *job) for job in jobs]
+            for f in futures:
+                f.add_done_callback(lambda _: bar.update())
+            out = [f.result() for f in futures]
     bar.close()
     return out
 
 
-_WORKER_AGENTS: dict = {}
-"""Agents loaded in a worker process, by name."""
-
-
-def _evaluate_by_name(name: str, family, episodes, seed, prof) -> dict:
-    """One (agent, family) evaluation in a worker process, the agent loaded once per process."""
-    if name not in _WORKER_AGENTS:
-        _WORKER_AGENTS[name] = load_agent(name, prof)
-    return evaluate(_WORKER_AGENTS[name], family, episodes, seed, prof, progress=False)
+def _evaluate_job(agent, family, episodes, seed, prof) -> dict:
+    """One (agent, family) evaluation; an agent given by name is loaded for it (quietly)."""
+    if isinstance(agent, str):
+        agent = load_agent(agent, prof)
+    return evaluate(agent, family, episodes, seed, prof, progress=False)
 
 
 def pooled(results: list[dict], agent: str, family_names=None, seed: int = 0) -> dict:

@@ -73,12 +73,13 @@ def components(rudder, dest_angle, dcpa, max_dcpa_angle) -> dict[str, np.ndarray
     alpha = np.asarray(dest_angle, float)
     m = np.asarray(max_dcpa_angle, float)
     danger = danger_level(dcpa)
+    towards_safe = np.tanh(delta / EVASION_RUDDER_DEG) * np.tanh(m / EVASION_ANGLE_DEG)
     off_course = 1.0 - np.cos(np.radians(alpha))
     return {
         "danger": -W_DANGER * danger,
         "heading": -W_HEADING * (1.0 - RELAX * danger) * off_course,
         "rudder": -W_RUDDER * (delta / RUDDER_SCALE_DEG) ** 2,
-        "evasion": W_EVASION * danger * np.tanh(delta / EVASION_RUDDER_DEG) * np.tanh(m / EVASION_ANGLE_DEG),
+        "evasion": W_EVASION * danger * towards_safe,
     }
 
 

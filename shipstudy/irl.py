@@ -34,6 +34,40 @@ The training curves record the demos' action log-likelihood under each epoch's p
 diagnostic, not the objective: the two agree for deterministic dynamics and ``gamma = 1``, but
 with stochastic dynamics (or ``gamma < 1``, or too large a step) it can fall while the visitation
 gap shrinks.
+
+The Theano library's variant (``deep_maxent_irl(..., variant="alger")``)
+-------------------------------------------------------------------------
+
+It re-creates Alger's ``irl/deep_maxent.py``, so the thesis's conditions can be re-run. The network
+is the library's (sigmoid hidden layers with biases, a linear output without bias, every weight
+drawn ``N(0, 1)``); the gradient is the raw count difference ``mu_demo - E[mu]`` (not divided by the
+horizon); and five departures from the papers are kept:
+
+1. **Hard-max value iteration, then a softmax.** The library solves the MDP with hard-max value
+   iteration and takes a softmax of the resulting Q as the policy. The paper uses the soft
+   (log-sum-exp) backup, whose softmax is the MaxEnt policy. The library's Q puts the reward on
+   arrival, ``Q(s, a) = sum_s' P[s, a, s'] (r(s') + gamma V(s'))``; at convergence that is the Q of
+   :mod:`shipstudy.mdp` less ``r(s)``, divided by ``gamma``, so the softmax has temperature
+   ``gamma``. The policy is stationary, and the visitations run ``length - 1`` steps from the demos'
+   start states (``length`` steps counted, as in the paper method).
+2. **Convergence judged on one state.** Each sweep is meant to keep the largest change over states,
+   but the comparison is a Python ``if`` on a symbolic Theano value, always true, so the change kept
+   is that of the last state alone (index ``n_states - 1``). Iteration stops when it falls below
+   ``vi_threshold`` (the library's 1e-2), or after 1000 sweeps. The paper iterates the whole value
+   function to convergence.
+3. **AdaGrad without memory.** The squared-gradient history is a symbolic sum (output layer) or a
+   Theano shared variable never put in the updates (hidden layers), so each step sees only the
+   current gradient: ``theta += lr * g / (1e-6 + |g|)``, elementwise a sign-gradient step of size
+   ``lr``. AdaGrad divides by the root of the sum of all past squared gradients.
+4. **The penalty's value in place of its gradient.** For hidden-layer weights and biases, each
+   state's gradient has ``l1 * sum|theta| + l2 * sum(theta^2)`` subtracted, a scalar, so the summed
+   gradient is ``g - n_states * penalty``: the same amount off every component, not a pull towards
+   zero (with the library's defaults ``l1 = l2 = 0.1`` the scalar typically swamps ``g``, and
+   every hidden weight falls by ``lr`` each epoch, whatever its sign). The output weights get no
+   penalty. Weight decay adds ``-l2 * theta`` (and ``-l1 * sign(theta)`` for L1) to the gradient.
+5. **The reward z-scored every step.** ``r = (r - mean) / std`` (population std) before the MDP is
+   solved; the hidden layers' gradients flow through the z-scoring, the output weights' gradient
+   ``phi_last.T @ (mu_demo - E[mu])`` does not. The paper uses the raw network output.
 """
 
 from __future__ import annotations
@@ -47,6 +81,7 @@ from torch import nn
 from tqdm.auto import tqdm
 
 from shipstudy.mdp import (
+    LOG_FLOOR,
     TransitionOperator,
     as_operator,
     expected_svf,
@@ -286,7 +321,7 @@ def deep_maxent_irl(
     demos,
     gamma: float,
     epochs: int = 200,
-    lr: float = 0.01,
+    lr: float = 0.003,
     hidden: tuple[int, ...] = (32, 32),
     l2: float = 1e-4,
     seed: int = 0,
@@ -304,39 +339,12 @@ def deep_maxent_irl(
     ELU hidden layers and a linear output, PyTorch's default initialisation, Adam with weight decay
     ``l2``; it returns the reward of the final parameters.
 
-    ``variant="alger"`` re-creates Alger's Theano library (``irl/deep_maxent.py``), which the thesis
-    used. The network is the library's (sigmoid hidden layers with biases, a linear output without
-    bias, all weights drawn ``N(0, 1)``), and its departures from the papers are kept:
-
-    1. **Hard-max value iteration, then a softmax.** The library solves the MDP with hard-max value
-       iteration and takes a softmax of the resulting Q as the policy. The paper uses the soft
-       (log-sum-exp) backup, whose softmax policy is the MaxEnt one. The library's Q puts the reward
-       on arrival, ``Q(s, a) = sum_s' P[s, a, s'] (r(s') + gamma V(s'))``, which is the Q of
-       :mod:`shipstudy.mdp` less ``r(s)``, divided by ``gamma``: a softmax at temperature ``gamma``.
-       The policy is stationary and the visitations run ``length - 1`` steps from the demos' start
-       states (the horizon counts ``length`` steps, as here).
-    2. **Convergence judged on one state.** Each sweep is meant to keep the largest change over
-       states, but the comparison is a Python ``if`` on a symbolic Theano value, always true, so the
-       change kept is that of the last state alone (index ``n_states - 1``). Iteration stops when
-       it falls below ``vi_threshold`` (the library's 1e-2), or after 1000 sweeps. The paper iterates
-       the whole value function to convergence.
-    3. **AdaGrad without memory.** The squared-gradient history is a symbolic sum (output layer) or a
-       Theano shared variable never put in the updates (hidden layers), so each step sees only the
-       current gradient: ``theta += lr * g / (1e-6 + |g|)``, elementwise a sign-gradient step of
-       size ``lr``. AdaGrad would divide by the root of the sum of all past squared gradients.
-    4. **The penalty's value in place of its gradient.** For hidden-layer weights and biases, each
-       state's gradient has ``l1 * sum|theta| + l2 * sum(theta^2)`` subtracted, a scalar, so the
-       summed gradient is ``g - n_states * penalty``: the same amount off every component, not a
-       pull towards zero (with the library's default ``l1 = l2 = 0.1`` the scalar swamps ``g`` and
-       every hidden weight falls by ``lr`` each epoch). The output weights get no penalty. The
-       paper's weight decay would add ``-l2 * theta`` (and ``-l1 * sign(theta)``) to the gradient.
-    5. **The reward z-scored every step.** ``r = (r - mean) / std`` (population std) before the MDP
-       is solved; the hidden layers' gradients flow through the z-scoring, the output weights'
-       gradient ``phi_last.T @ (mu_demo - E[mu])`` does not. The paper uses the raw network output.
-
-    The gradient is the raw count difference ``mu_demo - E[mu]`` (not divided by the horizon), and the
-    reward returned is the z-scored reward of the last epoch, computed before its update (what the
-    library's ``train`` returns).
+    ``variant="alger"`` re-creates Alger's Theano library, which the thesis used, with its five
+    departures from the papers (each described, with what the paper does instead, in the module
+    docstring): (1) hard-max value iteration then a softmax, (2) convergence judged on the last
+    state, (3) AdaGrad without memory, i.e. a sign-gradient step, (4) the penalty's value subtracted
+    in place of its gradient, (5) the reward z-scored every step. It returns the z-scored reward of
+    the last epoch, computed before that epoch's update, as the library does.
 
     Args:
         features: ``(n_states, n_features)``, e.g. :func:`shipstudy.states.state_features` or
@@ -345,7 +353,9 @@ def deep_maxent_irl(
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount (``"alger"`` needs ``gamma < 1``; ``"wulfmeier"`` allows 1).
         epochs: gradient steps.
-        lr: step size (Adam for ``"wulfmeier"``, the sign step for ``"alger"``).
+        lr: step size (Adam for ``"wulfmeier"``, the sign step for ``"alger"``). On the quick
+            profile's 1715-state MDP and expert demos (99 % "keep"), 0.01 lets the reward scale grow
+            until the demos' log-likelihood falls again after ~80 epochs; 0.003 does not in 200.
         hidden: widths of the hidden layers; ``()`` makes the reward linear in the features.
         l2: weight decay (``"wulfmeier"``) or the library's L2 coefficient (``"alger"``).
         seed: seeds the initial weights.
@@ -375,7 +385,7 @@ def deep_maxent_irl(
 
 
 # ---------------------------------------------------------------------------------------------
-# The Theano library's variant (see deep_maxent_irl's docstring for each departure)
+# The Theano library's variant (see the module docstring for each departure)
 # ---------------------------------------------------------------------------------------------
 
 
@@ -415,7 +425,8 @@ def _alger_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, th
         if change < threshold:
             break
     q = op.expect(reward + gamma * v)  # reward on arrival, as the library's Q
-    return torch.log_softmax(q, dim=0)
+    z = (q - q.amax(dim=0)).clamp_min_(LOG_FLOOR)  # see shipstudy.mdp.LOG_FLOOR
+    return z - z.exp().sum(dim=0).log_()
 
 
 def _alger_step(params: list[torch.Tensor], h, reward, d, lr: float, l1: float, l2: float) -> None:
@@ -444,7 +455,7 @@ def _fit_alger(problem: _Problem, params: dict, progress: bool) -> IRLResult:
     for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
         h, reward = _alger_forward(phi, weights)
         log_policy = _alger_policy(pb.op, reward.detach().to(pb.op.dtype), gamma, params["vi_threshold"])
-        policy = log_policy.exp().T.numpy()  # (n_states, n_actions)
+        policy = log_policy.exp().T.numpy()  # (n_states, n_actions); log_policy >= LOG_FLOOR - log(A)
         d = mu_demo - torch.from_numpy(expected_svf(pb.op, policy, pb.start, horizon))
         _alger_step(weights, h.detach(), reward, d, params["lr"], params["l1"], params["l2"])
         last = reward.detach().numpy().copy()  # the library returns the reward before the update

@@ -41,6 +41,10 @@ SPARSE_MAX_DENSITY = 0.1
 """Largest fraction of nonzero entries of ``P`` for which the sparse path is chosen automatically."""
 ROW_SUM_TOL = 1e-6
 """Tolerance on ``sum_s' P[s, a, s'] = 1``."""
+LOG_FLOOR = -100.0
+"""Exponents below this are raised to it before ``exp``: a log-probability of -100 is already
+``4e-44``, nothing beside 1, and ``exp`` of an argument below about -708 (an underflow) takes a
+slow path, 20-30 times slower, which sharply peaked policies would otherwise hit every step."""
 DTYPE = torch.float64
 """Floating-point type of every product (tests compare against hand arithmetic to 1e-12)."""
 SOLVER_THREADS: int | None = 1
@@ -99,7 +103,7 @@ class TransitionOperator:
         Args:
             value: ``(n_states,)``.
         """
-        return (self.matrix @ value).view(self.n_actions, self.n_states)
+        return torch.mv(self.matrix, value).view(self.n_actions, self.n_states)
 
     def push(self, weight: torch.Tensor) -> torch.Tensor:
         """Next-state mass ``sum_{s, a} weight[a, s] P[s, a, s']``, shape ``(n_states,)``.
@@ -107,7 +111,7 @@ class TransitionOperator:
         Args:
             weight: ``(n_actions, n_states)``, e.g. state probability times action probability.
         """
-        return self.matrix_t @ weight.reshape(-1)
+        return torch.mv(self.matrix_t, weight.reshape(-1))
 
     def to_numpy(self) -> np.ndarray:
         """The dense ``P``, shape ``(n_states, n_actions, n_states)``."""
@@ -127,14 +131,18 @@ def _check_transitions(P: np.ndarray) -> None:
 
 
 def _csr(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple) -> torch.Tensor:
-    """A torch CSR matrix from coordinates whose ``rows`` are sorted."""
-    crow = np.zeros(shape[0] + 1, dtype=np.int64)
+    """A torch CSR matrix from coordinates whose ``rows`` are sorted.
+
+    Indices are int32, which MKL's sparse kernels take as they are (int64 ones cost a conversion
+    on every product, about half the time of a matrix-vector product here).
+    """
+    crow = np.zeros(shape[0] + 1, dtype=np.int32)
     np.cumsum(np.bincount(rows, minlength=shape[0]), out=crow[1:])
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message=".*[Ss]parse CSR tensor support is in beta.*")
         return torch.sparse_csr_tensor(
             torch.from_numpy(crow),
-            torch.from_numpy(cols.astype(np.int64)),
+            torch.from_numpy(cols.astype(np.int32)),
             torch.from_numpy(vals).to(DTYPE),
             size=shape,
             check_invariants=True,
@@ -221,9 +229,13 @@ def _public(q: torch.Tensor) -> np.ndarray:
 
 
 def _soft_max(q: torch.Tensor) -> torch.Tensor:
-    """Numerically stable ``log sum_a exp q[a, s]``, shape ``(n_states,)``."""
+    """Numerically stable ``log sum_a exp q[a, s]``, shape ``(n_states,)``.
+
+    The largest term is taken out first, so nothing overflows; terms below ``e^LOG_FLOOR`` of it
+    are counted as ``e^LOG_FLOOR`` (a relative change under 1e-43).
+    """
     m = q.amax(dim=0)
-    return (q - m).exp_().sum(dim=0).log_().add_(m)
+    return (q - m).clamp_min_(LOG_FLOOR).exp_().sum(dim=0).log_().add_(m)
 
 
 def _hard_max(q: torch.Tensor) -> torch.Tensor:
@@ -395,7 +407,7 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int) -> tup
     op = as_operator(P)
     v, q = _backup(op, _vector(reward, op, "reward"), gamma, horizon, True, 0.0, 0)
     log_policy = q - v.unsqueeze(1)
-    svf = _forward(op, log_policy.exp(), _start(start, op), horizon)
+    svf = _forward(op, log_policy.clamp_min(LOG_FLOOR).exp_(), _start(start, op), horizon)
     return svf.numpy(), _public(log_policy)
 
 
@@ -434,7 +446,7 @@ def expected_value_difference(P, true_reward, learned_reward, gamma: float, star
 
     ``EVD = sum_s start(s) [V*_true(s) - V^{pi_learned}_true(s)]``, where ``pi_learned`` is the
     deterministic policy optimal for ``learned_reward`` and both values are under ``true_reward``.
-    It is 0 when the learned reward induces an optimal policy, and never negative.
+    It is 0 when the learned reward induces an optimal policy, and never negative (up to rounding).
 
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.

@@ -17,6 +17,8 @@ from shipstudy import states, transitions
 
 DPI = 100
 """Figure resolution [dots per inch], kept modest so notebooks stay small."""
+ANNOTATE_FROM = 0.02
+"""Smallest probability written beside its cell in :func:`plot_rows`."""
 GRID = (states.SHAPE[0] * states.SHAPE[1], states.SHAPE[2] * states.SHAPE[3])
 """The state image's shape: (rudder x destination angle, D_CPA x max-D_CPA angle) = (49, 35)."""
 
@@ -118,7 +120,8 @@ def plot_marginals(counts_by_design: dict):
 
 
 def plot_rows(P: np.ndarray, pairs, counts: np.ndarray | None = None):
-    """Rows ``P[s, a, :]`` drawn as 49 x 35 images, the start state ``s`` outlined.
+    """Rows ``P[s, a, :]`` drawn as 49 x 35 images, the start state ``s`` outlined, the
+    probabilities of at least :data:`ANNOTATE_FROM` written beside their cells.
 
     Args:
         P: ``(n_states, n_actions, n_states)``.
@@ -132,6 +135,10 @@ def plot_rows(P: np.ndarray, pairs, counts: np.ndarray | None = None):
                   interpolation="nearest")
         i, j = np.unravel_index(s, GRID)
         ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, ec="tab:blue", lw=1.5))
+        for k in np.flatnonzero(P[s, a] >= ANNOTATE_FROM):
+            y, x = np.unravel_index(k, GRID)
+            ax.annotate(f"{P[s, a, k]:.2f}", (x, y), xytext=(4, 2), textcoords="offset points",
+                        fontsize=7, color="tab:red")
         _grid_axes(ax)
         n = "" if counts is None else f", n = {int(counts[s, a].sum())}"
         ax.set_title(f"{describe_state(s)}\naction {states.ACTION_NAMES[a]}{n}", fontsize=8)

@@ -41,6 +41,7 @@ design and a stratified one that raises the coverage of rare states without bias
 
 from __future__ import annotations
 
+import os
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, fields
@@ -48,7 +49,8 @@ from dataclasses import asdict, dataclass, fields
 import numpy as np
 import pandas as pd
 
-from shipstudy import artifacts, config, features, states
+from shipstudy import artifacts, config, states
+from shipstudy.errors import InputError
 from shipstudy.geo import bearing, wrap_heading
 from shipstudy.sim import dynamics, scenario, world as W
 
@@ -118,7 +120,7 @@ def _design(design: str | SamplingDesign) -> SamplingDesign:
     try:
         return DESIGNS[design]
     except KeyError:
-        raise ValueError(f"unknown sampling design {design!r}: choose one of {sorted(DESIGNS)}") from None
+        raise InputError(f"unknown sampling design {design!r}: choose one of {sorted(DESIGNS)}") from None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -276,7 +278,6 @@ def transition_states(sits: Situations, n_workers: int | None = None,
 
     n = len(sits)
     workers = min(n_workers or numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS)
-    numba.set_num_threads(workers)
     out = (np.empty(n, np.int32), np.empty(n, np.int32), np.empty((n if with_features else 0, 2, 4)))
     sit = (np.ascontiguousarray(sits.heading, float), np.ascontiguousarray(sits.yaw_rate, float),
            np.ascontiguousarray(sits.rudder_index, np.int64),
@@ -284,13 +285,18 @@ def transition_states(sits: Situations, n_workers: int | None = None,
            np.ascontiguousarray(sits.destination, float),
            np.ascontiguousarray(sits.others_pos, float), np.ascontiguousarray(sits.u, float))
     accept = np.ones(states.N_STATES) if accept is None else np.asarray(accept, float)
-    _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, out,
-                            max(1, min(n, 8 * workers)))
+    previous = numba.get_num_threads()
+    numba.set_num_threads(workers)
+    try:
+        _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, out,
+                                max(1, min(n, 8 * workers)))
+    finally:
+        numba.set_num_threads(previous)
     return out if with_features else out[:2]
 
 
 def reference_states(sits: Situations) -> tuple[np.ndarray, np.ndarray]:
-    """The same as :func:`transition_states`, one situation at a time with the foundation (slow).
+    """:func:`transition_states` without thinning, one situation at a time with the foundation (slow).
 
     Each situation becomes a :class:`~shipstudy.sim.world.World` of one; its state is read with
     :func:`shipstudy.sim.world.observe`, it is stepped with :func:`shipstudy.sim.world.step`.
@@ -315,7 +321,7 @@ def reference_situation(rng: np.random.Generator) -> Situations:
 
 
 def reference_estimate(n_samples: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """The plain design estimated one sample at a time, readably (about 6 thousand samples/s).
+    """The plain design estimated one sample at a time, readably (slow: about a thousand samples/s).
 
     Returns:
         ``(P, counts)`` as :func:`estimate` (its random numbers differ from :func:`estimate`'s).
@@ -366,7 +372,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
     per_chunk = max(1, chunk_size // BLOCK_SIZE)
     rate = 1.0 if accept is None else design.keep_rate
     kept, block = 0, 0
-    with ThreadPoolExecutor(max_workers=n_workers or 2) as pool, \
+    with ThreadPoolExecutor(max_workers=n_workers or os.cpu_count()) as pool, \
             tqdm(total=n_samples, unit="sample", unit_scale=True, disable=not progress,
                  desc=f"transitions ({design.name})") as bar:
         while kept < n_samples:
@@ -391,7 +397,8 @@ def count_transitions(n_samples: int, seed: int, design: str | SamplingDesign = 
     """Counts of ``(s, a, s')`` over the first ``n_samples`` (kept) samples of a seed.
 
     Args:
-        n_samples: samples (one-second steps) counted.
+        n_samples: samples (one-second steps) counted; with a thinning design, kept samples
+            (about ``n_samples / keep_rate`` candidates are drawn).
         seed: the seed; each block's numbers come from ``(seed, block)`` (:func:`block_rng`).
         design: a name in :data:`DESIGNS` or a :class:`SamplingDesign`.
         chunk_size: samples per kernel call, rounded to whole blocks (memory, not results).
@@ -512,6 +519,7 @@ def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesi
         index = np.flatnonzero(flat).astype(np.int32)
         meta = {"seconds": seconds, "samples_per_second": n / max(seconds, 1e-9),
                 "candidates": candidates, "threads": numba.get_num_threads(),
+                "load_average_1min": os.getloadavg()[0],
                 "n_unsampled_pairs": int(len(unsampled_pairs(counts))), "n_nonzero": int(index.size)}
         return {"count_index": index, "count_value": flat[index]}, meta
 
@@ -579,7 +587,8 @@ def coverage(counts: np.ndarray, threshold: int = RELIABLE_SAMPLES) -> dict:
         dict: samples, states_visited, states_below (states with fewer than ``threshold``
         samples), pairs_unsampled, pairs_below (pairs with fewer than ``threshold``),
         kl_to_uniform (KL divergence of the state distribution from uniform, nats),
-        effective_states (``exp`` of its entropy), median_pair_samples.
+        effective_states (``exp`` of its entropy), min_pair_samples, median_pair_samples,
+        worst_row_error (largest :func:`expected_row_error` of a sampled pair).
     """
     pair = np.asarray(counts).sum(axis=2)
     per_state = pair.sum(axis=1)
@@ -594,8 +603,16 @@ def coverage(counts: np.ndarray, threshold: int = RELIABLE_SAMPLES) -> dict:
         "pairs_below": int((pair < threshold).sum()),
         "kl_to_uniform": float(np.log(states.N_STATES) - entropy),
         "effective_states": float(np.exp(entropy)),
+        "min_pair_samples": int(pair.min()),
         "median_pair_samples": float(np.median(pair)),
+        "worst_row_error": float(np.nanmax(expected_row_error(counts), initial=0.0)),
     }
+
+
+def pairs_below(counts_by_design: dict, thresholds=(30, 100, 300, 1000)) -> pd.DataFrame:
+    """Number of (state, action) pairs with fewer samples than each threshold, one row per design."""
+    return pd.DataFrame({name: {f"< {t}": int((counts.sum(axis=2) < t).sum()) for t in thresholds}
+                         for name, counts in counts_by_design.items()}).T
 
 
 def describe_transitions(sits: Situations) -> pd.DataFrame:

@@ -263,6 +263,7 @@ class DecisionInterval:
 
     def __init__(self, env: ShipVecEnv, k: int, gamma: float, hold: int = states.KEEP):
         self.env, self.k, self.gamma, self.hold = env, int(k), float(gamma), int(hold)
+        self.steps_per_action = self.k
         self.n_envs, self.n_actions = env.n_envs, env.n_actions
         self.observation_size, self.obs_low, self.obs_high = env.observation_size, env.obs_low, env.obs_high
 

@@ -160,7 +160,8 @@ def test_deep_irl_beats_linear_on_a_nonlinear_reward(ring_world):
     deep = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=150, lr=0.01, hidden=(32, 32), l2=1e-4, seed=0)
     evd_linear = mdp.expected_value_difference(op, true, linear, gamma)
     evd_deep = mdp.expected_value_difference(op, true, deep, gamma)
-    # Acting at random on this grid loses about 5 of the best 8.8: linear MaxEnt is as bad, deep is not.
+    # The best policy is worth 8.8 on average over start states; linear MaxEnt, whose reward can
+    # only tilt the grid, heads for an edge, off the ring, and loses about 7.5 of it.
     assert evd_linear > 3.0
     assert evd_deep < 0.25 * evd_linear
     assert irl.reward_correlation(true, deep) > irl.reward_correlation(true, linear) + 0.3
@@ -176,7 +177,7 @@ def test_deep_irl_with_one_hot_features_finds_the_ring(ring_world):
 
 def test_history_records_a_closing_visitation_gap(ring_world):
     op, phi, _, demos, gamma = ring_world
-    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=120, seed=0, return_history=True)
+    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=120, lr=0.01, seed=0, return_history=True)
     assert isinstance(fit, irl.IRLResult) and fit.reward.shape == (op.n_states,)
     assert all(len(curve) == 120 for curve in fit.history.values())
     assert fit.history["svf_gap"][-1] < 0.5 * fit.history["svf_gap"][0]

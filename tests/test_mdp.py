@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import torch
 
 from shipstudy import mdp
 
@@ -139,6 +140,18 @@ def test_soft_value_iteration_is_stable_for_huge_rewards():
     policy = mdp.maxent_policy(q)
     assert np.isfinite(policy).all()
     np.testing.assert_allclose(policy[0, 1], np.exp(gamma * (v2 - v1)), rtol=1e-6)
+
+
+def test_soft_value_iteration_with_a_vanishing_alternative():
+    # V2 - V1 = -20000: e^{gamma (V2 - V1)} is 0 in floating point, so V0 = gamma V1 exactly and the
+    # losing action's probability is below 1e-40 (the solver floors exponents at -100).
+    gamma, r = 0.9, np.array([0.0, 1000.0, -1000.0])
+    v1, v2 = (r[1] + np.log(2)) / (1 - gamma), (r[2] + np.log(2)) / (1 - gamma)
+    v, q = mdp.soft_value_iteration(branch(), r, gamma)
+    np.testing.assert_allclose(v, [gamma * v1, v1, v2], rtol=1e-9)
+    svf, log_policy = mdp.maxent_forward_backward(branch(), r, gamma, 0, 5)
+    np.testing.assert_allclose(svf, [1.0, 4.0, 0.0], atol=1e-40)
+    assert log_policy[0, 0, 1] < -1000
 
 
 def test_soft_values_lie_between_hard_values_and_hard_plus_entropy_bound():
@@ -283,8 +296,6 @@ def test_operator_products_match_a_loop_over_states_and_actions(both_paths):
     v, w = rng.normal(size=80), rng.random((80, 3))
     expect = np.array([[P[s, a] @ v for s in range(80)] for a in range(3)])
     push = sum(w[s, a] * P[s, a] for s in range(80) for a in range(3))
-    import torch
-
     for op in (dense, sparse):
         np.testing.assert_allclose(op.expect(torch.from_numpy(v)).numpy(), expect, rtol=1e-12)
         np.testing.assert_allclose(op.push(torch.from_numpy(w.T.copy())).numpy(), push, rtol=1e-12)

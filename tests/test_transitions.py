@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from shipstudy import config, states, transitions as T
+from shipstudy import config, features, states, transitions as T
 from shipstudy.sim import dynamics, world as W
 
 # Chi-square critical values at p = 0.001 (standard tables), by degrees of freedom.
@@ -40,12 +40,13 @@ def test_kernel_matches_foundation_on_random_situations(design):
 
 
 def test_kernel_matches_foundation_on_edge_situations():
-    # Ships on, just short of (arrives: stops on it) and just beyond the destination; headings
-    # by the wrap at north; a rudder at the port limit moved further to port (clipped).
+    # Ships on the destination, 3 m short of it (arrives within the 6 m step: stops on it) and
+    # 7 m short (does not); headings at the wrap at north; a rudder at the port limit moved
+    # further to port (stays at -27).
     dest = np.array([3000.0, 1000.0])
     others = np.array([dest, dest - [3.0, 0.0], dest - [0.0, 7.0]])
     sits = T.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
-                       [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
+                             [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
     s0, s1, feats = T.transition_states(sits, with_features=True)
     obs0, obs1, r0, r1 = _foundation(sits)
     np.testing.assert_array_equal(s0, r0)
@@ -138,8 +139,9 @@ def test_reference_estimator_agrees_statistically_with_the_fast_one():
         s, a, s1 = np.nonzero(counts)
         changed = (states.window_indices(s)[:, 1:] != states.window_indices(s1)[:, 1:]) @ [1, 2, 4]
         moves = np.bincount(changed, weights=counts[s, a, s1], minlength=8)
-        # rudder of s' is exactly the action's window: deterministic
-        assert (states.window_indices(s1)[:, 0] == states.next_rudder_index(states.window_indices(s)[:, 0], a)).all()
+        # the rudder window of s' is the one the action moves to: deterministic
+        rudder, rudder_next = states.window_indices(s)[:, 0], states.window_indices(s1)[:, 0]
+        assert (rudder_next == states.next_rudder_index(rudder, a)).all()
         return marg, np.array([moves[0], moves[1:].sum()])
 
     (m_ref, mv_ref), (m_fast, mv_fast) = summaries(ref), summaries(fast)
@@ -205,8 +207,7 @@ def test_rudder_shift_rule_at_the_limits():
 
 def test_stratified_destination_angle_is_uniform_over_windows_and_within_them():
     sits = T.draw_situations(np.random.default_rng(1), 70_000, "stratified")
-    world = sits.to_world()
-    angle = W.observe(world)[:, 1]
+    angle = features.destination_angle(np.zeros(2), sits.heading, sits.destination)
     windows = states.feature_windows(0.0, angle, 0.0, 0.0)[:, 1]
     per_window = np.bincount(windows, minlength=7)
     assert _chi2_two_sample(per_window, np.full(7, 10_000)) < CHI2_999[6]

@@ -24,6 +24,7 @@ import argparse
 import time
 
 from shipstudy import config
+from shipstudy.errors import InputError
 from shipstudy.school.generator import (GENERATOR_VERSION, MANIFEST, ensure_dataset, generate,
                                         summary_text)
 from shipstudy.school.students import Skill, StudentController, best_student_skill, sample_skill
@@ -37,7 +38,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     prof = config.profile()
     parser.add_argument("--out", default=None,
                         help=f"dataset folder to write (default: the profile's, {config.raw_dir(prof)})")
-    parser.add_argument("--runs", type=int, default=prof.n_runs, help="number of runs (default: %(default)s)")
+    parser.add_argument("--runs", type=int, default=prof.n_runs,
+                        help="number of runs (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=prof.seed, help="seed (default: %(default)s)")
     parser.add_argument("--route-km", type=float, default=None,
                         help="own-ship route length [km] (default: the whole channel section, ~41 km)")
@@ -48,9 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Generate the school and print its summary."""
     if args.runs < 1:
-        raise_input(f"--runs must be at least 1, got {args.runs}")
-    if args.route_km is not None and args.route_km <= 0.5:
-        raise_input(f"--route-km must be more than 0.5 km, got {args.route_km:g}")
+        raise InputError(f"--runs must be at least 1, got {args.runs}")
     out = args.out or config.raw_dir(config.profile())
     start = time.perf_counter()
     summary = generate(out, args.runs, args.seed, progress=not args.quiet,
@@ -60,9 +60,3 @@ def run(args: argparse.Namespace) -> int:
     print(f"generated in {time.perf_counter() - start:.1f} s")
     return 0
 
-
-def raise_input(message: str) -> None:
-    """Raise :class:`shipstudy.errors.InputError` (a one-line error on the command line)."""
-    from shipstudy.errors import InputError
-
-    raise InputError(message)

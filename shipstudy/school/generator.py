@@ -1,4 +1,4 @@
-"""The synthetic navigation school: students, runs in lockstep, teachers' grades, CSV logs (thesis §3.1-3.2).
+"""The synthetic navigation school: runs sailed in lockstep, graded, written (thesis §3.1-3.2).
 
 :func:`generate` draws the school from one seed:
 
@@ -39,7 +39,7 @@ MANIFEST = "school.json"
 """File at the top of a generated dataset recording what made it."""
 REPEAT_SHARE = 0.1
 """Share of the runs sailed by a student's second attempt."""
-QUALITY_BETA = (2.2, 2.0)
+QUALITY_BETA = (1.6, 2.4)
 """Beta-distribution parameters of the students' quality in [0, 1]."""
 LEARNING = 0.08
 """Quality a student gains for a second run."""
@@ -188,8 +188,14 @@ def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bo
         InputError: ``out_dir`` holds files the generator did not write.
     """
     out_dir = Path(out_dir)
-    _clear(out_dir)
     route = eurogeul()
+    longest_route = route.length - traffic.START_ALONG_M[1] - traffic.END_MARGIN_M
+    if route_length_m is not None and not 500.0 < route_length_m <= longest_route:
+        raise InputError(f"route length {route_length_m:g} m is outside (500, {longest_route:.0f}] m, "
+                         "the own ship's route within the channel section")
+    if max_steps is not None and max_steps < 1:
+        raise InputError(f"max_steps must be at least 1, got {max_steps}")
+    _clear(out_dir)
     ss_plans, ss_students, ss_helm, ss_teachers = np.random.SeedSequence(seed).spawn(4)
     plans = [traffic.sample_plan(np.random.default_rng(s), route, route_length_m)
              for s in ss_plans.spawn(n_runs)]

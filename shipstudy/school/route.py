@@ -80,7 +80,7 @@ class Route:
 
 
 def edge_distance(points, polygon) -> np.ndarray:
-    """Signed distance [m] from positions ``(..., 2)`` to a polygon's outline ``(m, 2)``, positive inside."""
+    """Signed distance [m] from positions ``(..., 2)`` to a polygon ``(m, 2)``, positive inside."""
     pts = np.asarray(points, float)
     a = np.asarray(polygon, float)
     e = np.roll(a, -1, axis=0) - a  # (m, 2)

@@ -15,8 +15,11 @@ A :class:`Skill` sets how well a student does this:
 * ``temperature``: decision noise of the softmax [reward units] (0: always the best candidate);
 * ``reaction_delay_s``: time from decision to the rudder order taking effect [s];
 * ``horizon_s``: how far ahead the student looks [s];
+* ``lookout_m``: ships farther than this are not noticed [m] (a poor lookout reacts late);
 * ``dcpa_bias`` and ``dcpa_noise``: misjudged distances: the perceived D_CPA is the true one
-  times ``exp(dcpa_bias + dcpa_noise * N(0, 1))`` (a positive bias: ships seem to pass farther).
+  times ``exp(dcpa_bias + dcpa_noise * N(0, 1))`` (a positive bias: ships seem to pass farther);
+* ``side_error``: the chance, per decision and scaled by the danger level the student sees, of
+  confusing port and starboard for :data:`CONFUSION_S` seconds (the mirror of the best choice).
 
 An excellent student (:func:`best_student_skill`) is near-optimal for the ground-truth reward
 within this look-ahead; a poor one turns late, or the wrong way, and passes close.
@@ -51,6 +54,8 @@ CHANNEL_MARGIN_M = 200.0
 """The channel penalty starts this far inside the edge [m]."""
 CHANNEL_PENALTY_CAP = 9.0
 """Largest channel penalty [reward units] (400 m outside)."""
+CONFUSION_S = 30
+"""Length of a spell of port-starboard confusion [s]."""
 
 
 @dataclass(frozen=True)
@@ -63,15 +68,20 @@ class Skill:
     """Delay from decision to rudder order [s]."""
     horizon_s: float = 150.0
     """Look-ahead horizon [s], at most :data:`MAX_HORIZON_S`."""
+    lookout_m: float = 20_000.0
+    """Range [m] within which the student notices other ships."""
     dcpa_bias: float = 0.0
     """Log-ratio of perceived to true D_CPA (positive: overestimates the distance)."""
     dcpa_noise: float = 0.0
     """Standard deviation of the log perceived D_CPA, drawn anew at every decision."""
+    side_error: float = 0.0
+    """Chance per decision at full danger of a spell of port-starboard confusion."""
 
 
 def best_student_skill() -> Skill:
     """The skill of an excellent student: nearly no noise, quick, far-sighted, good judge of distance."""
-    return Skill(temperature=1e-4, reaction_delay_s=1, horizon_s=150.0, dcpa_bias=0.0, dcpa_noise=0.0)
+    return Skill(temperature=1e-4, reaction_delay_s=1, horizon_s=150.0, lookout_m=20_000.0,
+                 dcpa_bias=0.0, dcpa_noise=0.0, side_error=0.0)
 
 
 def sample_skill(rng: np.random.Generator, quality: float) -> Skill:
@@ -86,8 +96,11 @@ def sample_skill(rng: np.random.Generator, quality: float) -> Skill:
         temperature=float(10 ** (-3.5 + 2.5 * poor + rng.normal(0.0, 0.2))),
         reaction_delay_s=int(round(1 + 20 * poor ** 1.5 + rng.uniform(0.0, 3.0))),
         horizon_s=float(np.clip(160.0 - 120.0 * poor + rng.normal(0.0, 10.0), 30.0, MAX_HORIZON_S)),
+        lookout_m=float(np.clip(10 ** (4.3 - 1.1 * poor ** 1.5 + rng.normal(0.0, 0.1)),
+                                1500.0, 20_000.0)),
         dcpa_bias=float(rng.normal(0.0, 0.05 + 0.4 * poor)),
         dcpa_noise=float(0.03 + 0.3 * poor),
+        side_error=float(0.06 * poor ** 2),
     )
 
 
@@ -98,8 +111,10 @@ class SkillArrays:
     temperature: np.ndarray
     reaction_delay_s: np.ndarray
     horizon_s: np.ndarray
+    lookout_m: np.ndarray
     dcpa_bias: np.ndarray
     dcpa_noise: np.ndarray
+    side_error: np.ndarray
 
     @classmethod
     def of(cls, skills: list[Skill]) -> "SkillArrays":
@@ -115,7 +130,8 @@ def rate_limit(rudder: np.ndarray, command: np.ndarray, dt: float = 1.0) -> np.n
     return rudder + np.clip(command - rudder, -step, step)
 
 
-def predict(world: W.World, n_steps: int, hold_steps: np.ndarray, dt: float = PLAN_DT_S) -> dict[str, np.ndarray]:
+def predict(world: W.World, n_steps: int, hold_steps: np.ndarray,
+            dt: float = PLAN_DT_S) -> dict[str, np.ndarray]:
     """The own ship carrying out each candidate manoeuvre for ``n_steps`` steps of ``dt`` seconds.
 
     A manoeuvre is the candidate rudder command held for ``hold_steps`` steps, then midships:
@@ -188,14 +204,19 @@ def channel_penalty(points: np.ndarray, polygon: np.ndarray | None) -> np.ndarra
 
 
 def scores(world: W.World, skills: SkillArrays, channel: np.ndarray | None,
-           misjudge: np.ndarray) -> np.ndarray:
-    """Score of every candidate command for every student, ``(B, C)``.
+           misjudge: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Score of every candidate command for every student, and the danger each one sees.
 
     Args:
         world: the ``B`` current situations.
         skills: the students' skills ``(B,)``.
         channel: channel polygon ``(m, 2)`` [m] or None.
         misjudge: ``(B,)`` standard normal draws of this decision's D_CPA misjudgement.
+
+    Returns:
+        ``(score (B, C), danger (B,))``: the mean predicted reward of each candidate, and the
+        danger level (:func:`shipstudy.groundtruth.danger_level`) of the perceived D_CPA at the
+        first look with the rudder midships.
     """
     B, C, E = world.batch_size, len(CANDIDATES_DEG), N_LOOKS
     n_steps = int(np.ceil(skills.horizon_s.max() / PLAN_DT_S))
@@ -207,20 +228,27 @@ def scores(world: W.World, skills: SkillArrays, channel: np.ndarray | None,
     pos, heading, rudder = pred["pos"][own], pred["heading"][own], pred["rudder"][own]
     o_pos, o_heading, o_speed = others_at(world, k * PLAN_DT_S)
     n = world.valid.shape[1]
+    gap = world.others_pos - world.own_pos[:, None, :]
+    noticed = world.valid & (np.hypot(gap[..., 0], gap[..., 1]) < skills.lookout_m[:, None])
     group = np.broadcast_to((b[:, None] * E + np.arange(E))[:, None, :], (B, C, E))
     feats = predicted_features(
         pos.reshape(-1, 2), heading.reshape(-1), np.repeat(world.own_speed, C * E),
         np.repeat(world.destination, C * E, axis=0), group.reshape(-1),
         o_pos.reshape(B * E, n, 2), o_heading.reshape(B * E, n), o_speed.reshape(B * E, n),
-        np.repeat(world.valid, E, axis=0),
+        np.repeat(noticed, E, axis=0),
     ).reshape(B, C, E, 3)
-    scale = np.exp(skills.dcpa_bias + skills.dcpa_noise * misjudge)[:, None, None]
-    value = groundtruth.reward(rudder, feats[..., 0], feats[..., 1] * scale, feats[..., 2])
-    return (value + channel_penalty(pos, channel)).mean(axis=-1)
+    dcpa = feats[..., 1] * np.exp(skills.dcpa_bias + skills.dcpa_noise * misjudge)[:, None, None]
+    value = groundtruth.reward(rudder, feats[..., 0], dcpa, feats[..., 2])
+    danger = groundtruth.danger_level(dcpa[:, int(np.argmin(np.abs(CANDIDATES_DEG))), 0])
+    return (value + channel_penalty(pos, channel)).mean(axis=-1), danger
 
 
 def choose(score: np.ndarray, temperature: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Candidate index per student ``(B,)``, drawn from ``softmax(score / temperature)`` with uniforms ``u``."""
+    """Candidate index per student ``(B,)`` drawn from ``softmax(score / temperature)``.
+
+    Args:
+        score: ``(B, C)`` candidate scores; temperature: ``(B,)``; u: ``(B,)`` uniforms in [0, 1).
+    """
     z = (score - score.max(axis=1, keepdims=True)) / np.maximum(temperature, 1e-9)[:, None]
     p = np.exp(z)
     cdf = np.cumsum(p, axis=1) / p.sum(axis=1, keepdims=True)
@@ -244,18 +272,27 @@ class Helm:
         self.command = self.rudder.copy()
         self.delay = skills.reaction_delay_s.astype(int)
         self.orders = np.repeat(self.command[None, :], self.delay.max() + 1, axis=0)
+        self.confused_until = np.full(len(self.rudder), -1)
+        self.t = 0
 
     def decide(self, world: W.World, active: np.ndarray) -> None:
         """New commands for the students at indices ``active`` from their situations ``world``."""
         if len(active) == 0:
             return
         skills = self.skills.take(active)
-        u, misjudge = self.rng.random(len(active)), self.rng.standard_normal(len(active))
-        best = choose(scores(world, skills, self.channel, misjudge), skills.temperature, u)
+        u, slip = self.rng.random((2, len(active)))
+        misjudge = self.rng.standard_normal(len(active))
+        score, danger = scores(world, skills, self.channel, misjudge)
+        best = choose(score, skills.temperature, u)
+        start = (slip < skills.side_error * danger) & (self.confused_until[active] < self.t)
+        self.confused_until[active[start]] = self.t + CONFUSION_S
+        confused = self.confused_until[active] >= self.t
+        best = np.where(confused, len(CANDIDATES_DEG) - 1 - best, best)  # the mirror candidate
         self.command[active] = CANDIDATES_DEG[best]
 
     def step(self, t: int, world: W.World, active: np.ndarray | None = None) -> np.ndarray:
         """The rudder ``(B,)`` [deg] to hold over second ``t`` (deciding first when it is time)."""
+        self.t = t
         if t % DECISION_INTERVAL_S == 0:
             active = np.arange(len(self.rudder)) if active is None else active
             self.decide(world if len(active) == len(self.rudder) else world.take(active), active)

@@ -2,18 +2,14 @@
 
 In the thesis two teachers of Aboa Mare graded every simulator run; the runs whose mean grade
 was at least 7 became the expert demonstrations (68 of 135). Here a teacher sees the recorded
-run, not the student's intent, and marks it down for:
+run, not the student's intent, and marks it down from 10 for (largest loss in brackets):
 
-==========================  ==========================================================  ==========
-what                        measure                                                     most off
-==========================  ==========================================================  ==========
-collisions                  other ships come within 150 m of (each counts once)          4 each, 2 counted
-a close pass                the closest approach below :data:`CLOSE_PASS_M`, linearly    3
-time at close range         seconds with a ship nearer than :data:`CLOSE_RANGE_M`        2
-channel keeping             seconds outside the channel                                  3
-path efficiency             straight distance / sailed distance                          2
-rudder smoothness           mean rudder rate [deg/s]                                     1.5
-==========================  ==========================================================  ==========
+* collisions: other ships that came within 150 m, each once (4 marks each, two counted);
+* a close pass: the closest approach below :data:`CLOSE_PASS_M`, linearly (3);
+* time at close range: seconds with a ship nearer than :data:`CLOSE_RANGE_M` (2);
+* channel keeping: seconds outside the channel (3);
+* path efficiency: straight distance over sailed distance (2);
+* rudder smoothness: the mean rudder rate [deg/s] (1.5).
 
 Each teacher adds a personal bias and noise to that common mark, and rounds to half points.
 """
@@ -27,7 +23,7 @@ import numpy as np
 from shipstudy.geo import points_in_polygon
 from shipstudy.sim.dynamics import COLLISION_DISTANCE
 
-CLOSE_PASS_M = 400.0
+CLOSE_PASS_M = 450.0
 """A closest approach below this costs marks, up to 3 at the collision distance [m]."""
 CLOSE_RANGE_M = 300.0
 """Ships nearer than this are at close range [m]."""
@@ -37,7 +33,7 @@ OUTSIDE_TIME_S = 60.0
 """Each this many seconds outside the channel cost one mark [s]."""
 EFFICIENCY_WEIGHT = 25.0
 """Marks lost per unit of path inefficiency ``1 - efficiency``."""
-RUDDER_RATE_SCALE = 0.4
+RUDDER_RATE_SCALE = 0.3
 """A mean rudder rate [deg/s] costing one mark."""
 
 
@@ -114,5 +110,6 @@ def grades(marks: np.ndarray, teachers: list[Teacher], rng: np.random.Generator)
     """Grades ``(n_runs, n_teachers)`` in 0-10, rounded to half points, from marks ``(n_runs,)``."""
     bias = np.array([t.bias for t in teachers])
     noise = np.array([t.noise for t in teachers])
-    raw = np.asarray(marks, float)[:, None] + bias + noise * rng.standard_normal((len(marks), len(teachers)))
+    scatter = rng.standard_normal((len(marks), len(teachers)))
+    raw = np.asarray(marks, float)[:, None] + bias + noise * scatter
     return np.clip(np.round(raw * 2.0) / 2.0, 0.0, 10.0)

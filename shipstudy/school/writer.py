@@ -71,7 +71,7 @@ def _write(columns: dict[str, list[str]], path: Path) -> None:
 
 
 def write_dynamics(path: Path, pos: np.ndarray, heading: np.ndarray, rudder: np.ndarray) -> None:
-    """``ShipDynamics.csv`` of the own ship: ``pos (T, 2)`` [m], ``heading``, ``rudder`` ``(T,)`` [deg]."""
+    """``ShipDynamics.csv``: own positions ``(T, 2)`` [m], ``heading``, ``rudder`` ``(T,)`` [deg]."""
     lat, lon = geo.to_latlon(pos[:, 0], pos[:, 1])
     cog, sog = course_speed(pos, heading)
     _write({

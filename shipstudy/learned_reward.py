@@ -1,0 +1,221 @@
+"""The IRL stage of the study: fit the reward on the expert demonstrations and measure its recovery.
+
+Thesis §4.2.6 and §5.2. :mod:`shipstudy.irl` sees arrays only; this module feeds it the study's
+artifacts (the demonstrations of :mod:`shipstudy.demonstrations`, ``P[s, a, s']`` of
+:mod:`shipstudy.transitions`), stores the learned reward with the parameters that made it, and
+compares rewards with the school's hidden intent (:mod:`shipstudy.groundtruth`), which the
+thesis could not do:
+
+* **EVD** (expected value difference): how much ground-truth value the policy that is optimal
+  for the learned reward loses against the truly optimal policy, from the held-out experts'
+  start states (0 is perfect);
+* **correlation** of the learned and the true reward over the 1715 states;
+* **agreement**: how often the learned reward's optimal policy picks the expert's action on
+  held-out expert runs; and the same over the experts' rudder changes only (``turns``), since
+  most expert samples are "keep" and a policy that always keeps already agrees on most.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, asdict
+
+import numpy as np
+import pandas as pd
+
+from shipstudy import artifacts, config, demonstrations, groundtruth, irl, mdp, states, transitions
+
+FORMAT = 1
+"""Version of the reward artifact's layout; bump it when the fit changes meaning."""
+
+
+@dataclass(frozen=True)
+class FitSettings:
+    """Hyper-parameters of a reward fit (the study's defaults; the thesis's library in ``alger``)."""
+
+    variant: str = "wulfmeier"
+    """``wulfmeier`` (deep, paper method), ``alger`` (deep, the Theano library's) or ``linear``."""
+    representation: str = "features"
+    """``features`` (the thesis's 4 normalised features) or ``onehot``."""
+    gamma: float = 0.9
+    """Discount of the soft backward pass."""
+    lr: float = 0.01
+    """Step size (Adam; the sign step for ``alger``)."""
+    hidden: tuple[int, ...] = (32, 32)
+    """Hidden layer widths of the reward network (``alger``: the thesis used 3 x 3)."""
+    l2: float = 1e-4
+    """Weight decay (``alger``: the library's L2 coefficient)."""
+    mirror: bool = True
+    """Train on the demonstrations doubled by mirroring, as the thesis did."""
+    threshold: float | None = None
+    """Mean grade to keep a run (None: the profile's)."""
+
+
+ALGER = FitSettings(variant="alger", hidden=(3, 3), l2=0.1, lr=0.01)
+"""The thesis's conditions: Alger's library with a 3 x 3 network and its default penalties."""
+LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0)
+"""Linear MaxEnt (Ziebart) on the 4 features."""
+
+
+def _features(representation: str) -> np.ndarray:
+    if representation == "features":
+        return states.state_features()
+    if representation == "onehot":
+        return states.one_hot_features()
+    raise ValueError(f"representation must be 'features' or 'onehot', got {representation!r}")
+
+
+def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = None,
+        progress: bool = True) -> irl.IRLResult:
+    """Fit a reward on the profile's expert demonstrations (training runs only) and its ``P``."""
+    prof = prof or config.profile()
+    P, _, _ = transitions.load_or_build(prof)
+    demos, _ = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
+    train = demonstrations.select(demos, "train")
+    phi = _features(settings.representation)
+    op = mdp.as_operator(P)
+    common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed, horizon=prof.irl_horizon,
+                  return_history=True, progress=progress)
+    if settings.variant == "linear":
+        return irl.maxent_irl(phi, op, train, settings.gamma, l2=settings.l2, **common)
+    return irl.deep_maxent_irl(phi, op, train, settings.gamma, hidden=settings.hidden, l2=settings.l2,
+                               variant=settings.variant, **common)
+
+
+def artifact_name(settings: FitSettings) -> str:
+    thr = "profile" if settings.threshold is None else f"{settings.threshold:g}"
+    return (f"reward-{settings.variant}-{settings.representation}-{'mirror' if settings.mirror else 'plain'}"
+            f"-thr{thr}.npz")
+
+
+def load_or_build_reward(prof: config.Profile | None = None, settings: FitSettings = FitSettings(),
+                         progress: bool = True) -> tuple[np.ndarray, dict]:
+    """The learned reward ``(N_STATES,)`` and its record, fitted once per profile and settings.
+
+    The record's ``params`` hold the settings, the profile's budgets and the upstream artifacts'
+    parameters, so a change anywhere upstream refits; ``meta`` holds the training curves.
+    """
+    prof = prof or config.profile()
+    _, _, p_record = transitions.load_or_build(prof, verbose=False)
+    _, d_record = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
+    params = {"stage": "reward", "format": FORMAT, "settings": asdict(settings), "epochs": prof.irl_epochs,
+              "horizon": prof.irl_horizon, "seed": prof.seed, "transitions": p_record["params"],
+              "demonstrations": d_record["params"]}
+
+    def build():
+        result = fit(settings, prof, progress)
+        return {"reward": result.reward}, {"history": result.history}
+
+    arrays, record = artifacts.load_or_build(config.processed_path(artifact_name(settings), prof),
+                                             params, build)
+    return arrays["reward"], record
+
+
+def tabular_bc_policy(demos: np.ndarray) -> np.ndarray:
+    """Behavioural cloning on the grid: the experts' most frequent action per state (keep if unseen)."""
+    sa = np.asarray(demos)[..., :2].reshape(-1, 2).astype(np.int64)
+    counts = np.zeros((states.N_STATES, states.N_ACTIONS))
+    np.add.at(counts, (sa[:, 0], sa[:, 1]), 1.0)
+    counts[counts.sum(axis=1) == 0, states.KEEP] = 1.0
+    # Ties go to keep, then port (argmax on a reordered view).
+    order = np.array([states.KEEP, states.PORT, states.STARBOARD])
+    return order[counts[:, order].argmax(axis=1)]
+
+
+def _turn_agreement(policy: np.ndarray, demos: np.ndarray) -> float:
+    """Agreement over the demo pairs whose action is a rudder change (port or starboard)."""
+    sa = np.asarray(demos)[..., :2].reshape(-1, 2).astype(np.int64)
+    turns = sa[sa[:, 1] != states.KEEP]
+    return float(np.mean(policy[turns[:, 0]] == turns[:, 1])) if len(turns) else float("nan")
+
+
+def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
+             gamma: float = FitSettings.gamma) -> pd.DataFrame:
+    """EVD, correlation and held-out agreement of each named reward against the ground truth.
+
+    Each reward is judged by its optimal policy in the estimated MDP. Three policies without a
+    reward are added as references: ``tabular BC`` (the experts' most frequent action per state),
+    ``always keep`` (never touch the rudder) and ``zero reward`` (ties: always port, knowing
+    nothing), which set the scale of the EVD.
+    """
+    prof = prof or config.profile()
+    P, _, _ = transitions.load_or_build(prof, verbose=False)
+    op = mdp.as_operator(P)
+    demos, _ = demonstrations.load_or_build(prof, mirror=False)
+    held, train = demonstrations.select(demos, "held_out"), demonstrations.select(demos, "train")
+    start = irl.start_distribution(held, states.N_STATES)
+    true = groundtruth.reward_vector()
+    v_best = start @ mdp.policy_value(op, mdp.optimal_policy(op, true, gamma), true, gamma)
+    policies = {name: mdp.optimal_policy(op, r, gamma) for name, r in rewards.items()}
+    policies.update({"tabular BC": tabular_bc_policy(train),
+                     "always keep": np.full(states.N_STATES, states.KEEP),
+                     "zero reward": mdp.optimal_policy(op, np.zeros(states.N_STATES), gamma)})
+    rows = []
+    for name, policy in policies.items():
+        r = rewards.get(name)
+        rows.append({"reward": name,
+                     "EVD": float(v_best - start @ mdp.policy_value(op, policy, true, gamma)),
+                     "correlation": irl.reward_correlation(true, r) if r is not None and np.std(r) > 0 else np.nan,
+                     "agreement (held-out)": irl.action_agreement(policy, held),
+                     "agreement on turns": _turn_agreement(policy, held)})
+    return pd.DataFrame(rows).set_index("reward")
+
+
+def reward_views(reward: np.ndarray) -> dict[str, np.ndarray]:
+    """The thesis's three views of a reward (fig. 5.4): the mean over the other features of
+    rudder x destination angle ``(7, 7)``, rudder x D_CPA ``(7, 7)`` and rudder x max-D_CPA angle ``(7, 5)``."""
+    grid = np.asarray(reward).reshape(states.SHAPE)
+    return {"destination angle": grid.mean(axis=(2, 3)), "D_CPA": grid.mean(axis=(1, 3)),
+            "max-D_CPA angle": grid.mean(axis=(1, 2))}
+
+
+def plot_reward_views(reward: np.ndarray, title: str = "", axes=None):
+    """Draw the three views of :func:`reward_views` as images (rudder on the vertical axis)."""
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(1, 3, figsize=(15, 3.8), dpi=100)
+        fig.subplots_adjust(wspace=0.45)
+    values = dict(zip(["destination angle", "D_CPA", "max-D_CPA angle"],
+                      [states.DEST_ANGLE_VALUES, states.DCPA_VALUES, states.MAX_DCPA_ANGLE_VALUES]))
+    for ax, (name, image) in zip(axes, reward_views(reward).items()):
+        im = ax.imshow(image, origin="lower", cmap="viridis", aspect="auto")
+        ax.set_xticks(range(len(values[name])), [f"{v:g}" for v in values[name]])
+        ax.set_yticks(range(7), [f"{v:g}" for v in states.RUDDER_VALUES])
+        ax.set_xlabel(name + (" [m]" if name == "D_CPA" else " [deg]"))
+        ax.set_ylabel("rudder [deg]")
+        ax.figure.colorbar(im, ax=ax, fraction=0.046)
+    axes[0].figure.suptitle(title)
+    return axes[0].figure
+
+
+def plot_training_curves(histories: dict[str, dict], axes=None):
+    """Visitation gap and demo log-likelihood per epoch, one line per fit."""
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(11, 3.5), dpi=100)
+    for name, h in histories.items():
+        axes[0].plot(h["epoch"], h["svf_gap"], label=name)
+        axes[1].plot(h["epoch"], h["log_likelihood"], label=name)
+    axes[0].set_ylabel("visitation gap  sum|mu_demo - E[mu]| / T")
+    axes[1].set_ylabel("demo log-likelihood per step")
+    for ax in axes:
+        ax.set_xlabel("epoch")
+        ax.legend()
+    return axes[0].figure
+
+
+def sensitivity(prof: config.Profile | None = None, thresholds=(6.0, 7.0, 8.0),
+                progress: bool = False) -> pd.DataFrame:
+    """Recovery of the deep (paper) reward with mirroring on and off and at several grade thresholds."""
+    prof = prof or config.profile()
+    rewards, sizes = {}, {}
+    for mirror in (True, False):
+        for thr in thresholds:
+            s = FitSettings(mirror=mirror, threshold=thr)
+            rewards[f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"], _ = load_or_build_reward(prof, s, progress)
+            demos, _ = demonstrations.load_or_build(prof, mirror=mirror, threshold=thr)
+            sizes[f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"] = len(demonstrations.select(demos, "train"))
+    table = recovery(rewards, prof).drop(index=["zero reward", "tabular BC", "always keep"])
+    table.insert(0, "training trajectories", pd.Series(sizes))
+    return table

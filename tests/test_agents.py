@@ -1,0 +1,297 @@
+"""Batched environments against the gym environment, the baseline's parts by hand, agents by name."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import shipstudy
+from shipstudy import agents, config, dqn, groundtruth, penttinen, states, vecenv
+from shipstudy.errors import InputError
+from shipstudy.sim import world as W
+from shipstudy.sim.rewards import StateReward
+
+LANE = [[-600, -300], [600, -300], [600, 9000], [-600, 9000]]
+
+
+def gym_env(reward=None):
+    return gym.make(shipstudy.ENV_ID, reward=reward).unwrapped
+
+
+# ---------------------------------------------------------------------------------------------
+# The batched environment is the gym environment
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("k", range(4))
+def test_batched_env_equals_gym_env_on_a_seeded_rollout(k):
+    table = np.random.default_rng(k).normal(size=states.N_STATES)
+    sc = vecenv.encounter(np.random.default_rng(10 + k), n_vessels=k)
+    if k == 3:  # a channel: leaving it ends the episode with the penalty
+        sc.channel, sc.agent.position = np.array(LANE, float), np.array([0.0, 0.0])
+    env = gym_env(StateReward(table, channel=-3.0))
+    obs, _ = env.reset(seed=0, options={"scenario": sc})
+    venv = vecenv.ShipVecEnv(1, lambda rng: sc, vecenv.BatchStateReward(table, channel=-3.0))
+    np.testing.assert_array_equal(venv.reset(seed=0)[0], obs)
+    rng = np.random.default_rng(k)
+    for t in range(4000):
+        a = int(rng.integers(0, 3))
+        if t % 7 == 3:  # a rudder angle set directly now and then
+            deg = float(rng.uniform(-35, 35))
+            obs, r, term, trunc, info = env.step_rudder(deg)
+            _, vr, vterm, vtrunc, vinfo = venv.step_rudder(np.array([deg]))
+        else:
+            obs, r, term, trunc, info = env.step(a)
+            _, vr, vterm, vtrunc, vinfo = venv.step(np.array([a]))
+        np.testing.assert_array_equal(vinfo["final_observation"][0], obs)
+        assert (vr[0], vterm[0], vtrunc[0]) == (r, term, trunc)
+        for event in ("arrived", "collided", "left_channel"):
+            assert vinfo[event][0] == info[event]
+        if term or trunc:
+            break
+    assert term or trunc
+    assert vinfo["episodes"]["length"].tolist() == [t + 1]
+
+
+def test_batched_env_auto_resets_and_reports_episodes():
+    venv = vecenv.ShipVecEnv(3, vecenv.encounter_sampler(1), vecenv.BatchStateReward(np.zeros(states.N_STATES)))
+    venv.reset(seed=5)
+    first = [s.agent.destination.copy() for s in venv.scenarios]
+    ended = np.zeros(3, bool)
+    for _ in range(3000):
+        obs, _, term, trunc, info = venv.step(np.full(3, states.PORT))  # circles: never arrives
+        ended |= term | trunc
+        if ended.all():
+            break
+    assert ended.all() and (venv.steps < venv.max_steps).all()
+    assert not any(np.array_equal(a, s.agent.destination) for a, s in zip(first, venv.scenarios))
+    np.testing.assert_array_equal(obs, venv.observe())
+
+
+def test_same_seed_same_scenarios():
+    def starts(seed):
+        v = vecenv.ShipVecEnv(4, vecenv.encounter_sampler(), n_slots=3)
+        v.reset(seed=seed)
+        return np.concatenate([v.world.destination.ravel(), v.world.others_pos.ravel()])
+
+    np.testing.assert_array_equal(starts(1), starts(1))
+    assert not np.array_equal(starts(1), starts(2))
+
+
+def test_decision_interval_equals_stepping_by_hand():
+    table = groundtruth.reward_vector()
+    k, gamma, B = 5, 0.99, 4
+    sampler = vecenv.encounter_sampler(2)
+    env = vecenv.DecisionInterval(vecenv.ShipVecEnv(B, sampler, vecenv.BatchStateReward(table)), k, gamma)
+    ref = vecenv.ShipVecEnv(B, sampler, vecenv.BatchStateReward(table))
+    obs, robs = env.reset(seed=3), ref.reset(seed=3)
+    np.testing.assert_array_equal(obs, robs)
+    rng = np.random.default_rng(0)
+    n_ended = 0
+    for _ in range(400):
+        a = rng.integers(0, 3, B)
+        obs, rew, term, trunc, info = env.step(a)
+        total, disc, done = np.zeros(B), 1.0, np.zeros(B, bool)
+        final = np.zeros((B, 4), np.float32)
+        for j in range(k):
+            o, r, t1, t2, _ = ref.step(a if j == 0 else np.full(B, states.KEEP), auto_reset=False)
+            total += np.where(done, 0.0, disc * r)
+            disc *= gamma
+            final[~done] = o[~done]
+            done |= t1 | t2
+        np.testing.assert_allclose(rew, total, rtol=1e-12)
+        np.testing.assert_array_equal(info["final_observation"], final)
+        if done.any():
+            o[done] = ref.restart(np.flatnonzero(done))
+        n_ended += done.sum()
+        np.testing.assert_array_equal(obs, o)
+    assert n_ended > 0
+
+
+def test_encounters_converge_on_the_own_route():
+    rng = np.random.default_rng(0)
+    miss = []
+    for _ in range(300):
+        sc = vecenv.encounter(rng, n_vessels=1)
+        d = np.hypot(*sc.agent.destination)
+        assert vecenv.DESTINATION_RANGE[0] <= d <= vecenv.DESTINATION_RANGE[1]
+        v = sc.vessels[0]
+        assert np.hypot(*v.position) >= vecenv.MIN_START_DISTANCE
+        # distance from the own ship's direct route (a segment) to the other ship's track (a line):
+        # 0 if the segment's ends lie on both sides of the line, else the nearer end's distance
+        u = shipstudy.geo.heading_vector(v.heading, 1.0)
+        ends = np.array([[0.0, 0.0], sc.agent.destination]) - v.position
+        side = ends[:, 0] * u[1] - ends[:, 1] * u[0]
+        miss.append(0.0 if side[0] * side[1] <= 0 else np.abs(side).min())
+    miss = np.array(miss)
+    assert (miss == 0).mean() > 0.6  # most tracks cross the route itself
+    assert np.median(miss) < vecenv.MEETING_SPREAD
+
+
+# ---------------------------------------------------------------------------------------------
+# The agents on the gym environment
+# ---------------------------------------------------------------------------------------------
+
+
+def test_q_agent_in_the_gym_env_repeats_the_batched_decisions():
+    """The same network plays one scenario in both: the gym-side agent keeps between decisions."""
+    table = groundtruth.reward_vector()
+    task = agents.ShipTask(decision_interval=5)
+    torch_seed_net = dqn.QNetwork(4, 3, (16,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    sc = vecenv.encounter(np.random.default_rng(4), n_vessels=1)
+    batched = agents.ship_env(table, lambda rng: sc, task, n_envs=1, n_slots=1)
+    out = dqn.evaluate(torch_seed_net.greedy, batched, seed=0)
+    env = gym_env()
+    info = agents.run_episode(env, agents.QAgent(torch_seed_net, 5), options={"scenario": sc})
+    assert info["steps"] == out["length"][0]
+    assert info["arrived"] == out["arrived"][0] and info["collided"] == out["collided"][0]
+
+
+def test_autopilot_brings_the_ship_home_from_any_heading():
+    env = gym_env()
+    for heading in (0.0, 90.0, 179.0, 270.0):
+        sc = {"agent": {"position": [0, 0], "heading": heading, "speed": 9.26, "destination": [0, 4000]},
+              "vessels": [], "max_steps": 2000}
+        info = agents.run_episode(env, agents.Autopilot(), options={"scenario": sc})
+        turn = min(heading, 360 - heading)
+        # straight run, the turn at the autopilot's rudder limit (20 deg: 1 deg/s, radius 530 m),
+        # the detour of the turning circle (up to its diameter), and slack
+        radius = 9.26 / np.radians(1.0)
+        limit = (4000 - 250) / 9.26 + turn / 1.0 + 2 * radius / 9.26 * turn / 180 + 60
+        assert info["arrived"] and info["steps"] < limit
+
+
+def test_step_applies_discrete_and_rudder_actions():
+    env = gym_env()
+    obs, _ = env.reset(seed=0)
+    obs, *_ = agents.step(env, agents.TabularAgent(np.full(states.N_STATES, states.STARBOARD), "t"), obs)
+    assert obs[0] == 6.0  # one window to starboard
+    obs, *_ = agents.step(env, agents.Autopilot(kp=0, kd=0, limit=35), obs)
+    assert obs[0] == 0.0
+
+
+# ---------------------------------------------------------------------------------------------
+# The earlier baseline's parts, by hand
+# ---------------------------------------------------------------------------------------------
+
+
+def one_ship_world(own_heading, other_pos, other_heading, other_speed=6.0, destination=(0.0, 9000.0)):
+    return W.make_world([0.0, 0.0], own_heading, 9.26, destination, others_pos=[other_pos],
+                        others_heading=[other_heading], others_speed=[other_speed])
+
+
+def test_closest_ship_state_by_hand():
+    s = penttinen.closest_ship_state(one_ship_world(0.0, [1000.0, 1000.0], 270.0))[0]
+    np.testing.assert_allclose(s, [np.hypot(1000, 1000), 45.0, -90.0], rtol=1e-6)
+    s = penttinen.closest_ship_state(one_ship_world(90.0, [0.0, -2000.0], 90.0))[0]
+    np.testing.assert_allclose(s, [2000.0, 90.0, 0.0], atol=1e-4)  # on the starboard beam, same course
+    none = W.make_world([0, 0], 0.0, 9.26, [0, 1000])
+    np.testing.assert_array_equal(penttinen.closest_ship_state(none)[0], [penttinen.DISTANCE_CAP_M, 0, 0])
+
+
+def test_risk_by_hand():
+    head_on = one_ship_world(0.0, [0.0, 5000.0], 180.0)  # closing at 15.26 m/s: CPA 0 m in 328 s
+    far = one_ship_world(0.0, [0.0, 20000.0], 180.0)  # CPA 0 m, but in 1311 s > 900 s
+    passing = one_ship_world(0.0, [1500.0, 3000.0], 180.0)  # CPA 1500 m
+    behind = one_ship_world(0.0, [0.0, -3000.0], 180.0)  # moving away: CPA in the past
+    assert penttinen.risk(head_on)[0] and not penttinen.risk(far)[0]
+    assert not penttinen.risk(passing)[0] and not penttinen.risk(behind)[0]
+    # heading away from a head-on ship, but the course home still meets it: still a risk
+    turned = one_ship_world(60.0, [0.0, 5000.0], 180.0)
+    assert penttinen.risk(turned)[0]
+
+
+def test_penttinen_reward_terms_by_hand():
+    before = np.array([[1000.0, 30.0, 180.0], [1000.0, -40.0, 90.0]], np.float32)
+    after = before.copy()
+    after[:, 0] = [1000.0 - 9.26, 1000.0 + 9.26]
+    parts = penttinen.reward_components(before, after, np.array([-10.0, -10.0]), np.array([90.0, 0.0]),
+                                        np.array([False, True]), np.array([True, False]))
+    np.testing.assert_allclose(parts["closing"], [-penttinen.CLOSING_WEIGHT, penttinen.CLOSING_WEIGHT], rtol=1e-5)
+    np.testing.assert_allclose(parts["colregs"], [penttinen.COLREGS_PENALTY, 0.0])  # starboard ship, port rudder
+    np.testing.assert_allclose(parts["course"], [penttinen.COURSE_WEIGHT * 0.5, 0.0])
+    np.testing.assert_allclose(parts["collision"], [0.0, penttinen.COLLISION_PENALTY])
+    np.testing.assert_allclose(parts["cleared"], [penttinen.CLEARED_BONUS, 0.0])
+
+
+def test_penttinen_env_learns_only_in_risk():
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(8, vecenv.encounter_sampler(1), n_slots=1))
+    obs = env.reset(seed=0)
+    seen_control = seen_auto = 0
+    for _ in range(300):
+        control = env.in_control.copy()
+        obs, r, term, trunc, info = env.step(np.full(8, 7))  # rudder 0 when in control
+        np.testing.assert_array_equal(info["learn"], control)
+        assert not (term & ~control).any()
+        seen_control += control.sum()
+        seen_auto += (~control).sum()
+    assert seen_control > 0 and seen_auto > 0
+
+
+# ---------------------------------------------------------------------------------------------
+# Agents by name: smoke-trained, saved, reloaded
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def tiny(monkeypatch, tmp_path):
+    """A profile with a tiny DQN budget, artifacts in tmp_path, open-water situations only."""
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
+    monkeypatch.setattr(agents, "channel_source", lambda prof: None)
+    table = np.random.default_rng(0).normal(size=states.N_STATES)
+    monkeypatch.setattr(agents, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
+    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 4})
+
+
+@pytest.mark.parametrize("name", ["irl-dqn", "penttinen"])
+def test_smoke_train_save_and_reload(tiny, name):
+    arrays, record = agents.build(name, tiny, progress=False)
+    assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
+    agent = agents.load(name, tiny, train_if_missing=False)
+    again = agents.load(name, tiny, train_if_missing=False)
+    env = gym_env()
+    obs, _ = env.reset(seed=1)
+    actions = []
+    for a in (agent, again):
+        obs, _ = env.reset(seed=1)
+        a.reset(env)
+        actions.append([agents.step(env, a, obs) and a.act(obs, env) for _ in range(30)])
+    assert actions[0] == actions[1]
+    net = dqn.q_network_from_arrays(arrays)
+    x = np.random.default_rng(0).uniform(net.centre - net.half_range, net.centre + net.half_range, (50, net.observation_size))
+    np.testing.assert_array_equal(agent.q_network.q_values(x), net.q_values(x))
+
+
+def test_stale_artifact_is_retrained_or_refused(tiny):
+    agents.build("irl-dqn", tiny, progress=False)
+    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 4})
+    with pytest.raises(InputError, match="stale"):
+        agents.load("irl-dqn", bigger, train_if_missing=False)
+    assert isinstance(agents.load("irl-dqn", bigger), agents.QAgent)
+    record = agents.artifacts.read_params(agents.artifact_path("irl-dqn", bigger))
+    assert record["params"]["dqn"]["total_steps"] == 3520 // 5
+
+
+def test_unknown_agent_name_lists_the_names():
+    with pytest.raises(InputError, match="irl-dqn.*oracle"):
+        agents.load("dqn")
+
+
+def test_cli_rejects_bad_input(capsys):
+    from shipstudy.__main__ import main
+
+    assert main(["train", "--agent", "nobody"]) == 2
+    assert "unknown agent 'nobody'" in capsys.readouterr().err
+    assert main(["train", "--agent", "irl-dqn", "--steps", "0"]) == 2
+
+
+def test_bc_learns_a_rule_and_round_trips():
+    rng = np.random.default_rng(0)
+    phi = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (6000, 4)).astype(np.float32)
+    actions = np.where(phi[:, 1] < -20, 0, np.where(phi[:, 1] > 20, 2, 1))  # steer towards the destination
+    net, losses = agents.train_bc(phi, actions, agents.BCConfig(epochs=20, batch_size=256), seed=0)
+    assert losses[-1] < 0.5 * losses[0]
+    test = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (2000, 4)).astype(np.float32)
+    truth = np.where(test[:, 1] < -20, 0, np.where(test[:, 1] > 20, 2, 1))
+    assert (net.greedy(test) == truth).mean() > 0.95
+    again = agents.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)))
+    assert [again.act(x) for x in test[:50]] == net.greedy(test[:50]).tolist()

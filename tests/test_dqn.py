@@ -1,0 +1,159 @@
+"""The DQN: it learns a tiny task whose optimal Q is known, its parts against slow references, seeding."""
+
+import numpy as np
+import pytest
+import torch
+
+from shipstudy import dqn, vecenv
+
+CORRIDOR_LENGTH, STEP_COST, GAMMA = 6, 0.01, 0.9
+
+
+def corridor_config(**kw) -> dqn.DQNConfig:
+    base = dict(total_steps=2400, n_envs=8, hidden=(32,), learning_starts=160, buffer_size=4000, batch_size=64,
+                train_frequency=2, target_update_interval=160, gamma=GAMMA, learning_rate=3e-3,
+                temperature_start=1.0, temperature_end=0.02, seed=0)
+    return dqn.DQNConfig(**{**base, **kw})
+
+
+def exact_corridor_q() -> np.ndarray:
+    """Optimal Q of the corridor by value iteration on its (deterministic) model, ``(length, 3)``."""
+    L = CORRIDOR_LENGTH
+    v = np.zeros(L)
+    for _ in range(500):
+        q = np.empty((L, 3))
+        for s in range(L):
+            for a in range(3):
+                s2 = min(max(s + a - 1, 0), L - 1)
+                q[s, a] = 1.0 if s2 == L - 1 else -STEP_COST + GAMMA * v[s2]
+        v = q.max(axis=1)
+    return q
+
+
+@pytest.mark.parametrize("n_step, exploration", [(1, "boltzmann"), (3, "epsilon")])
+def test_dqn_learns_the_corridor_optimal_policy_and_values(n_step, exploration):
+    env = vecenv.Corridor(n_envs=8, length=CORRIDOR_LENGTH, step_cost=STEP_COST)
+    result = dqn.train(env, corridor_config(n_step=n_step, exploration=exploration,
+                                            epsilon_end=0.05), progress=False)
+    cells = np.arange(CORRIDOR_LENGTH - 1, dtype=np.float32)[:, None]  # the last cell is terminal
+    q = result.q_network.q_values(cells)
+    exact = exact_corridor_q()[:-1]
+    assert (q.argmax(axis=1) == 2).all()  # "right" everywhere
+    np.testing.assert_allclose(q[:, 2], exact[:, 2], atol=0.08)  # the value of the optimal action
+    assert np.isfinite(result.losses["loss"]).all() and len(result.losses["loss"]) > 0
+    assert result.episodes["success"][-20:].all()
+
+
+def test_same_seed_same_network_other_seed_differs():
+    def weights(seed):
+        env = vecenv.Corridor(n_envs=4, length=CORRIDOR_LENGTH)
+        res = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, seed=seed),
+                        progress=False)
+        return np.concatenate([p.detach().numpy().ravel() for p in res.q_network.parameters()])
+
+    a, b, c = weights(1), weights(1), weights(2)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_checkpoint_round_trip_gives_the_same_q_values():
+    env = vecenv.Corridor(n_envs=4)
+    res = dqn.train(env, corridor_config(total_steps=200, n_envs=4, learning_starts=40), progress=False)
+    arrays = dqn.to_arrays(res)
+    net = dqn.q_network_from_arrays(arrays)
+    x = np.linspace(-1, 8, 40, dtype=np.float32)[:, None]
+    np.testing.assert_array_equal(net.q_values(x), res.q_network.q_values(x))
+    assert set(dqn.curves_from_arrays(arrays, "episode")) == set(res.episodes)
+
+
+def test_observation_scaling_maps_the_box_to_unit_interval():
+    net = dqn.QNetwork(2, 3, (4,), obs_low=np.array([0.0, -180.0]), obs_high=np.array([4200.0, 180.0]))
+    x = torch.tensor([[0.0, -180.0], [4200.0, 180.0], [2100.0, 0.0]])
+    np.testing.assert_allclose(((x - net.centre) / net.half_range).numpy(), [[-1, -1], [1, 1], [0, 0]])
+
+
+def nstep_reference(steps, n, gamma):
+    """Per-environment lists: every pending (obs, action) collects ``gamma^k r``; slow and plain."""
+    pending, out = {}, []
+    for obs, act, rew, nxt, ended, term, learn in steps:
+        for i in range(len(act)):
+            if not learn[i]:
+                continue
+            queue = pending.setdefault(i, [])
+            queue.append([obs[i].tolist(), int(act[i]), 0.0, 1.0])
+            for p in queue:
+                p[2] += p[3] * rew[i]
+                p[3] *= gamma
+            if ended[i]:
+                out += [(p[0], p[1], p[2], nxt[i].tolist(), bool(term[i]), p[3]) for p in queue]
+                pending[i] = []
+            elif len(queue) == n:
+                p = queue.pop(0)
+                out.append((p[0], p[1], p[2], nxt[i].tolist(), False, p[3]))
+    return out
+
+
+@pytest.mark.parametrize("n", [1, 3])
+def test_nstep_collector_matches_the_plain_reference(n):
+    rng = np.random.default_rng(0)
+    B, gamma = 5, 0.9
+    steps = []
+    for _ in range(150):
+        ended = rng.uniform(size=B) < 0.15
+        steps.append((rng.normal(size=(B, 2)).astype(np.float32), rng.integers(0, 3, B), rng.normal(size=B),
+                      rng.normal(size=(B, 2)).astype(np.float32), ended, ended & (rng.uniform(size=B) < 0.5),
+                      rng.uniform(size=B) < 0.8))
+    collector = dqn.NStepCollector(n, gamma, B, 2)
+    got = []
+    for s in steps:
+        got += list(zip(*[x.tolist() for x in collector.push(*s)]))
+    want = nstep_reference(steps, n, gamma)
+    key = lambda t: (t[0], t[1])  # noqa: E731
+    got, want = sorted(got, key=key), sorted(want, key=key)
+    assert len(got) == len(want) > 100
+    for g, w in zip(got, want):
+        np.testing.assert_allclose(g[0], w[0])
+        assert g[1] == w[1] and g[4] == w[4]
+        np.testing.assert_allclose([g[2], g[5]], [w[2], w[5]], rtol=1e-9)
+        np.testing.assert_allclose(g[3], w[3])
+
+
+def test_boltzmann_samples_the_softmax_and_epsilon_the_mixture():
+    rng = np.random.default_rng(0)
+    q = np.tile([[1.0, 0.0, -1.0]], (200_000, 1))
+    freq = np.bincount(dqn.explore(q, 0.5, "boltzmann", rng), minlength=3) / len(q)
+    softmax = np.exp(q[0] / 0.5) / np.exp(q[0] / 0.5).sum()
+    np.testing.assert_allclose(freq, softmax, atol=0.005)
+    freq = np.bincount(dqn.explore(q, 0.3, "epsilon", rng), minlength=3) / len(q)
+    np.testing.assert_allclose(freq, [0.7 + 0.1, 0.1, 0.1], atol=0.005)
+    with pytest.raises(ValueError, match="exploration"):
+        dqn.explore(q, 0.1, "greedy", rng)
+
+
+def test_exploration_schedules_end_points():
+    cfg = dqn.DQNConfig(total_steps=1000, exploration_fraction=0.5, temperature_start=1.0, temperature_end=0.01)
+    assert dqn.exploration_value(cfg, 0) == pytest.approx(1.0)
+    assert dqn.exploration_value(cfg, 250) == pytest.approx(0.1)  # geometric: halfway in log
+    assert dqn.exploration_value(cfg, 500) == pytest.approx(0.01) == dqn.exploration_value(cfg, 900)
+    eps = dqn.DQNConfig(total_steps=1000, exploration="epsilon", epsilon_start=1.0, epsilon_end=0.0)
+    assert dqn.exploration_value(eps, 250) == pytest.approx(0.5)
+
+
+def test_replay_buffer_overwrites_the_oldest():
+    buf = dqn.ReplayBuffer(4, 1)
+    for k in range(3):
+        x = np.full((2, 1), k, np.float32)
+        buf.add(x, np.full(2, k), np.full(2, k), x, np.zeros(2), np.ones(2))
+    assert buf.size == 4
+    assert sorted(buf.actions.tolist()) == [1, 1, 2, 2]
+
+
+def test_learning_curves_bin_by_step():
+    episodes = {"step": np.array([10, 20, 60, 90, 100]), "return": np.array([1.0, 3.0, 5.0, 7.0, 9.0]),
+                "success": np.array([0, 1, 1, 1, 0], bool), "collided": np.array([1, 0, 0, 0, 0], bool),
+                "left_channel": np.zeros(5, bool)}
+    c = dqn.learning_curves(episodes, n_bins=2)  # bins (0, 50], (50, 100]
+    assert c["step"].tolist() == [50, 100] and c["episodes"].tolist() == [2, 3]
+    np.testing.assert_allclose(c["return"], [2.0, 7.0])
+    np.testing.assert_allclose(c["success"], [0.5, 2 / 3])
+    np.testing.assert_allclose(c["collision"], [0.5, 0.0])
