@@ -140,15 +140,28 @@ class TabularAgent(Agent):
 
 
 class BCAgent(Agent):
-    """Behavioural cloning: the most likely expert action of the continuous features."""
+    """Behavioural cloning: actions drawn from the classifier's expert-action probabilities.
+
+    The experts keep the rudder in more than 99 % of their seconds, so the single most likely
+    action is "keep" almost everywhere and a greedy clone would never steer; drawn from the
+    cloned probabilities, rudder changes come as often as the experts' (``greedy=True`` for argmax).
+    """
 
     name = "bc"
 
-    def __init__(self, classifier: dqn.QNetwork):
-        self.classifier = classifier
+    def __init__(self, classifier: dqn.QNetwork, seed: int = 0, greedy: bool = False):
+        self.classifier, self.greedy = classifier, greedy
+        self.rng = np.random.default_rng(seed)
+
+    def probabilities(self, observation) -> np.ndarray:
+        """Cloned action probabilities ``(3,)`` of one observation (softmax of the logits)."""
+        logits = self.classifier.q_values(np.asarray(observation)[None])[0].astype(float)
+        p = np.exp(logits - logits.max())
+        return p / p.sum()
 
     def act(self, observation, env=None) -> int:
-        return int(self.classifier.greedy(np.asarray(observation)[None])[0])
+        p = self.probabilities(observation)
+        return int(p.argmax()) if self.greedy else int(self.rng.choice(len(p), p=p))
 
 
 class PenttinenAgent(Agent):
@@ -494,7 +507,7 @@ def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None
     total = max(task.n_envs, prof.dqn_steps if steps is None else int(steps))
     return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs, seed=_seed(prof) + 1 if seed is None else int(seed),
                          gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
-                         train_frequency=4, target_update_interval=1_000, temperature_start=1.0,
+                         train_frequency=10, target_update_interval=1_000, temperature_start=1.0,
                          temperature_end=0.01)
 
 
@@ -555,7 +568,7 @@ def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
         return TabularAgent(arrays["policy"], name)
     net = dqn.q_network_from_arrays(arrays)
     if name == "bc":
-        return BCAgent(net)
+        return BCAgent(net, seed=record["params"]["seed"])
     if name == "penttinen":
         return PenttinenAgent(net)
     return QAgent(net, record["params"]["task"]["decision_interval"], name)
@@ -615,6 +628,111 @@ def training_record(name: str, prof: config.Profile | None = None) -> tuple[dict
     """The arrays (checkpoint, curves) and record of a trained agent, trained first if needed."""
     load(name, prof)
     return artifacts.load(artifact_path(name, prof or config.profile()))
+
+
+# ---------------------------------------------------------------------------------------------
+# For the notebook: summaries, curves, episodes
+# ---------------------------------------------------------------------------------------------
+
+
+def training_summary(names, prof: config.Profile | None = None) -> "pd.DataFrame":
+    """One row per agent: training time, rate, and (DQNs) held-out success and collision rates.
+
+    The held-out rates are those measured right after training on fresh random encounters
+    (:func:`evaluate_encounters`, open water and one converging ship).
+    """
+    import pandas as pd
+
+    rows = []
+    for name in names:
+        if name == "expert":
+            rows.append({"agent": name, "trained on": "nothing (the school's model)"})
+            continue
+        _, record = training_record(name, prof)
+        meta, params = record["meta"], record["params"]
+        row = {"agent": name, "training [s]": round(meta.get("seconds", float("nan")), 1)}
+        if "dqn" in params:
+            row["simulator steps"] = params["dqn"]["total_steps"] * params["task"]["decision_interval"]
+            row["steps/s"] = round(meta["steps_per_second"])
+        for family, res in meta.get("evaluation", {}).items():
+            row[f"success, {family}"] = res["success"]
+            row[f"collision, {family}"] = res["collision"]
+        if "held_out_accuracy" in meta:
+            row["held-out accuracy"] = round(meta["held_out_accuracy"], 4)
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("agent")
+
+
+def learning_curves(names, prof: config.Profile | None = None, n_bins: int = 20) -> dict:
+    """Agent name -> :func:`shipstudy.dqn.learning_curves` table, for the DQN agents among ``names``."""
+    out = {}
+    for name in names:
+        if name in ("irl-dqn", "gt-dqn", "penttinen"):
+            arrays, _ = training_record(name, prof)
+            out[name] = dqn.learning_curves(dqn.curves_from_arrays(arrays, "episode"), n_bins)
+    return out
+
+
+def plot_learning_curves(curves: dict):
+    """A figure of return (left) and success / collision rates (right) against training steps."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), dpi=100)
+    dqn.plot_learning_curves(axes, curves)
+    fig.tight_layout()
+    return fig
+
+
+def play(agent: Agent, scenario, seed: int = 0):
+    """Play one scenario to its end in a gymnasium environment; returns ``(env, last info)``."""
+    import gymnasium as gym
+
+    import shipstudy
+
+    env = gym.make(shipstudy.ENV_ID).unwrapped
+    info = run_episode(env, agent, seed=seed, options={"scenario": scenario})
+    return env, info
+
+
+def draw_episodes(played: dict, ncols: int = 3):
+    """Draw played episodes (name -> ``(env, info)`` from :func:`play`) side by side; returns the figure."""
+    import matplotlib.pyplot as plt
+
+    nrows = -(-len(played) // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(4 * ncols, 4 * nrows), dpi=80, squeeze=False)
+    for ax, (name, (env, info)) in zip(axes.ravel(), played.items()):
+        env.draw(ax)
+        outcome = "arrived" if info["arrived"] else "collision" if info["collided"] else \
+            "left channel" if info["left_channel"] else "time out"
+        ax.set_title(f"{name}: {outcome}, {info['steps']} s", fontsize=9)
+    for ax in axes.ravel()[len(played):]:
+        ax.axis("off")
+    fig.tight_layout()
+    return fig
+
+
+def encounter_table(names, prof: config.Profile | None = None, episodes: int | None = None,
+                    seed: int = EVAL_SEED) -> "pd.DataFrame":
+    """Success and collision rates of agents on fresh random encounters, in the gymnasium environment.
+
+    Every agent meets the same ``episodes`` open-water runs and single-ship encounters (drawn from
+    ``seed``, not a training seed), played one at a time through :func:`step`.
+    """
+    import pandas as pd
+
+    prof = prof or config.profile()
+    episodes = episodes or prof.eval_episodes
+    rows = []
+    for name in names:
+        agent = load(name, prof)
+        for n in (0, 1):
+            infos = [play(agent, vecenv.encounter(np.random.default_rng([seed, n, i]), n))[1]
+                     for i in range(episodes)]
+            rows.append({"agent": name, "ships": n, "episodes": episodes,
+                         "success": np.mean([i["arrived"] and not i["collided"] for i in infos]),
+                         "collision": np.mean([i["collided"] for i in infos]),
+                         "time out": np.mean([i["truncated"] for i in infos])})
+    return pd.DataFrame(rows).pivot(index="agent", columns="ships", values=["success", "collision", "time out"])
 
 
 # ---------------------------------------------------------------------------------------------

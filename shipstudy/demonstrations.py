@@ -1,4 +1,4 @@
-"""Expert demonstrations: the kept runs as (state, action) trajectories on the 1715-state grid (thesis §4.2.5).
+"""Expert demonstrations: the kept runs as (state, action) trajectories on the state grid (thesis §4.2.5).
 
 For every kept run (:mod:`shipstudy.grading`):
 
@@ -317,7 +317,9 @@ def pattern_table(state_seq: np.ndarray) -> pd.DataFrame:
 
     def share(other):
         both = (rud != 0) & (other != 0)
-        return float(np.mean(np.sign(rud[both]) == np.sign(other[both]))) if both.any() else np.nan, int(both.sum())
+        if not both.any():
+            return np.nan, 0
+        return float(np.mean(np.sign(rud[both]) == np.sign(other[both]))), int(both.sum())
 
     rows = [("rudder to the side of the destination", *share(dest)),
             ("rudder to the side of the max-D_CPA angle", *share(safe))]
@@ -350,21 +352,28 @@ def crossing_sample(run: logs.Run, phi: np.ndarray, dcpa_below_m: float = 1050.0
     k = np.argmin(d, axis=1)
     t = np.arange(run.n_samples)
     off = np.abs(geo.wrap_relative(run.others_course[t, k] - heading))
-    crossing = (off >= min_crossing_deg) & (run.others_speed[t, k] > CROSSING_SPEED) & (d[t, k] < dcpa_below_m)
+    crossing = ((off >= min_crossing_deg) & (run.others_speed[t, k] > CROSSING_SPEED)
+                & (d[t, k] < dcpa_below_m))
     hit = np.flatnonzero(crossing & (phi[:, 2] < dcpa_below_m) & (phi[:, 3] != 0.0)
                          & (run.time - run.time[0] >= skip_s))
     return int(hit[0]) if len(hit) else int(np.argmin(phi[:, 2]))
 
 
 def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESHOLD,
-                reward=None, progress: bool = True) -> pd.DataFrame:
+                reward=None, demos: dict[str, np.ndarray] | None = None,
+                progress: bool = True) -> pd.DataFrame:
     """Per run: grade, kept, mean reward per sample, closest approach, collision.
+
+    The reward is averaged over the samples that have an action (all but each run's last, the
+    samples of the demonstrations).
 
     Args:
         dataset: the runs (kept and rejected).
         threshold: the grade threshold.
         reward: ``reward(rudder, dest_angle, dcpa, max_dcpa_angle) -> (...)`` on continuous features
             (default: the school's hidden ground truth, :func:`shipstudy.groundtruth.reward`).
+        demos: the demonstrations of this dataset (:func:`load_or_build`), whose per-sample
+            features are reused for the runs they hold instead of being computed again.
 
     Returns:
         DataFrame ``run_id, grade, kept, mean_reward, closest_m, collided, n_samples``.
@@ -374,9 +383,13 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
 
         reward = groundtruth.reward
     table = grading.grade_table(dataset, threshold).set_index("run_id")
+    known = {} if demos is None else {str(r): i for i, r in enumerate(demos["run_ids"])}
     rows = []
     for run in tqdm(dataset.runs, desc="run metrics", disable=not progress, leave=False):
-        phi = run_features(run)
+        if run.run_id in known:
+            phi = demos["features"][demos["sample_run"] == known[run.run_id]]
+        else:
+            phi = run_features(run)[:-1]
         gap = run.others_pos - run.own_pos[:, None, :]
         closest = float(np.hypot(gap[..., 0], gap[..., 1]).min()) if gap.shape[1] else np.inf
         rows.append({"run_id": run.run_id, "grade": table.loc[run.run_id, "grade"],

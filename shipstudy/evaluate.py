@@ -345,11 +345,12 @@ def aggregate(records: list[dict], seed: int = 0) -> dict:
 
 # --- evaluating agents on families ----------------------------------------------------------
 
-def load_agent(name: str, prof: config.Profile | None = None):
+def load_agent(name: str, prof: config.Profile | None = None, train_if_missing: bool = True):
     """The agent called ``name`` from :mod:`shipstudy.agents`, trained or loaded on demand.
 
     Raises:
-        InputError: unknown name, or no agents module in this version.
+        InputError: unknown name, no agents module in this version, or (with
+            ``train_if_missing=False``) no up-to-date artifact of the agent.
     """
     try:
         agents = importlib.import_module("shipstudy.agents")
@@ -358,7 +359,7 @@ def load_agent(name: str, prof: config.Profile | None = None):
             raise
         raise InputError(f"agent {name!r}: this version has no agents (shipstudy/agents.py is "
                          "missing)") from None
-    return agents.load(name, prof)
+    return agents.load(name, prof, train_if_missing=train_if_missing)
 
 
 def env_seed(seed: int, index: int, family: str) -> int:
@@ -406,7 +407,8 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
 
     An agent given by name is loaded afresh for each family, so that a family's numbers do not
     depend on which families came before (an agent may carry a random stream from episode to
-    episode); the first load trains it if its artifact is missing.
+    episode). Missing agents are trained first, here, once; the loads for the families then only
+    read artifacts (an artifact gone stale in the meantime is an error, not a silent retraining).
 
     Args:
         agent_names: agent names (see :func:`load_agent`) or agent objects.
@@ -442,9 +444,9 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
 
 
 def _evaluate_job(agent, family, episodes, seed, prof) -> dict:
-    """One (agent, family) evaluation; an agent given by name is loaded for it (quietly)."""
+    """One (agent, family) evaluation; an agent given by name is loaded for it from its artifact."""
     if isinstance(agent, str):
-        agent = load_agent(agent, prof)
+        agent = load_agent(agent, prof, train_if_missing=False)
     return evaluate(agent, family, episodes, seed, prof, progress=False)
 
 

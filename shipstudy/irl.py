@@ -103,6 +103,10 @@ __all__ = [
 
 VARIANTS = ("wulfmeier", "alger")
 """Names of the deep MaxEnt IRL variants."""
+DEFAULT_L2 = {"wulfmeier": 1e-4, "alger": 0.1}
+"""Default ``l2`` of each variant: a light weight decay, and the Theano library's default."""
+ALGER_L1 = 0.1
+"""The Theano library's default L1 coefficient."""
 ALGER_ADAGRAD_EPSILON = 1e-6
 """The Theano library's AdaGrad stabiliser (added to the root of the squared-gradient history)."""
 ALGER_MAX_SWEEPS = 1000
@@ -323,12 +327,12 @@ def deep_maxent_irl(
     epochs: int = 200,
     lr: float = 0.003,
     hidden: tuple[int, ...] = (32, 32),
-    l2: float = 1e-4,
+    l2: float | None = None,
     seed: int = 0,
     variant: str = "wulfmeier",
     horizon: int | None = None,
     *,
-    l1: float = 0.0,
+    l1: float | None = None,
     vi_threshold: float = 1e-2,
     return_history: bool = False,
     progress: bool = False,
@@ -357,11 +361,12 @@ def deep_maxent_irl(
             profile's 1715-state MDP and expert demos (99 % "keep"), 0.01 lets the reward scale grow
             until the demos' log-likelihood falls again after ~80 epochs; 0.003 does not in 200.
         hidden: widths of the hidden layers; ``()`` makes the reward linear in the features.
-        l2: weight decay (``"wulfmeier"``) or the library's L2 coefficient (``"alger"``).
+        l2: weight decay (``"wulfmeier"``, default 1e-4) or the library's L2 coefficient
+            (``"alger"``, default the library's 0.1).
         seed: seeds the initial weights.
         variant: ``"wulfmeier"`` or ``"alger"``.
         horizon: steps of the visitation frequencies, at most the demo length (default: the length).
-        l1: ``"alger"`` only: the library's L1 coefficient.
+        l1: ``"alger"`` only: the library's L1 coefficient (default the library's 0.1).
         vi_threshold: ``"alger"`` only: the value-iteration threshold on the last state.
         return_history: return an :class:`IRLResult` (reward, training curves) instead of the reward.
         progress: show a progress bar.
@@ -371,15 +376,18 @@ def deep_maxent_irl(
     """
     if variant not in VARIANTS:
         raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if variant == "wulfmeier" and l1:
+        raise ValueError("l1 is a parameter of the alger variant only")
     problem = _prepare(features, P, demos, horizon)
     hidden = tuple(int(h) for h in hidden)
+    l2 = DEFAULT_L2[variant] if l2 is None else l2
     params = dict(method=f"deep_maxent/{variant}", gamma=gamma, epochs=epochs, lr=lr, hidden=list(hidden),
                   l2=l2, seed=seed, horizon=problem.horizon)
     if variant == "wulfmeier":
         model = _seeded(seed, lambda: _mlp(problem.phi.shape[1], hidden))
         fit = _fit_maxent(model, problem, params, progress)
     else:
-        params.update(l1=l1, vi_threshold=vi_threshold)
+        params.update(l1=ALGER_L1 if l1 is None else l1, vi_threshold=vi_threshold)
         fit = _fit_alger(problem, params, progress)
     return fit if return_history else fit.reward
 

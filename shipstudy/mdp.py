@@ -354,14 +354,21 @@ def optimal_policy(P, reward, gamma: float, *, tol: float = 1e-10) -> np.ndarray
 
 @torch.no_grad()
 @solver_threads()
-def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, horizon: int) -> torch.Tensor:
-    """Expected visits ``sum_{t<T} D_t`` for an actions-first policy; see :func:`expected_svf`."""
+def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, horizon: int,
+             log: bool = False) -> torch.Tensor:
+    """Expected visits ``sum_{t<T} D_t`` for an actions-first policy; see :func:`expected_svf`.
+
+    With ``log``, ``policy`` holds log-probabilities, exponentiated one step at a time (floored at
+    :data:`LOG_FLOOR`), which spares a pass over the whole ``(T, n_actions, n_states)`` array.
+    """
     if policy.dim() == 3 and policy.shape[0] != horizon:
         raise ValueError(f"time-varying policy has {policy.shape[0]} steps, horizon is {horizon}")
     d = start.clone()
     svf = start.clone()
     for t in range(horizon - 1):
         pi = policy[t] if policy.dim() == 3 else policy
+        if log:
+            pi = pi.clamp_min(LOG_FLOOR).exp_()
         d = op.push(pi * d)
         svf += d
     return svf
@@ -406,8 +413,8 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int) -> tup
     """
     op = as_operator(P)
     v, q = _backup(op, _vector(reward, op, "reward"), gamma, horizon, True, 0.0, 0)
-    log_policy = q - v.unsqueeze(1)
-    svf = _forward(op, log_policy.clamp_min(LOG_FLOOR).exp_(), _start(start, op), horizon)
+    log_policy = q.sub_(v.unsqueeze(1))  # Q is not needed again: reuse its memory
+    svf = _forward(op, log_policy, _start(start, op), horizon, log=True)
     return svf.numpy(), _public(log_policy)
 
 

@@ -3,6 +3,7 @@
 import gymnasium as gym
 import numpy as np
 import pytest
+import torch
 
 import shipstudy
 from shipstudy import agents, config, dqn, groundtruth, penttinen, states, vecenv
@@ -293,5 +294,17 @@ def test_bc_learns_a_rule_and_round_trips():
     test = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (2000, 4)).astype(np.float32)
     truth = np.where(test[:, 1] < -20, 0, np.where(test[:, 1] > 20, 2, 1))
     assert (net.greedy(test) == truth).mean() > 0.95
-    again = agents.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)))
+    again = agents.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True)
     assert [again.act(x) for x in test[:50]] == net.greedy(test[:50]).tolist()
+
+
+def test_bc_agent_draws_actions_with_the_cloned_probabilities():
+    net = dqn.QNetwork(4, 3, (4,))
+    with torch.no_grad():  # constant logits log(0.1), log(0.7), log(0.2)
+        for p in net.parameters():
+            p.zero_()
+        net.mlp[-1].bias.copy_(torch.log(torch.tensor([0.1, 0.7, 0.2])))
+    agent = agents.BCAgent(net, seed=0)
+    freq = np.bincount([agent.act(np.zeros(4)) for _ in range(4000)], minlength=3) / 4000
+    np.testing.assert_allclose(freq, [0.1, 0.7, 0.2], atol=0.03)
+    assert agents.BCAgent(net, greedy=True).act(np.zeros(4)) == 1

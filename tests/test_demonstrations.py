@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from shipstudy import config, demonstrations as dm, features, geo, logs, states
+from shipstudy import config, demonstrations as dm, features, logs, states
 
 from conftest import write_dataset, write_run
 
@@ -170,11 +170,15 @@ def test_run_metrics_with_a_given_reward(dataset_dir):
     metrics = dm.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), progress=False)
     for run in ds:
         row = metrics.set_index("run_id").loc[run.run_id]
-        assert row["mean_reward"] == pytest.approx(-np.abs(run.own["rudder_deg"]).mean())
+        assert row["mean_reward"] == pytest.approx(-np.abs(run.own["rudder_deg"][:-1]).mean())
         gap = run.others_pos - run.own_pos[:, None]
         assert row["closest_m"] == pytest.approx(np.hypot(gap[..., 0], gap[..., 1]).min())
     table = dm.compare_kept_rejected(metrics)
     assert list(table.index) == ["kept", "rejected"] and table.loc["kept", "runs"] == 2
+    # Reusing the demonstrations' features gives the same table.
+    demos, _ = dm.build(ds, 7.0, 100, mirror=False, seed=0, progress=False)
+    again = dm.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), demos=demos, progress=False)
+    pd.testing.assert_frame_equal(again, metrics)
 
 
 def test_crossing_sample_meets_its_criteria(dataset_dir):

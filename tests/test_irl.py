@@ -196,6 +196,8 @@ def test_inputs_are_validated(ring_world):
     op, phi, _, demos, gamma = ring_world
     with pytest.raises(ValueError, match="variant"):
         irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, variant="theano")
+    with pytest.raises(ValueError, match="l1"):
+        irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, l1=0.1)
     with pytest.raises(ValueError, match="horizon"):
         irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, horizon=demos.shape[1] + 1)
     with pytest.raises(ValueError, match="features"):
@@ -211,8 +213,9 @@ def test_inputs_are_validated(ring_world):
 
 def test_alger_variant_returns_a_finite_z_scored_reward(ring_world):
     op, phi, _, demos, gamma = ring_world
-    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=20, lr=0.01, hidden=(4, 4), l2=0.1, seed=0,
-                              variant="alger", l1=0.1, return_history=True)
+    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=20, lr=0.01, hidden=(4, 4), seed=0,
+                              variant="alger", return_history=True)
+    assert fit.params["l1"] == fit.params["l2"] == 0.1  # the library's defaults
     assert np.isfinite(fit.reward).all()
     assert fit.reward.mean() == pytest.approx(0.0, abs=1e-9)
     assert fit.reward.std() == pytest.approx(1.0, rel=1e-9)
