@@ -1,16 +1,17 @@
 """The study's agents, each built (trained) and loaded by name (thesis §4.1.2, §4.2.3).
 
-=============  =====================================================================  ==========
-name           what it is                                                             acts by
-=============  =====================================================================  ==========
-``irl-dqn``    DQN (:mod:`shipstudy.dqn`) on the Deep-IRL reward: the thesis's agent   3 actions
-``irl-tabular``exact optimal policy of the estimated MDP ``P`` under the IRL reward    3 actions
-``penttinen``  the earlier baseline: DQN on a hand-made reward, 15 rudder angles,     rudder [deg]
-               in control only in risk situations (:mod:`shipstudy.penttinen`)
-``bc``         behavioural cloning: a classifier from expert features to actions      3 actions
-``expert``     the school's best student model at the helm                            rudder [deg]
-``oracle``     exact optimal policy of ``P`` under the school's ground-truth reward   3 actions
-=============  =====================================================================  ==========
+===============  ====================================================================  ===============
+name             what it is                                                            acts by
+===============  ====================================================================  ===============
+``irl-dqn``      DQN (:mod:`shipstudy.dqn`) on the Deep-IRL reward: the thesis's agent  3 actions / 5 s
+``irl-tabular``  exact optimal policy of the estimated MDP ``P`` under the IRL reward   3 actions
+``penttinen``    the earlier baseline: DQN on a hand-made reward, 15 rudder angles,    rudder [deg]
+                 in control only in risk situations (:mod:`shipstudy.penttinen`)
+``bc``           behavioural cloning: a classifier from expert features to actions,    3 actions
+                 acting by drawing from the cloned action probabilities
+``expert``       the school's best student model at the helm                           rudder [deg]
+``oracle``       exact optimal policy of ``P`` under the school's ground-truth reward  3 actions
+===============  ====================================================================  ===============
 
 ``gt-dqn`` (not in :data:`AGENT_NAMES`) is the DQN trained on the ground-truth reward: it tells
 the DQN's own shortcomings apart from the learned reward's.
@@ -54,7 +55,7 @@ AGENT_NAMES = ("irl-dqn", "irl-tabular", "penttinen", "bc", "expert", "oracle")
 """The agents of the study, by name."""
 EXTRA_AGENTS = ("gt-dqn",)
 """Agents loadable by name beside :data:`AGENT_NAMES` (references, not in the comparison)."""
-FORMAT = 1
+FORMAT = 2
 """Version of the agent artifacts' layout; bumped when it changes, so old files are rebuilt."""
 SEED_STREAM = 6
 """Stream number mixed with the profile seed for the agents' training."""
@@ -336,25 +337,36 @@ EVAL_SEED = 2_024_001
 """Seed of the held-out evaluation encounters (training draws from other generators)."""
 
 
-def evaluate_encounters(agent_policy, table: np.ndarray, task: ShipTask, n_vessels: int,
+def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, n_vessels: int,
                         episodes: int = 100, seed: int = EVAL_SEED) -> dict[str, float]:
     """Success, collision and truncation rates of a greedy DQN policy on fresh random encounters.
 
     Args:
-        agent_policy: ``obs (B, 4) -> actions (B,)`` (e.g. ``QNetwork.greedy``), one action per decision.
-        table: the reward per state (only for the returns).
+        agent_policy: ``obs (B, d) -> actions (B,)`` (e.g. ``QNetwork.greedy``).
+        table: the reward per state of a ship DQN (its returns only), or None for the earlier
+            baseline (:class:`shipstudy.penttinen.PenttinenVecEnv`, autopilot outside risk).
         n_vessels: other ships per encounter (0: open water).
         episodes: number of episodes, played as one batch.
-        seed: seeds the encounters; not a training seed.
+        seed: seeds the encounters; not a training seed. The same seed gives every agent the
+            same encounters.
 
     Returns:
         ``{"success", "collision", "truncated", "mean_length_s"}``.
     """
-    env = ship_env(table, vecenv.encounter_sampler(n_vessels, max(n_vessels, 1)), task, n_envs=episodes,
-                   n_slots=max(n_vessels, 1))
+    sampler, slots = vecenv.encounter_sampler(n_vessels, max(n_vessels, 1)), max(n_vessels, 1)
+    if table is None:
+        env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(episodes, sampler, n_slots=slots))
+    else:
+        env = ship_env(table, sampler, task, n_envs=episodes, n_slots=slots)
     out = dqn.evaluate(agent_policy, env, seed)
     return {"success": float(out["success"].mean()), "collision": float(out["collided"].mean()),
             "truncated": float(out["truncated"].mean()), "mean_length_s": float(out["length"].mean())}
+
+
+def _evaluation(policy, table, task: ShipTask, prof: config.Profile) -> dict:
+    """Held-out rates in open water and with one converging ship, for an artifact's meta."""
+    episodes = prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))
+    return {f"{n}-ships": evaluate_encounters(policy, table, task, n, episodes) for n in (0, 1)}
 
 
 def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Profile,
@@ -365,10 +377,8 @@ def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Pro
     sampler, n_slots = training_sampler(prof, task, params["situations"])
     env = ship_env(table, sampler, task, n_slots=n_slots)
     result = dqn.train(env, cfg, progress=progress, description=name)
-    episodes = prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))
     meta = {"seconds": result.seconds, "steps_per_second": cfg.total_steps * task.decision_interval / result.seconds,
-            "evaluation": {f"{n}-ships": evaluate_encounters(result.q_network.greedy, table, task, n, episodes)
-                           for n in (0, 1)}}
+            "evaluation": _evaluation(result.q_network.greedy, table, task, prof)}
     return dqn.to_arrays(result), meta
 
 
@@ -379,8 +389,8 @@ def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tupl
     sampler, n_slots = training_sampler(prof, task, params["situations"])
     env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(task.n_envs, sampler, n_slots=n_slots))
     result = dqn.train(env, cfg, progress=progress, description="penttinen")
-    return dqn.to_arrays(result), {"seconds": result.seconds,
-                                   "steps_per_second": cfg.total_steps / result.seconds}
+    return dqn.to_arrays(result), {"seconds": result.seconds, "steps_per_second": cfg.total_steps / result.seconds,
+                                   "evaluation": _evaluation(result.q_network.greedy, None, task, prof)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -394,7 +404,7 @@ class BCConfig:
 
     hidden: tuple[int, ...] = (64, 64)
     """Hidden layers of the classifier (the Q-network's MLP, its outputs read as logits)."""
-    epochs: int = 30
+    epochs: int = 20
     """Passes over the expert samples."""
     batch_size: int = 1024
     """Samples per gradient step."""

@@ -174,7 +174,7 @@ class NStepCollector:
 
     Each environment keeps its last ``n`` (obs, action) pairs with their discounted return so far
     ``G`` and discount ``D``. A new reward ``r`` adds ``D * r`` to every pending ``G`` and multiplies
-    ``D`` by ``gamma``. When ``n`` are pending the oldest leaves as the transition
+    ``D`` by ``gamma`` (or by the step's own discount, when the environment gives one). When ``n`` are pending the oldest leaves as the transition
     ``(obs, action, G, next_obs, terminal=False, D = gamma^n)``; when the episode ends, all pending
     ones leave with the episode's last observation (and its terminal flag). With ``n = 1`` this
     is the plain one-step transition.
@@ -188,9 +188,14 @@ class NStepCollector:
         self.disc = np.ones((self.n, n_envs))
         self.count = np.zeros(n_envs, int)
 
-    def push(self, obs, actions, rewards, next_obs, ended, terminal, learn) -> tuple[np.ndarray, ...]:
+    def push(self, obs, actions, rewards, next_obs, ended, terminal, learn,
+             discount=None) -> tuple[np.ndarray, ...]:
         """Add one step of every environment (rows with ``learn`` False are skipped); returns the
-        finished transitions ``(obs, actions, returns, next_obs, terminal, discount)``."""
+        finished transitions ``(obs, actions, returns, next_obs, terminal, discount)``.
+
+        ``discount`` ``(B,)``, if given, is this step's own discount per environment in place of
+        ``gamma`` (an environment whose steps last several seconds, and may end inside one, says
+        how many: ``gamma_per_second ** seconds``)."""
         envs = np.flatnonzero(learn)
         slot = self.count[envs]
         self.obs[slot, envs], self.actions[slot, envs] = obs[envs], actions[envs]
@@ -198,7 +203,8 @@ class NStepCollector:
         self.count[envs] += 1
         pending = np.arange(self.n)[:, None] < self.count[None, :]
         self.ret += np.where(pending, self.disc * np.where(learn, rewards, 0.0)[None, :], 0.0)
-        self.disc = np.where(pending & learn[None, :], self.disc * self.gamma, self.disc)
+        factor = self.gamma if discount is None else np.asarray(discount, float)[None, :]
+        self.disc = np.where(pending & learn[None, :], self.disc * factor, self.disc)
         out = []
         flush = np.flatnonzero(learn & ended)  # every pending transition, to the episode's end
         for j in range(self.n):
@@ -331,7 +337,8 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
         ended = (terminated | truncated)[:, None]
         real_next = np.where(ended, info["final_observation"], next_obs)
         learn = info.get("learn", np.ones(B, bool))
-        buffer.add(*collector.push(obs, actions, rewards, real_next, ended[:, 0], info["terminal"], learn))
+        buffer.add(*collector.push(obs, actions, rewards, real_next, ended[:, 0], info["terminal"], learn,
+                                   info.get("discount")))
         log.episodes((step + B) * k, info["episodes"])
         obs = next_obs
         # --- learn ---------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""Scenario evaluation: agents on scenario families, measured for safety, efficiency and COLREGs (thesis §5.3, §5.4).
+"""Scenario evaluation of agents: safety, efficiency and COLREGs behaviour (thesis §5.3, §5.4).
 
 The thesis shows its agent in four simple situations (fig. 5.5) and one Rotterdam run (fig. 5.6)
 and claims (i) full AI control, (ii) safe handling of multi-ship situations and (iii) more
@@ -32,7 +32,9 @@ from __future__ import annotations
 
 import importlib
 import json
+import sys
 import zlib
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 from statistics import NormalDist
@@ -159,6 +161,25 @@ def _snapshot(world) -> tuple:
             world.others_speed[0].copy())
 
 
+@contextmanager
+def one_torch_thread():
+    """Run with torch on one thread (if torch is in use), restoring its setting afterwards.
+
+    Agents act on one observation at a time; for such tiny networks torch's thread pool only
+    costs time (a hundredfold on a busy two-core machine).
+    """
+    torch = sys.modules.get("torch")
+    if torch is None:
+        yield
+        return
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
 def run_episode(agent, scenario: Scenario, seed: int = 0) -> Episode:
     """Sail one episode of ``scenario`` with ``agent`` until arrival, collision, exit or ``max_steps``."""
     env = ShipNavigationEnv(scenario=scenario)
@@ -167,9 +188,10 @@ def run_episode(agent, scenario: Scenario, seed: int = 0) -> Episode:
     moments = [_snapshot(env.world)]
     terminated = truncated = False
     info: dict = {}
-    while not (terminated or truncated):
-        obs, _, terminated, truncated, info = step(env, agent, obs)
-        moments.append(_snapshot(env.world))
+    with one_torch_thread():
+        while not (terminated or truncated):
+            obs, _, terminated, truncated, info = step(env, agent, obs)
+            moments.append(_snapshot(env.world))
     cols = list(zip(*moments))
     T, n = len(moments), env.world.others_pos.shape[1]
     track = Track(np.array(cols[0]), np.array(cols[1]), np.array(cols[2]), np.array(cols[3]),
@@ -475,11 +497,15 @@ def format_rate(d: dict) -> str:
 
 
 def format_mean(d: dict, digits: int) -> str:
-    """``"1.05 (1.02-1.09)"``: a mean with its interval; ``-`` when there are no values."""
+    """``"1.05 (1.02-1.09)"``, ``"-0.15 (-0.34 to -0.02)"``: a mean with its interval; ``-`` when
+    there are no values."""
     if not d["n"]:
         return "-"
     text = f"{d['mean']:.{digits}f}"
-    return text + (f" ({d['lo']:.{digits}f}-{d['hi']:.{digits}f})" if np.isfinite(d["lo"]) else "")
+    if not np.isfinite(d["lo"]):
+        return text
+    dash = " to " if d["lo"] < 0 else "-"
+    return text + f" ({d['lo']:.{digits}f}{dash}{d['hi']:.{digits}f})"
 
 
 def summary_row(agg: dict) -> dict[str, str]:
@@ -631,6 +657,25 @@ def _claim_multi(results: list[dict], agent: str, seed: int) -> str:
     return text + f" Against the same bar, the claim is **{_verdict(agg['success'])}** here."
 
 
+def paired_difference(results: list[dict], agent: str, other: str, key: str = "path_ratio",
+                      family_names=None, seed: int = 0) -> dict:
+    """Mean of ``agent``'s minus ``other``'s ``key`` over the episodes both have a value for.
+
+    Both agents sail the same variants (same family, variant and seed), so the episodes pair up;
+    the interval is a seeded bootstrap of the paired differences.
+
+    Returns:
+        ``{"n", "mean", "lo", "hi"}`` as :func:`mean`.
+    """
+    def values(name):
+        return {(res["family"], rec["variant"]): rec[key] for res in results
+                if res["agent"] == name and (family_names is None or res["family"] in family_names)
+                for rec in res["episodes"] if np.isfinite(rec[key])}
+
+    mine, theirs = values(agent), values(other)
+    return mean([mine[k] - theirs[k] for k in mine if k in theirs], seed)
+
+
 def _claim_efficiency(results: list[dict], agent: str, seed: int) -> str:
     head = "**3. More efficient than strict COLREGs.** "
     traffic = sorted({r["family"] for r in results if r["vessels"] >= 1})
@@ -639,26 +684,28 @@ def _claim_efficiency(results: list[dict], agent: str, seed: int) -> str:
     if not rivals or not traffic:
         return head + "Not tested: it needs other agents' encounters to compare with."
     ref = max(rivals, key=lambda a: rivals[a]["colregs"]["all"]["compliant"]["rate"])
-    me, them = aggs[agent], aggs[ref]
-    a_ratio, b_ratio = me["path_ratio"], them["path_ratio"]
-    text = (f"{head}In the families with traffic, the most COLREGs-compliant other agent was {ref} "
-            f"(compliance {format_rate(them['colregs']['all']['compliant'])}, {agent}: "
-            f"{format_rate(me['colregs']['all']['compliant'])}). Path ratio over reached episodes: "
-            f"{agent} {format_mean(a_ratio, 3)}, {ref} {format_mean(b_ratio, 3)}; success "
-            f"{format_rate(me['success'])} against {format_rate(them['success'])}. ")
-    if not (a_ratio["n"] >= 2 and b_ratio["n"] >= 2):
-        return text + "Too few reached episodes to compare path lengths."
-    if a_ratio["hi"] < b_ratio["lo"]:
-        verdict = (f"The path ratios differ beyond their intervals, in favour of {agent}: the claim "
-                   "is **supported** on path length")
-        if me["success"]["hi"] < them["success"]["lo"]:
-            verdict += ", but at a measurably lower success rate"
-    elif a_ratio["lo"] > b_ratio["hi"]:
-        verdict = (f"The path ratios differ beyond their intervals, against {agent}: the claim is "
-                   "**not supported**")
-    else:
-        verdict = "The intervals overlap: **no difference in efficiency is shown**"
-    return text + verdict + "."
+    me, them = aggs[agent]["colregs"]["all"]["compliant"], aggs[ref]["colregs"]["all"]["compliant"]
+    text = (f"{head}In the families with traffic, the most COLREGs-compliant other agent is {ref}: "
+            f"compliance {format_rate(them)}, against {format_rate(me)} for {agent}; success "
+            f"{format_rate(aggs[ref]['success'])} against {format_rate(aggs[agent]['success'])}. ")
+    if not me["n"] or them["rate"] <= me["rate"]:
+        return text + (f"No other agent follows the rules more closely than {agent}, so there is no "
+                       "stricter agent to be more efficient than: **not tested** here.")
+    diff = paired_difference(results, agent, ref, "path_ratio", traffic, seed)
+    text += (f"On the {diff['n']} variants both reached, {agent}'s path ratio minus {ref}'s is "
+             f"{format_mean(diff, 3)}. ")
+    if aggs[agent]["success"]["hi"] < aggs[ref]["success"]["lo"]:
+        return text + ("Its success rate is measurably lower than the stricter agent's, and shorter "
+                       "paths on the few variants it does reach are not more efficient navigation: "
+                       "the claim is **not supported**.")
+    if diff["n"] < 2:
+        return text + "Too few episodes reached by both to compare path lengths: **not tested**."
+    if diff["hi"] < 0:
+        return text + ("Its paths are measurably shorter than the stricter agent's: the claim is "
+                       "**supported** on path length.")
+    if diff["lo"] > 0:
+        return text + "Its paths are measurably longer: the claim is **not supported**."
+    return text + "The interval holds 0: **no difference in efficiency is shown**."
 
 
 def reading(results: list[dict], agent: str = THESIS_AGENT, seed: int = 0) -> str:
@@ -719,6 +766,7 @@ def draw_moment(ax, track: Track, step: int | None = None, title: str | None = N
         centre, half = (lo + hi) / 2, 0.55 * float(np.max(hi - lo)) + 300.0
     ax.set_xlim(centre[0] - half, centre[0] + half)
     ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.locator_params(nbins=5)
     return ax
 
 
@@ -798,8 +846,11 @@ def rotterdam_figure(episode: Episode, family, lead_s: float = 180.0, half_width
     overview = fig.add_subplot(grid[0, :])
     end = f"{outcome(episode)} after {episode.track.duration_s:.0f} s"
     draw_moment(overview, episode.track, scale=1.0, title=f"{episode.scenario}: {end}")
-    overview.autoscale()
     overview.set_aspect("auto")
+    if episode.track.channel is not None:  # the channel and a margin, not the traffic far off it
+        lo, hi = episode.track.channel.min(axis=0), episode.track.channel.max(axis=0)
+        overview.set_xlim(lo[0] - 1000.0, hi[0] + 1000.0)
+        overview.set_ylim(lo[1] - 2500.0, hi[1] + 2500.0)
     for row, (stage, steps) in enumerate(moments.items(), start=1):
         if steps is None:
             ax = fig.add_subplot(grid[row, :])

@@ -13,9 +13,9 @@ measure rates with confidence intervals, each situation here is a *family*: one 
     stages: {crossing ship: [0]}            # optional: named groups of vessels (figure moments)
     episode_fraction: 1.0                   # optional: share of the profile's episode count
     base:                                   # a scenario exactly as shipstudy.sim.scenario reads it
-      agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 6000]}
+      agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 5000]}
       vessels: [{position: [1944, 3000], heading: 270, speed: 6.0}]
-      max_steps: 1600
+      max_steps: 1400
     variants:                               # applied in order, in the local frame [m, deg, m/s]
       - {ships: [0], turn: [-30, 30], pivot_s: 324}
       - {ships: [0], advance: [-250, 250]}
@@ -36,7 +36,8 @@ to every ship listed in ``ships`` (vessel indices, or ``agent``), so a group mov
 
 ``turn`` and ``speed`` take an optional ``pivot_s``: the ship is then also moved so that she
 still passes, at the same time, the point she would have reached ``pivot_s`` seconds after the
-start, which keeps a designed meeting point while the crossing angle or speed varies.
+start, which keeps a designed meeting point while the crossing angle or speed varies. (A vessel
+given a ``destination`` steers for it whatever ``turn`` did to her initial heading.)
 ``require: {dcpa_below: D}`` redraws a variant (from the same stream) until the smallest
 straight-line closest approach between own ship and any vessel, at the start, is below ``D``
 metres, so that every variant holds a risk of collision.

@@ -38,8 +38,9 @@ class FitSettings:
     """``features`` (the thesis's 4 normalised features) or ``onehot``."""
     gamma: float = 0.9
     """Discount of the soft backward pass."""
-    lr: float = 0.01
-    """Step size (Adam; the sign step for ``alger``)."""
+    lr: float = 0.003
+    """Step size (Adam; the sign step for ``alger``). Larger steps let the reward's scale run away
+    over 200 epochs (the demos' log-likelihood peaks, then falls)."""
     hidden: tuple[int, ...] = (32, 32)
     """Hidden layer widths of the reward network (``alger``: the thesis used 3 x 3)."""
     l2: float = 1e-4

@@ -237,7 +237,7 @@ class ShipVecEnv:
     def events(self) -> dict[str, np.ndarray]:
         """Arrival, collision and channel exit of every environment, ``(B,)`` bool each."""
         left = np.zeros(self.n_envs, bool)
-        for poly_id, members in _group_by_channel(self.channels).items():
+        for members in _group_by_channel(self.channels).values():
             poly = self.channels[members[0]]
             left[members] = ~points_in_polygon(self.world.own_pos[members], poly)
         return {"arrived": W.arrived(self.world), "collided": W.collided(self.world),
@@ -250,9 +250,11 @@ class DecisionInterval:
     As the DQN of Mnih et al. (2015) acts on every 4th frame, a decision here spans ``k`` one-second
     simulator steps: the rudder moves by at most one window per decision. The reward of a decision
     is the discounted sum ``r_0 + gamma r_1 + ... + gamma^(k-1) r_(k-1)`` of the seconds up to the
-    episode's end, and the learner discounts by ``gamma ** k`` per decision, so the return is the
-    one-second one. An episode that ends inside an interval ends the transition there; that
+    episode's end, and ``info["discount"] = gamma ** seconds`` is the discount to the next decision
+    (``gamma ** k``, or less seconds when the episode ended inside the interval), so the learner's
+    return is exactly the one-second one. An episode that ends inside an interval ends the transition there; that
     environment is restarted when the interval is over (its ship goes on, unseen, until then).
+    ``steps_per_action = k`` tells the learner to count its curves in simulator steps.
 
     Args:
         env: a :class:`ShipVecEnv` (anything with ``step(actions, auto_reset)`` and ``restart``).
@@ -277,11 +279,12 @@ class DecisionInterval:
         flags = {k: np.zeros(B, bool) for k in ("terminated", "truncated", "terminal", "arrived",
                                                  "collided", "left_channel")}
         final = np.zeros((B, self.observation_size), np.float32)
-        episodes = []
+        episodes, seconds = [], np.zeros(B)
         for j in range(self.k):
             a = actions if j == 0 else np.full(B, self.hold)
             obs, r, term, trunc, info = self.env.step(a, auto_reset=False)
             live = ~ended
+            seconds += live
             total += np.where(live, discount * r, 0.0)
             discount *= self.gamma
             for name, x in (("terminated", term), ("truncated", trunc), ("terminal", info["terminal"]),
@@ -299,7 +302,7 @@ class DecisionInterval:
         obs = obs.copy()
         if len(done):
             obs[done] = self.env.restart(done)
-        info = {"final_observation": final, "terminal": flags["terminal"],
+        info = {"final_observation": final, "terminal": flags["terminal"], "discount": self.gamma ** seconds,
                 "episodes": {name: np.concatenate([e[name] for e in episodes]) for name in episodes[0]},
                 **{k: flags[k] for k in ("arrived", "collided", "left_channel")}}
         return obs, total, flags["terminated"], flags["truncated"], info

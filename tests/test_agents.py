@@ -27,6 +27,7 @@ def gym_env(reward=None):
 def test_batched_env_equals_gym_env_on_a_seeded_rollout(k):
     table = np.random.default_rng(k).normal(size=states.N_STATES)
     sc = vecenv.encounter(np.random.default_rng(10 + k), n_vessels=k)
+    sc.max_steps = 700  # random actions rarely arrive: the step limit ends the episode
     if k == 3:  # a channel: leaving it ends the episode with the penalty
         sc.channel, sc.agent.position = np.array(LANE, float), np.array([0.0, 0.0])
     env = gym_env(StateReward(table, channel=-3.0))
@@ -34,7 +35,7 @@ def test_batched_env_equals_gym_env_on_a_seeded_rollout(k):
     venv = vecenv.ShipVecEnv(1, lambda rng: sc, vecenv.BatchStateReward(table, channel=-3.0))
     np.testing.assert_array_equal(venv.reset(seed=0)[0], obs)
     rng = np.random.default_rng(k)
-    for t in range(4000):
+    for t in range(sc.max_steps):
         a = int(rng.integers(0, 3))
         if t % 7 == 3:  # a rudder angle set directly now and then
             deg = float(rng.uniform(-35, 35))
@@ -81,31 +82,38 @@ def test_same_seed_same_scenarios():
 def test_decision_interval_equals_stepping_by_hand():
     table = groundtruth.reward_vector()
     k, gamma, B = 5, 0.99, 4
-    sampler = vecenv.encounter_sampler(2)
+
+    def sampler(rng):  # short episodes, so that some end inside a decision interval
+        sc = vecenv.encounter(rng, 2)
+        sc.max_steps = int(rng.integers(100, 300))
+        return sc
+
     env = vecenv.DecisionInterval(vecenv.ShipVecEnv(B, sampler, vecenv.BatchStateReward(table)), k, gamma)
     ref = vecenv.ShipVecEnv(B, sampler, vecenv.BatchStateReward(table))
     obs, robs = env.reset(seed=3), ref.reset(seed=3)
     np.testing.assert_array_equal(obs, robs)
     rng = np.random.default_rng(0)
     n_ended = 0
-    for _ in range(400):
+    for _ in range(200):
         a = rng.integers(0, 3, B)
         obs, rew, term, trunc, info = env.step(a)
         total, disc, done = np.zeros(B), 1.0, np.zeros(B, bool)
-        final = np.zeros((B, 4), np.float32)
+        final, seconds = np.zeros((B, 4), np.float32), np.zeros(B)
         for j in range(k):
             o, r, t1, t2, _ = ref.step(a if j == 0 else np.full(B, states.KEEP), auto_reset=False)
             total += np.where(done, 0.0, disc * r)
             disc *= gamma
             final[~done] = o[~done]
+            seconds[~done] += 1
             done |= t1 | t2
         np.testing.assert_allclose(rew, total, rtol=1e-12)
+        np.testing.assert_allclose(info["discount"], gamma ** seconds)
         np.testing.assert_array_equal(info["final_observation"], final)
         if done.any():
             o[done] = ref.restart(np.flatnonzero(done))
         n_ended += done.sum()
         np.testing.assert_array_equal(obs, o)
-    assert n_ended > 0
+    assert n_ended > 4
 
 
 def test_encounters_converge_on_the_own_route():
@@ -243,20 +251,25 @@ def tiny(monkeypatch, tmp_path):
     return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 4})
 
 
+def actions_of(agent, n: int = 40) -> list:
+    """The agent's first ``n`` actions in a seeded random encounter."""
+    env = gym_env()
+    obs, _ = env.reset(seed=1)
+    agent.reset(env)
+    out = []
+    for _ in range(n):
+        out.append(agent.act(obs, env))
+        obs, *_ = env.step(int(out[-1])) if agent.discrete else env.step_rudder(float(out[-1]))
+    return out
+
+
 @pytest.mark.parametrize("name", ["irl-dqn", "penttinen"])
 def test_smoke_train_save_and_reload(tiny, name):
     arrays, record = agents.build(name, tiny, progress=False)
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
     agent = agents.load(name, tiny, train_if_missing=False)
     again = agents.load(name, tiny, train_if_missing=False)
-    env = gym_env()
-    obs, _ = env.reset(seed=1)
-    actions = []
-    for a in (agent, again):
-        obs, _ = env.reset(seed=1)
-        a.reset(env)
-        actions.append([agents.step(env, a, obs) and a.act(obs, env) for _ in range(30)])
-    assert actions[0] == actions[1]
+    assert actions_of(agent) == actions_of(again)
     net = dqn.q_network_from_arrays(arrays)
     x = np.random.default_rng(0).uniform(net.centre - net.half_range, net.centre + net.half_range, (50, net.observation_size))
     np.testing.assert_array_equal(agent.q_network.q_values(x), net.q_values(x))
@@ -308,3 +321,25 @@ def test_bc_agent_draws_actions_with_the_cloned_probabilities():
     freq = np.bincount([agent.act(np.zeros(4)) for _ in range(4000)], minlength=3) / 4000
     np.testing.assert_allclose(freq, [0.1, 0.7, 0.2], atol=0.03)
     assert agents.BCAgent(net, greedy=True).act(np.zeros(4)) == 1
+
+
+def test_channel_situations_come_from_the_runs(tmp_path):
+    from conftest import write_dataset
+
+    from shipstudy import logs
+
+    runs = logs.load_dataset(write_dataset(tmp_path / "school", n_samples=700)).runs
+    lane = np.array([[-3000, -3000], [3000, -3000], [3000, 9000], [-3000, 9000]], float)
+    situations = vecenv.ChannelSituations(runs, lane)
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        sc = situations(rng)
+        run = next(r for r in runs if r.run_id == sc.source)
+        t0 = int(np.flatnonzero((run.own_pos == sc.agent.position).all(axis=1))[0])
+        t1 = int(np.flatnonzero((run.own_pos == sc.agent.destination).all(axis=1))[0])
+        along = np.sum(np.hypot(*np.diff(run.own_pos[t0:t1 + 1], axis=0).T))
+        assert vecenv.DESTINATION_RANGE[0] <= along <= vecenv.DESTINATION_RANGE[1] + 20 or t1 == len(run.own_pos) - 1
+        assert sc.agent.heading == pytest.approx(run.own["heading_deg"].iloc[t0])
+        np.testing.assert_array_equal([v.position for v in sc.vessels], run.others_pos[t0])
+        assert sc.channel is lane
+    assert situations.max_vessels == 2

@@ -75,7 +75,7 @@ def test_observation_scaling_maps_the_box_to_unit_interval():
 def nstep_reference(steps, n, gamma):
     """Per-environment lists: every pending (obs, action) collects ``gamma^k r``; slow and plain."""
     pending, out = {}, []
-    for obs, act, rew, nxt, ended, term, learn in steps:
+    for obs, act, rew, nxt, ended, term, learn, disc in steps:
         for i in range(len(act)):
             if not learn[i]:
                 continue
@@ -83,7 +83,7 @@ def nstep_reference(steps, n, gamma):
             queue.append([obs[i].tolist(), int(act[i]), 0.0, 1.0])
             for p in queue:
                 p[2] += p[3] * rew[i]
-                p[3] *= gamma
+                p[3] *= gamma if disc is None else disc[i]
             if ended[i]:
                 out += [(p[0], p[1], p[2], nxt[i].tolist(), bool(term[i]), p[3]) for p in queue]
                 pending[i] = []
@@ -93,16 +93,17 @@ def nstep_reference(steps, n, gamma):
     return out
 
 
-@pytest.mark.parametrize("n", [1, 3])
-def test_nstep_collector_matches_the_plain_reference(n):
+@pytest.mark.parametrize("n, own_discounts", [(1, False), (3, False), (3, True)])
+def test_nstep_collector_matches_the_plain_reference(n, own_discounts):
     rng = np.random.default_rng(0)
     B, gamma = 5, 0.9
     steps = []
     for _ in range(150):
         ended = rng.uniform(size=B) < 0.15
+        disc = gamma ** rng.integers(1, 6, B) if own_discounts else None  # steps of 1-5 seconds
         steps.append((rng.normal(size=(B, 2)).astype(np.float32), rng.integers(0, 3, B), rng.normal(size=B),
                       rng.normal(size=(B, 2)).astype(np.float32), ended, ended & (rng.uniform(size=B) < 0.5),
-                      rng.uniform(size=B) < 0.8))
+                      rng.uniform(size=B) < 0.8, disc))
     collector = dqn.NStepCollector(n, gamma, B, 2)
     got = []
     for s in steps:

@@ -281,8 +281,44 @@ def test_tables_and_reading_follow_the_numbers(tmp_path):
     assert "| agent | family |" in body and "head-on" in body and text in body
 
 
+def fake_record(variant, ratio, compliant):
+    """An episode record by hand: reached when ``ratio`` is a number, one head-on encounter."""
+    reached = not math.isnan(ratio)
+    enc = {"type": "head-on", "compliant": compliant, "passed": "port" if compliant else "starboard",
+           "own_acted": True, "give_way_acted": True}
+    return {"variant": variant, "reached": reached, "collided": not reached, "left_channel": False,
+            "path_ratio": ratio, "time_to_destination_s": 600.0 if reached else math.nan,
+            "min_distance_m": 500.0, "min_dcpa_m": 100.0, "rudder_changes_per_min": 2.0,
+            "encounters": [enc]}
+
+
+def fake_result(agent, ratios, compliant):
+    records = [fake_record(i, r, c) for i, (r, c) in enumerate(zip(ratios, compliant))]
+    return {"agent": agent, "family": "head-on", "seed": 0, "vessels": 1, "episodes": records,
+            "aggregates": evaluate.aggregate(records)}
+
+
+def test_efficiency_claim_pairs_the_same_variants():
+    nan = math.nan
+    fast = fake_result("fast", [1.0, 1.1, 1.2, nan], [False, False, True, True])
+    strict = fake_result("strict", [1.2, 1.3, nan, 1.0], [True, True, True, True])
+    diff = evaluate.paired_difference([fast, strict], "fast", "strict")
+    assert diff["n"] == 2 and diff["mean"] == pytest.approx(-0.2)   # variants 0 and 1 only
+    assert diff["lo"] == pytest.approx(-0.2) and diff["hi"] == pytest.approx(-0.2)
+    text = evaluate.reading([fast, strict], agent="fast")
+    assert "most COLREGs-compliant other agent is strict" in text and "**supported** on path" in text
+    slow = fake_result("slow", [1.3, 1.4, 1.5, 1.6], [False] * 4)
+    assert "**not supported**" in evaluate.reading([slow, strict], agent="slow")
+    assert "**not tested**" in evaluate.reading([strict, slow], agent="strict")  # nobody stricter
+    reckless = fake_result("reckless", [1.0, 1.0] + [nan] * 10, [False] * 12)
+    safe = fake_result("safe", [1.1] * 12, [True] * 12)
+    text = evaluate.reading([reckless, safe], agent="reckless")  # shorter, but 2 of 12 reached
+    assert "measurably lower" in text and "**not supported**" in text
+
+
 def test_json_safe_writes_no_nan():
-    safe = evaluate.json_safe({"a": float("nan"), "b": [np.inf, 1.0], "c": np.float64(2), "d": np.bool_(True)})
+    safe = evaluate.json_safe({"a": float("nan"), "b": [np.inf, 1.0], "c": np.float64(2),
+                               "d": np.bool_(True)})
     assert safe == {"a": None, "b": [None, 1.0], "c": 2.0, "d": True}
     json.dumps(safe, allow_nan=False)
 
@@ -304,6 +340,16 @@ def test_evaluate_all_keeps_agent_and_family_order(tmp_path):
         ("keep-rudder", "hand-written"), ("keep-rudder", "overtaking"),
         ("test-autopilot", "hand-written"), ("test-autopilot", "overtaking")]
     assert [r["vessels"] for r in results] == [1, 1, 1, 1]
+
+
+def test_worker_processes_give_the_same_results(tmp_path):
+    path = tmp_path / "hand.yaml"
+    path.write_text(HAND_SCENARIO)
+    args = (["expert"], [path, "crossing-port"], 2, 5, QUICK)     # expert: no artifact to train
+    serial = evaluate.evaluate_all(*args, progress=False, workers=1)
+    parallel = evaluate.evaluate_all(*args, progress=False, workers=2)
+    assert json.dumps(evaluate.json_safe(parallel)) == json.dumps(evaluate.json_safe(serial))
+    assert [r["family"] for r in parallel] == ["hand-written", "crossing-port"]
 
 
 # --- the command line -------------------------------------------------------------------------------
