@@ -319,8 +319,27 @@ def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, s
         gamma=task.gamma ** task.decision_interval, n_step=DQN_N_STEP,
         terminal_value=-1.0 / (1.0 - task.gamma), learning_starts=min(2_000, decisions // 10),
         buffer_size=200_000, batch_size=256, train_frequency=2, target_update_interval=500,
-        temperature_start=1.0, temperature_end=0.01)
+        temperature_start=1.0, temperature_end=0.01, validation_interval=max(1, decisions // VALIDATIONS))
     return replace(base, **overrides)
+
+
+VALIDATIONS = 6
+"""Validations of the greedy policy during a DQN's training (the best network is kept)."""
+VALIDATION_EPISODES = {"full": 64, "quick": 16}
+"""Validation episodes per validation, per profile (``prof.extra["dqn_validation_episodes"]`` overrides)."""
+VALIDATION_SEED = 2_024_002
+"""Seed of the validation episodes: drawn like the training episodes, from other generators, and
+apart from the held-out encounters the results are reported on (:data:`EVAL_SEED`)."""
+
+
+def validator(make_env, prof: config.Profile):
+    """``validate(q_network) -> success rate`` on the profile's validation episodes (:func:`shipstudy.dqn.train`).
+
+    Args:
+        make_env: ``n_envs -> batched environment`` drawing episodes as in training.
+    """
+    env = make_env(prof.extra.get("dqn_validation_episodes", VALIDATION_EPISODES.get(prof.name, 16)))
+    return lambda net: float(dqn.evaluate(net.greedy, env, VALIDATION_SEED)["success"].mean())
 
 
 DQN_N_STEP = 3
@@ -376,9 +395,11 @@ def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Pro
     cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
     sampler, n_slots = training_sampler(prof, task, params["situations"])
     env = ship_env(table, sampler, task, n_slots=n_slots)
-    result = dqn.train(env, cfg, progress=progress, description=name)
+    validate = validator(lambda n: ship_env(table, sampler, task, n_envs=n, n_slots=n_slots), prof)
+    result = dqn.train(env, cfg, progress=progress, description=name, validate=validate)
     meta = {"seconds": result.seconds, "steps_per_second": cfg.total_steps * task.decision_interval / result.seconds,
-            "evaluation": _evaluation(result.q_network.greedy, table, task, prof)}
+            "evaluation": _evaluation(result.q_network.greedy, table, task, prof),
+            "evaluation_last_network": _evaluation(result.last_network.greedy, table, task, prof)}
     return dqn.to_arrays(result), meta
 
 
@@ -387,10 +408,12 @@ def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tupl
     task = ShipTask(**params["task"])
     cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
     sampler, n_slots = training_sampler(prof, task, params["situations"])
-    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(task.n_envs, sampler, n_slots=n_slots))
-    result = dqn.train(env, cfg, progress=progress, description="penttinen")
+    make = lambda n: penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(n, sampler, n_slots=n_slots))  # noqa: E731
+    result = dqn.train(make(task.n_envs), cfg, progress=progress, description="penttinen",
+                       validate=validator(make, prof))
     return dqn.to_arrays(result), {"seconds": result.seconds, "steps_per_second": cfg.total_steps / result.seconds,
-                                   "evaluation": _evaluation(result.q_network.greedy, None, task, prof)}
+                                   "evaluation": _evaluation(result.q_network.greedy, None, task, prof),
+                                   "evaluation_last_network": _evaluation(result.last_network.greedy, None, task, prof)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -518,7 +541,7 @@ def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None
     return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs, seed=_seed(prof) + 1 if seed is None else int(seed),
                          gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
                          train_frequency=10, target_update_interval=1_000, temperature_start=1.0,
-                         temperature_end=0.01)
+                         temperature_end=0.01, validation_interval=max(1, total // VALIDATIONS))
 
 
 def _penttinen_params(prof, steps, seed) -> dict:
@@ -646,10 +669,11 @@ def training_record(name: str, prof: config.Profile | None = None) -> tuple[dict
 
 
 def training_summary(names, prof: config.Profile | None = None) -> "pd.DataFrame":
-    """One row per agent: training time, rate, and (DQNs) held-out success and collision rates.
+    """One row per agent: training time, rate, and (DQNs) validation and held-out rates.
 
-    The held-out rates are those measured right after training on fresh random encounters
-    (:func:`evaluate_encounters`, open water and one converging ship).
+    A DQN keeps the network that validated best during training (success on validation
+    episodes drawn like the training ones); the held-out rates are then measured on fresh random
+    encounters (:func:`evaluate_encounters`, open water and one converging ship).
     """
     import pandas as pd
 
@@ -658,15 +682,21 @@ def training_summary(names, prof: config.Profile | None = None) -> "pd.DataFrame
         if name == "expert":
             rows.append({"agent": name, "trained on": "nothing (the school's model)"})
             continue
-        _, record = training_record(name, prof)
+        arrays, record = training_record(name, prof)
         meta, params = record["meta"], record["params"]
         row = {"agent": name, "training [s]": round(meta.get("seconds", float("nan")), 1)}
         if "dqn" in params:
             row["simulator steps"] = params["dqn"]["total_steps"] * params["task"]["decision_interval"]
             row["steps/s"] = round(meta["steps_per_second"])
+        if "validation/score" in arrays:
+            best = int(np.flatnonzero(arrays["validation/score"] == arrays["validation/score"].max())[-1])
+            row["kept network, at step"] = int(arrays["validation/step"][best])
+            row["validation success"] = float(arrays["validation/score"][best])
         for family, res in meta.get("evaluation", {}).items():
             row[f"success, {family}"] = res["success"]
             row[f"collision, {family}"] = res["collision"]
+        for family, res in meta.get("evaluation_last_network", {}).items():
+            row[f"success, {family}, last network"] = res["success"]
         if "held_out_accuracy" in meta:
             row["held-out accuracy"] = round(meta["held_out_accuracy"], 4)
         rows.append(row)

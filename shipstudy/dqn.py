@@ -22,7 +22,9 @@ One iteration of :func:`train`:
    reward of the ``n`` steps (with ``double_q``,
    ``Q_target(s', argmax_a' Q(s', a'))``; after a terminal transition ``terminal_value``, 0 by
    default, in place of the max), the Huber loss between ``Q(s, a)`` and ``y``, Adam;
-4. every ``target_update_interval`` environment steps the target network copies the Q-network.
+4. every ``target_update_interval`` environment steps the target network copies the Q-network;
+5. every ``validation_interval`` steps (if a ``validate`` function is given) the greedy policy is
+   scored on validation episodes, and the best network is the one returned.
 
 ``terminal`` marks only absorbing ends (collision, channel exit): a step-limit truncation, and for
 the ship task arrival too, bootstrap from the last observation.
@@ -30,6 +32,7 @@ the ship task arrival too, bootstrap from the last observation.
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import asdict, dataclass, field
@@ -89,6 +92,10 @@ class DQNConfig:
     """Epsilon-greedy: share of random actions after the exploration phase."""
     exploration_fraction: float = 0.5
     """Share of training over which the temperature (or epsilon) falls to its end value."""
+    validation_interval: int = 0
+    """Learner steps between validations of the greedy policy (0: none); with a ``validate``
+    function, :func:`train` returns the network that validated best (model selection on
+    validation episodes, never on the episodes the result is reported on)."""
     torch_threads: int = 1
     """CPU threads for torch (small networks run fastest on one)."""
 
@@ -270,6 +277,10 @@ class TrainResult:
     ``length``, ``arrived``, ``collided``, ``left_channel``, ``success`` (arrived, no collision)."""
     losses: dict[str, np.ndarray]
     """Sampled every 50 gradient steps: ``step`` (simulator steps), ``loss`` (Huber), ``q_mean``, ``exploration``."""
+    validation: dict[str, np.ndarray] = field(default_factory=dict)
+    """``step`` (simulator steps) and ``score`` of each validation; empty without validation."""
+    last_network: QNetwork | None = None
+    """The network at the end of training, when validation kept an earlier one (else None)."""
     seconds: float = 0.0
     """Wall-clock time of training [s]."""
     config: dict = field(default_factory=dict)
@@ -298,13 +309,16 @@ def td_update(q_net: QNetwork, target: QNetwork, optimizer, batch, config: DQNCo
     return float(loss.detach()), float(q.detach().mean())
 
 
-def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN") -> TrainResult:
+def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN",
+          validate=None) -> TrainResult:
     """Train a Q-network on a batched environment (see the module docstring for the loop).
 
     Args:
         env: a batched environment with ``config.n_envs`` environments.
         config: the hyper-parameters.
         progress: show a tqdm bar with the running success and collision rates.
+        validate: optional ``validate(q_network) -> score`` (higher is better), called every
+            ``config.validation_interval`` learner steps and at the end; the best network is kept.
 
     Returns:
         The :class:`TrainResult`.
@@ -323,7 +337,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     B = env.n_envs
     k = getattr(env, "steps_per_action", 1)  # simulator steps per learner step, for the curves
     collector = NStepCollector(config.n_step, config.gamma, B, env.observation_size)
-    log = _Log()
+    log, best = _Log(), _Best()
     n_iterations = math.ceil(config.total_steps / B)
     updates_due, n_updates, start = 0.0, 0, time.perf_counter()
     bar = tqdm(total=n_iterations * B * k, desc=description, disable=not progress, unit="step",
@@ -352,12 +366,40 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
                 n_updates += 1
         if (step + B) // config.target_update_interval > step // config.target_update_interval:
             target.load_state_dict(q_net.state_dict())
+        if validate is not None and _crossed(step, B, config.validation_interval):
+            best.offer(q_net, validate(q_net), (step + B) * k)
         bar.update(B * k)
         if progress and it % 50 == 0:
             bar.set_postfix(log.postfix(), refresh=False)
     bar.close()
-    return TrainResult(q_net, log.episode_arrays(), log.loss_arrays(), time.perf_counter() - start,
-                       config.to_dict())
+    last = None
+    if validate is not None:
+        best.offer(q_net, validate(q_net), n_iterations * B * k)
+        last = copy.deepcopy(q_net)
+        q_net.load_state_dict(best.state)
+    return TrainResult(q_net, log.episode_arrays(), log.loss_arrays(), best.arrays(), last,
+                       time.perf_counter() - start, config.to_dict())
+
+
+def _crossed(step: int, n: int, interval: int) -> bool:
+    """Whether steps ``step .. step + n`` cross a multiple of ``interval`` (never for interval 0)."""
+    return interval > 0 and (step + n) // interval > step // interval
+
+
+class _Best:
+    """The best-validating network so far (the later one wins a tie)."""
+
+    def __init__(self):
+        self.score, self.state, self.steps, self.scores = -np.inf, None, [], []
+
+    def offer(self, net: QNetwork, score: float, step: int) -> None:
+        self.steps.append(step)
+        self.scores.append(float(score))
+        if score >= self.score:
+            self.score, self.state = score, {k: v.clone() for k, v in net.state_dict().items()}
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {"step": np.asarray(self.steps, float), "score": np.asarray(self.scores, float)} if self.steps else {}
 
 
 class _Log:
@@ -453,6 +495,7 @@ def to_arrays(result: TrainResult) -> dict[str, np.ndarray]:
     arrays = network_arrays(result.q_network)
     arrays.update({f"episode/{k}": v for k, v in result.episodes.items()})
     arrays.update({f"loss/{k}": v for k, v in result.losses.items()})
+    arrays.update({f"validation/{k}": v for k, v in result.validation.items()})
     return arrays
 
 
@@ -506,8 +549,8 @@ def plot_learning_curves(axes, curves: dict[str, pd.DataFrame]) -> None:
         ax_ret.plot(c["step"], c["return"], label=name)
         line, = ax_rate.plot(c["step"], c["success"], label=f"{name}: success")
         ax_rate.plot(c["step"], c["collision"], ls="--", color=line.get_color(), label=f"{name}: collision")
-    ax_ret.set(xlabel="environment steps", ylabel="mean episode return", title="return")
-    ax_rate.set(xlabel="environment steps", ylabel="share of episodes", ylim=(-0.02, 1.02),
+    ax_ret.set(xlabel="training steps (simulator seconds)", ylabel="mean episode return", title="return")
+    ax_rate.set(xlabel="training steps (simulator seconds)", ylabel="share of episodes", ylim=(-0.02, 1.02),
                 title="success (solid) and collision (dashed)")
     ax_ret.legend(fontsize=8)
     ax_rate.legend(fontsize=7)

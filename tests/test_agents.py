@@ -248,7 +248,7 @@ def tiny(monkeypatch, tmp_path):
     monkeypatch.setattr(agents, "channel_source", lambda prof: None)
     table = np.random.default_rng(0).normal(size=states.N_STATES)
     monkeypatch.setattr(agents, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
-    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 4})
+    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2})
 
 
 def actions_of(agent, n: int = 40) -> list:
@@ -277,7 +277,7 @@ def test_smoke_train_save_and_reload(tiny, name):
 
 def test_stale_artifact_is_retrained_or_refused(tiny):
     agents.build("irl-dqn", tiny, progress=False)
-    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 4})
+    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2})
     with pytest.raises(InputError, match="stale"):
         agents.load("irl-dqn", bigger, train_if_missing=False)
     assert isinstance(agents.load("irl-dqn", bigger), agents.QAgent)

@@ -158,3 +158,20 @@ def test_learning_curves_bin_by_step():
     np.testing.assert_allclose(c["return"], [2.0, 7.0])
     np.testing.assert_allclose(c["success"], [0.5, 2 / 3])
     np.testing.assert_allclose(c["collision"], [0.5, 0.0])
+
+
+def test_validation_keeps_the_best_network():
+    seen, scores = [], iter([0.2, 0.9, 0.5, 0.9 - 1e-9, 0.1, 0.3, 0.0, 0.0])
+
+    def validate(net):
+        seen.append({k: v.clone() for k, v in net.state_dict().items()})
+        return next(scores)
+
+    env = vecenv.Corridor(n_envs=4)
+    res = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, validation_interval=80),
+                    progress=False, validate=validate)
+    assert len(seen) == len(res.validation["score"]) == 6  # every 80 of 400 learner steps, and at the end
+    np.testing.assert_allclose(res.validation["score"], [0.2, 0.9, 0.5, 0.9 - 1e-9, 0.1, 0.3])
+    for k, v in res.q_network.state_dict().items():
+        torch.testing.assert_close(v, seen[1][k])  # the second validation scored best
+    assert not all(torch.equal(v, seen[-1][k]) for k, v in res.q_network.state_dict().items())
