@@ -35,6 +35,22 @@ def time_batched(args, chunk: int) -> float:
     return time.perf_counter() - t0
 
 
+def time_compiled(args, chunk: int) -> float:
+    """The school's compiled perception kernel (numba) on the same situations, one group each."""
+    from shipstudy.school.perception import predicted_features
+
+    rudder, own, heading, dest, others, oh, ov = args
+    valid = np.ones(oh.shape, bool)
+    predicted_features(own[:10], heading[:10], 9.26, dest[:10], np.arange(10), others[:10], oh[:10],
+                       ov[:10], valid[:10])  # compile outside the timing
+    t0 = time.perf_counter()
+    for i in range(0, len(rudder), chunk):
+        s = slice(i, i + chunk)
+        n = len(rudder[s])
+        predicted_features(own[s], heading[s], 9.26, dest[s], np.arange(n), others[s], oh[s], ov[s], valid[s])
+    return time.perf_counter() - t0
+
+
 def time_reference(args, n: int) -> float:
     rudder, own, heading, dest, others, oh, ov = args
     t0 = time.perf_counter()
@@ -54,11 +70,14 @@ def main() -> None:
     data = situations(a.situations)
     print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     batched = [a.situations / time_batched(data, a.chunk) for _ in range(a.repeats)]
+    compiled = [a.situations / time_compiled(data, a.chunk) for _ in range(a.repeats)]
     reference = [a.reference / time_reference(data, a.reference) for _ in range(a.repeats)]
-    fast, slow = statistics.median(batched), statistics.median(reference)
-    print(f"batched NumPy   : {fast:12,.0f} evaluations/s (median of {a.repeats}, chunk {a.chunk})")
-    print(f"per-ship Python : {slow:12,.0f} evaluations/s (median of {a.repeats})")
-    print(f"ratio           : {fast / slow:12.1f} x")
+    fast, jit, slow = (statistics.median(x) for x in (batched, compiled, reference))
+    print(f"batched NumPy (features.observe) : {fast:12,.0f} evaluations/s (median of {a.repeats}, chunk {a.chunk})")
+    print(f"compiled numba (school kernel)   : {jit:12,.0f} evaluations/s (median of {a.repeats})")
+    print(f"per-ship Python (reference)      : {slow:12,.0f} evaluations/s (median of {a.repeats})")
+    print(f"ratio batched / reference        : {fast / slow:12.1f} x")
+    print(f"ratio compiled / reference       : {jit / slow:12.1f} x")
 
 
 if __name__ == "__main__":
