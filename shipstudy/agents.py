@@ -98,7 +98,7 @@ def run_episode(env, agent: Agent, seed: int | None = None, options: dict | None
 
 
 class Autopilot(Agent):
-    """Heading autopilot towards the destination (P-D on the heading error, :func:`shipstudy.penttinen.autopilot_rudder`).
+    """Heading autopilot towards the destination: P-D on the heading error (:func:`shipstudy.penttinen.autopilot_rudder`).
 
     Reads the yaw rate from ``env.unwrapped.world`` (taken as 0 without an env).
     """
@@ -319,13 +319,15 @@ def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, s
         gamma=task.gamma ** task.decision_interval, n_step=DQN_N_STEP,
         terminal_value=-1.0 / (1.0 - task.gamma), learning_starts=min(2_000, decisions // 10),
         buffer_size=200_000, batch_size=256, train_frequency=2, target_update_interval=500,
-        temperature_start=1.0, temperature_end=0.01, validation_interval=max(1, decisions // VALIDATIONS))
+        temperature_start=1.0, temperature_end=0.01,
+        validation_interval=max(1, decisions // prof.extra.get("dqn_validations", VALIDATIONS)))
     return replace(base, **overrides)
 
 
 VALIDATIONS = 6
-"""Validations of the greedy policy during a DQN's training (the best network is kept)."""
-VALIDATION_EPISODES = {"full": 64, "quick": 16}
+"""Validations of the greedy policy during a DQN's training, the best network kept
+(``prof.extra["dqn_validations"]`` overrides)."""
+VALIDATION_EPISODES = {"full": 128, "quick": 8}
 """Validation episodes per validation, per profile (``prof.extra["dqn_validation_episodes"]`` overrides)."""
 VALIDATION_SEED = 2_024_002
 """Seed of the validation episodes: drawn like the training episodes, from other generators, and
@@ -398,8 +400,9 @@ def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Pro
     validate = validator(lambda n: ship_env(table, sampler, task, n_envs=n, n_slots=n_slots), prof)
     result = dqn.train(env, cfg, progress=progress, description=name, validate=validate)
     meta = {"seconds": result.seconds, "steps_per_second": cfg.total_steps * task.decision_interval / result.seconds,
-            "evaluation": _evaluation(result.q_network.greedy, table, task, prof),
-            "evaluation_last_network": _evaluation(result.last_network.greedy, table, task, prof)}
+            "evaluation": _evaluation(result.q_network.greedy, table, task, prof)}
+    if result.last_network is not None:  # validation kept an earlier network: how the last one does
+        meta["evaluation_last_network"] = _evaluation(result.last_network.greedy, table, task, prof)
     return dqn.to_arrays(result), meta
 
 
@@ -411,9 +414,11 @@ def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tupl
     make = lambda n: penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(n, sampler, n_slots=n_slots))  # noqa: E731
     result = dqn.train(make(task.n_envs), cfg, progress=progress, description="penttinen",
                        validate=validator(make, prof))
-    return dqn.to_arrays(result), {"seconds": result.seconds, "steps_per_second": cfg.total_steps / result.seconds,
-                                   "evaluation": _evaluation(result.q_network.greedy, None, task, prof),
-                                   "evaluation_last_network": _evaluation(result.last_network.greedy, None, task, prof)}
+    meta = {"seconds": result.seconds, "steps_per_second": cfg.total_steps / result.seconds,
+            "evaluation": _evaluation(result.q_network.greedy, None, task, prof)}
+    if result.last_network is not None:
+        meta["evaluation_last_network"] = _evaluation(result.last_network.greedy, None, task, prof)
+    return dqn.to_arrays(result), meta
 
 
 # ---------------------------------------------------------------------------------------------
@@ -482,9 +487,9 @@ def _train_bc(params: dict, prof: config.Profile, progress: bool) -> tuple[dict,
     held_phi, held_actions, _ = demonstrations.expert_samples(prof, split="held_out")
     accuracy = float((net.greedy(held_phi) == held_actions).mean()) if len(held_actions) else float("nan")
     arrays = {**dqn.network_arrays(net), "loss/epoch_loss": losses}
+    keep_share = float((held_actions == states.KEEP).mean()) if len(held_actions) else float("nan")
     return arrays, {"seconds": time.perf_counter() - start, "samples": int(len(actions)),
-                    "held_out_accuracy": accuracy,
-                    "held_out_keep_share": float((held_actions == states.KEEP).mean()) if len(held_actions) else float("nan")}
+                    "held_out_accuracy": accuracy, "held_out_keep_share": keep_share}
 
 
 TABULAR_GAMMA = ShipTask.gamma
@@ -527,11 +532,19 @@ def _reward_params(table: np.ndarray, record: dict) -> dict:
     return {"fingerprint": reward_fingerprint(table), "record": (record or {}).get("params")}
 
 
+def _selection_params(prof: config.Profile) -> dict:
+    """How a DQN's kept network is chosen and scored (validation and held-out episodes)."""
+    return {"validation_episodes": prof.extra.get("dqn_validation_episodes", VALIDATION_EPISODES.get(prof.name, 16)),
+            "validation_seed": VALIDATION_SEED, "validations": prof.extra.get("dqn_validations", VALIDATIONS),
+            "evaluation_seed": EVAL_SEED,
+            "evaluation_episodes": prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))}
+
+
 def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
     task = ShipTask()
     table, record = reward_fn(prof)
     return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "task": task.to_dict(),
-             "dqn": dqn_config(prof, task, steps, seed).to_dict(),
+             "dqn": dqn_config(prof, task, steps, seed).to_dict(), "selection": _selection_params(prof),
              "situations": situations_parameters(prof, task)}, table)
 
 
@@ -541,7 +554,8 @@ def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None
     return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs, seed=_seed(prof) + 1 if seed is None else int(seed),
                          gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
                          train_frequency=10, target_update_interval=1_000, temperature_start=1.0,
-                         temperature_end=0.01, validation_interval=max(1, total // VALIDATIONS))
+                         temperature_end=0.01,
+                         validation_interval=max(1, total // prof.extra.get("dqn_validations", VALIDATIONS)))
 
 
 def _penttinen_params(prof, steps, seed) -> dict:
@@ -551,7 +565,7 @@ def _penttinen_params(prof, steps, seed) -> dict:
         "COLLISION_PENALTY", "CLOSING_WEIGHT", "COLREGS_PENALTY", "HEAD_ON_SECTOR_DEG", "ABAFT_BEAM_DEG",
         "COURSE_WEIGHT", "CLEARED_BONUS")}
     return {"agent": "penttinen", "format": FORMAT, "task": task.to_dict(), "reward": constants,
-            "dqn": penttinen_config(prof, task, steps, seed).to_dict(),
+            "dqn": penttinen_config(prof, task, steps, seed).to_dict(), "selection": _selection_params(prof),
             "situations": situations_parameters(prof, task)}
 
 
@@ -584,7 +598,8 @@ def _check_name(name: str) -> None:
 def _plan(name: str, prof: config.Profile, steps=None, seed=None):
     """``(params, build)`` of an agent's artifact: what determines it and how to make it."""
     if name in ("irl-dqn", "gt-dqn"):
-        params, table = _dqn_params(name, prof, steps, seed, learned_reward if name == "irl-dqn" else ground_truth_reward)
+        reward_fn = learned_reward if name == "irl-dqn" else ground_truth_reward
+        params, table = _dqn_params(name, prof, steps, seed, reward_fn)
         return params, lambda progress: _train_ship_dqn(name, table, params, prof, progress)
     if name == "penttinen":
         params = _penttinen_params(prof, steps, seed)

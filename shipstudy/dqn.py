@@ -56,7 +56,8 @@ class DQNConfig:
     seed: int = 0
     """Seeds the environments, the network initialisation, the exploration and the minibatches."""
     gamma: float = 0.99
-    """Discount factor per environment step (per decision for the ship, see :class:`shipstudy.vecenv.DecisionInterval`)."""
+    """Discount factor per environment step (per decision for the ship: see
+    :class:`shipstudy.vecenv.DecisionInterval`, which also gives each step's own discount)."""
     n_step: int = 1
     """Steps of real reward in each TD target before bootstrapping (n-step returns)."""
     learning_rate: float = 5e-4
@@ -181,7 +182,8 @@ class NStepCollector:
 
     Each environment keeps its last ``n`` (obs, action) pairs with their discounted return so far
     ``G`` and discount ``D``. A new reward ``r`` adds ``D * r`` to every pending ``G`` and multiplies
-    ``D`` by ``gamma`` (or by the step's own discount, when the environment gives one). When ``n`` are pending the oldest leaves as the transition
+    ``D`` by ``gamma`` (or by the step's own discount, when the environment gives one). When
+    ``n`` are pending the oldest leaves as the transition
     ``(obs, action, G, next_obs, terminal=False, D = gamma^n)``; when the episode ends, all pending
     ones leave with the episode's last observation (and its terminal flag). With ``n = 1`` this
     is the plain one-step transition.
@@ -280,7 +282,7 @@ class TrainResult:
     validation: dict[str, np.ndarray] = field(default_factory=dict)
     """``step`` (simulator steps) and ``score`` of each validation; empty without validation."""
     last_network: QNetwork | None = None
-    """The network at the end of training, when validation kept an earlier one (else None)."""
+    """The network at the end of training when validation kept an earlier one (None otherwise)."""
     seconds: float = 0.0
     """Wall-clock time of training [s]."""
     config: dict = field(default_factory=dict)
@@ -366,15 +368,14 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
                 n_updates += 1
         if (step + B) // config.target_update_interval > step // config.target_update_interval:
             target.load_state_dict(q_net.state_dict())
-        if validate is not None and _crossed(step, B, config.validation_interval):
-            best.offer(q_net, validate(q_net), (step + B) * k)
+        if validate is not None and (_crossed(step, B, config.validation_interval) or it == n_iterations - 1):
+            best.offer(q_net, validate(q_net), (step + B) * k)  # ... and once at the end
         bar.update(B * k)
         if progress and it % 50 == 0:
             bar.set_postfix(log.postfix(), refresh=False)
     bar.close()
     last = None
-    if validate is not None:
-        best.offer(q_net, validate(q_net), n_iterations * B * k)
+    if validate is not None and not best.last_won:
         last = copy.deepcopy(q_net)
         q_net.load_state_dict(best.state)
     return TrainResult(q_net, log.episode_arrays(), log.loss_arrays(), best.arrays(), last,
@@ -391,11 +392,14 @@ class _Best:
 
     def __init__(self):
         self.score, self.state, self.steps, self.scores = -np.inf, None, [], []
+        self.last_won = False
+        """Whether the latest network offered is the best."""
 
     def offer(self, net: QNetwork, score: float, step: int) -> None:
         self.steps.append(step)
         self.scores.append(float(score))
-        if score >= self.score:
+        self.last_won = score >= self.score
+        if self.last_won:
             self.score, self.state = score, {k: v.clone() for k, v in net.state_dict().items()}
 
     def arrays(self) -> dict[str, np.ndarray]:

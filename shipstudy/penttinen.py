@@ -184,6 +184,7 @@ class PenttinenVecEnv:
         return closest_ship_state(self.env.world)
 
     def step(self, actions):
+        """One second: the agent's rudder angles ``RUDDER_ACTIONS[actions]`` where in control, the autopilot's elsewhere."""
         env, control = self.env, self.in_control
         before = closest_ship_state(env.world)
         rudder = choose_rudder(env.world, control, actions)

@@ -50,6 +50,8 @@ ABSORBING_EVENTS = ("collided", "left_channel")
 
 Sampler = Callable[[np.random.Generator], Scenario]
 """Draws one scenario from a random generator."""
+StepResult = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]
+"""``(obs, reward, terminated, truncated, info)`` of a batched step, arrays of ``B`` rows."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -178,7 +180,7 @@ class ShipVecEnv:
         self.scenarios[i] = sc
 
     # --- stepping ------------------------------------------------------------------------
-    def step(self, actions, auto_reset: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+    def step(self, actions, auto_reset: bool = True) -> StepResult:
         """Step every environment by a rudder-window action ``(B,)`` in {0, 1, 2}.
 
         With ``auto_reset=False`` ended environments are left as they are (and go on moving if
@@ -190,7 +192,7 @@ class ShipVecEnv:
         self.rudder_index = states.next_rudder_index(self.rudder_index, actions)
         return self._advance(states.RUDDER_VALUES[self.rudder_index], auto_reset)
 
-    def step_rudder(self, rudder_deg, auto_reset: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+    def step_rudder(self, rudder_deg, auto_reset: bool = True) -> StepResult:
         """Step every environment with rudder angles ``(B,)`` [deg, clipped to ±35] set directly."""
         rudder = np.clip(np.broadcast_to(np.asarray(rudder_deg, float), (self.n_envs,)),
                          -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT)
@@ -204,7 +206,7 @@ class ShipVecEnv:
             self.start(i, self.sampler(self.rngs[i]))
         return self.observe(index)
 
-    def _advance(self, rudder: np.ndarray, auto_reset: bool = True):
+    def _advance(self, rudder: np.ndarray, auto_reset: bool = True) -> StepResult:
         self.world = W.step(self.world, rudder)
         self.steps += 1
         obs = self.observe()
@@ -272,7 +274,8 @@ class DecisionInterval:
     def reset(self, seed: int | None = None) -> np.ndarray:
         return self.env.reset(seed)
 
-    def step(self, actions):
+    def step(self, actions) -> StepResult:
+        """One decision: ``actions`` ``(B,)`` in the first second, ``hold`` in the ``k - 1`` others."""
         B = self.n_envs
         total, discount = np.zeros(B), 1.0
         ended = np.zeros(B, bool)

@@ -248,7 +248,7 @@ def tiny(monkeypatch, tmp_path):
     monkeypatch.setattr(agents, "channel_source", lambda prof: None)
     table = np.random.default_rng(0).normal(size=states.N_STATES)
     monkeypatch.setattr(agents, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
-    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2})
+    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2})
 
 
 def actions_of(agent, n: int = 40) -> list:
@@ -271,13 +271,14 @@ def test_smoke_train_save_and_reload(tiny, name):
     again = agents.load(name, tiny, train_if_missing=False)
     assert actions_of(agent) == actions_of(again)
     net = dqn.q_network_from_arrays(arrays)
-    x = np.random.default_rng(0).uniform(net.centre - net.half_range, net.centre + net.half_range, (50, net.observation_size))
+    low, high = net.centre - net.half_range, net.centre + net.half_range
+    x = np.random.default_rng(0).uniform(low, high, (50, net.observation_size))
     np.testing.assert_array_equal(agent.q_network.q_values(x), net.q_values(x))
 
 
 def test_stale_artifact_is_retrained_or_refused(tiny):
     agents.build("irl-dqn", tiny, progress=False)
-    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2})
+    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2})
     with pytest.raises(InputError, match="stale"):
         agents.load("irl-dqn", bigger, train_if_missing=False)
     assert isinstance(agents.load("irl-dqn", bigger), agents.QAgent)

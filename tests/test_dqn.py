@@ -161,7 +161,7 @@ def test_learning_curves_bin_by_step():
 
 
 def test_validation_keeps_the_best_network():
-    seen, scores = [], iter([0.2, 0.9, 0.5, 0.9 - 1e-9, 0.1, 0.3, 0.0, 0.0])
+    seen, scores = [], iter([0.2, 0.9, 0.5, 0.9 - 1e-9, 0.3, 0.0, 0.0])
 
     def validate(net):
         seen.append({k: v.clone() for k, v in net.state_dict().items()})
@@ -170,8 +170,13 @@ def test_validation_keeps_the_best_network():
     env = vecenv.Corridor(n_envs=4)
     res = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, validation_interval=80),
                     progress=False, validate=validate)
-    assert len(seen) == len(res.validation["score"]) == 6  # every 80 of 400 learner steps, and at the end
-    np.testing.assert_allclose(res.validation["score"], [0.2, 0.9, 0.5, 0.9 - 1e-9, 0.1, 0.3])
+    assert len(seen) == len(res.validation["score"]) == 5  # every 80 of 400 learner steps (the last at the end)
+    np.testing.assert_allclose(res.validation["score"], [0.2, 0.9, 0.5, 0.9 - 1e-9, 0.3])
+    np.testing.assert_array_equal(res.validation["step"], [80, 160, 240, 320, 400])
     for k, v in res.q_network.state_dict().items():
         torch.testing.assert_close(v, seen[1][k])  # the second validation scored best
+        torch.testing.assert_close(res.last_network.state_dict()[k], seen[-1][k])
     assert not all(torch.equal(v, seen[-1][k]) for k, v in res.q_network.state_dict().items())
+    again = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, validation_interval=80),
+                      progress=False, validate=lambda net: 1.0)  # every one ties: the last is kept
+    assert again.last_network is None and again.validation["score"].tolist() == [1.0] * 5
