@@ -48,7 +48,7 @@ class Profile:
     """Deep MaxEnt IRL epochs."""
     irl_horizon: int = 100
     """Horizon of the expected state visitation frequencies [steps]."""
-    dqn_steps: int = 300_000
+    dqn_steps: int = 600_000
     """Environment steps of DQN training (all parallel environments together)."""
     eval_episodes: int = 50
     """Episodes per scenario family in the evaluation."""
