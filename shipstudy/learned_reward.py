@@ -111,6 +111,23 @@ def load_or_build_reward(prof: config.Profile | None = None, settings: FitSettin
     return arrays["reward"], record
 
 
+def fit_all(fits: dict[str, FitSettings], prof: config.Profile | None = None,
+            progress: bool = True) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
+    """:func:`load_or_build_reward` for each named setting: ``(rewards, training histories)``."""
+    rewards, histories = {}, {}
+    for name, settings in fits.items():
+        rewards[name], record = load_or_build_reward(prof, settings, progress)
+        histories[name] = record["meta"]["history"]
+    return rewards, histories
+
+
+def fit_table(histories: dict[str, dict]) -> pd.DataFrame:
+    """Epochs, seconds and final visitation gap of each fit, one row per fit."""
+    return pd.DataFrame({name: {"epochs": len(h["epoch"]), "seconds": h["seconds"][-1],
+                                "final visitation gap": h["svf_gap"][-1]}
+                         for name, h in histories.items()}).T
+
+
 def tabular_bc_policy(demos: np.ndarray) -> np.ndarray:
     """Behavioural cloning on the grid: the experts' most frequent action per state (keep if unseen)."""
     sa = np.asarray(demos)[..., :2].reshape(-1, 2).astype(np.int64)
