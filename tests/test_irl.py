@@ -12,6 +12,7 @@ import pytest
 import torch
 
 from shipstudy import irl, mdp
+from mdps import branch
 
 STAY, UP, DOWN, WEST, EAST = range(5)
 
@@ -49,14 +50,6 @@ def sample_demos(P, reward, gamma, n_traj, length, seed) -> np.ndarray:
             demos[k, t] = s, a
             s = rng.choice(P.shape[0], p=P[s, a])
     return demos
-
-
-def branch() -> np.ndarray:
-    """State 0 leads to 1 (action 0) or to 2 (action 1); states 1 and 2 are absorbing."""
-    P = np.zeros((3, 2, 3))
-    P[0, 0, 1] = P[0, 1, 2] = 1.0
-    P[1, :, 1] = P[2, :, 2] = 1.0
-    return P
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ import pytest
 import torch
 
 from shipstudy import mdp
+from mdps import branch
 
 LEFT, RIGHT = 0, 1
 STAY, UP, DOWN, WEST, EAST = range(5)
@@ -22,14 +23,6 @@ def chain(n: int = 3) -> np.ndarray:
     for s in range(n):
         P[s, LEFT, max(s - 1, 0)] = 1.0
         P[s, RIGHT, min(s + 1, n - 1)] = 1.0
-    return P
-
-
-def branch() -> np.ndarray:
-    """State 0 leads to 1 (action 0) or to 2 (action 1); states 1 and 2 are absorbing."""
-    P = np.zeros((3, 2, 3))
-    P[0, 0, 1] = P[0, 1, 2] = 1.0
-    P[1, :, 1] = P[2, :, 2] = 1.0
     return P
 
 
