@@ -79,6 +79,16 @@ class Agent:
         raise NotImplementedError
 
 
+
+def episode_rng(env) -> np.random.Generator:
+    """A random stream for an agent's own draws in one episode, fixed by the environment's seed.
+
+    It is a child of ``env.np_random`` (``Generator.spawn``, which leaves the environment's own
+    stream untouched), so an agent that draws (bc, expert) does the same in an episode reset with
+    the same seed, whatever episodes it played before.
+    """
+    return env.unwrapped.np_random.spawn(1)[0]
+
 def step(env, agent: Agent, observation: np.ndarray):
     """One environment step by the agent: ``env.step(a)`` or ``env.unwrapped.step_rudder(deg)``."""
     action = agent.act(observation, env)
@@ -154,6 +164,9 @@ class BCAgent(Agent):
         self.classifier, self.greedy = classifier, greedy
         self.rng = np.random.default_rng(seed)
 
+    def reset(self, env) -> None:
+        self.rng = episode_rng(env)
+
     def probabilities(self, observation) -> np.ndarray:
         """Cloned action probabilities ``(3,)`` of one observation (softmax of the logits)."""
         logits = self.classifier.q_values(np.asarray(observation)[None])[0].astype(float)
@@ -194,6 +207,7 @@ class ExpertAgent(Agent):
     def reset(self, env) -> None:
         from shipstudy import school
 
+        self.rng = episode_rng(env)
         self.controller = school.StudentController(school.best_student_skill(), self.rng)
 
     def act(self, observation, env=None) -> float:
@@ -540,8 +554,13 @@ def _selection_params(prof: config.Profile) -> dict:
             "evaluation_episodes": prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))}
 
 
+def ship_task(prof: config.Profile) -> ShipTask:
+    """The task of the ship DQNs under a profile (``prof.extra["channel_share"]`` may override its share)."""
+    return ShipTask(channel_share=float(prof.extra.get("channel_share", ShipTask.channel_share)))
+
+
 def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
-    task = ShipTask()
+    task = ship_task(prof)
     table, record = reward_fn(prof)
     return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "task": task.to_dict(),
              "dqn": dqn_config(prof, task, steps, seed).to_dict(), "selection": _selection_params(prof),
@@ -559,7 +578,7 @@ def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None
 
 
 def _penttinen_params(prof, steps, seed) -> dict:
-    task = replace(ShipTask(), decision_interval=1)
+    task = replace(ship_task(prof), decision_interval=1)
     constants = {k: getattr(penttinen, k) for k in (
         "RISK_DCPA_M", "RISK_TCPA_S", "DISTANCE_CAP_M", "AUTOPILOT_KP", "AUTOPILOT_KD", "AUTOPILOT_LIMIT",
         "COLLISION_PENALTY", "CLOSING_WEIGHT", "COLREGS_PENALTY", "HEAD_ON_SECTOR_DEG", "ABAFT_BEAM_DEG",
@@ -670,6 +689,56 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     else:
         arrays, record = artifacts.load(path)
     return _from_arrays(name, arrays, record)
+
+
+def _build_quietly(name: str, prof: config.Profile) -> float:
+    """:func:`build` without bars, for a worker process; returns the seconds it took."""
+    t0 = time.perf_counter()
+    build(name, prof, progress=False)
+    return time.perf_counter() - t0
+
+
+def build_all(names, prof: config.Profile | None = None, workers: int = 1, progress: bool = True) -> dict:
+    """Train (or build) every agent of ``names`` whose artifact is missing or stale.
+
+    With ``workers > 1`` the trainings run in that many processes at once, longest first (the
+    DQNs train on one thread each, so two of them on two cores take the time of one). Each
+    artifact is the same as when built alone: a training's randomness comes from its own seed only.
+    Everything the trainings read (reward, demonstrations, the school's runs) is made here, before
+    any worker starts, so that no two processes build the same artifact.
+
+    Returns:
+        ``{name: seconds}`` of the agents built now (the ones already up to date are left out).
+    """
+    from tqdm.auto import tqdm
+
+    prof = prof or config.profile()
+    for name in names:
+        _check_name(name)
+    missing = [n for n in names if n != "expert"  # planning builds the upstream artifacts
+               and not artifacts.is_fresh(artifact_path(n, prof), _plan(n, prof)[0])]
+    long_first = ("irl-dqn", "gt-dqn", "penttinen", "bc")
+    missing.sort(key=lambda n: long_first.index(n) if n in long_first else len(long_first))
+    if workers <= 1 or len(missing) <= 1:
+        seconds = {}
+        for name in missing:
+            t0 = time.perf_counter()
+            build(name, prof, progress=progress)
+            seconds[name] = time.perf_counter() - t0
+        return seconds
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    bar = tqdm(total=len(missing), desc=f"agents trained ({workers} processes)", disable=not progress)
+    seconds = {}
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = {pool.submit(_build_quietly, name, prof): name for name in missing}
+        for future in as_completed(futures):
+            seconds[futures[future]] = future.result()
+            bar.set_postfix_str(f"{futures[future]} in {seconds[futures[future]]:.0f} s")
+            bar.update()
+    bar.close()
+    return {name: seconds[name] for name in missing}
 
 
 def training_record(name: str, prof: config.Profile | None = None) -> tuple[dict, dict]:

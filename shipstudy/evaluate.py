@@ -428,8 +428,9 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     """:func:`evaluate` every agent on every family (default: all shipped families).
 
     An agent given by name is loaded afresh for each family, so that a family's numbers do not
-    depend on which families came before (an agent may carry a random stream from episode to
-    episode). Missing agents are trained first, here, once; the loads for the families then only
+    depend on which families came before (the shipped agents that draw, bc and expert, take their
+    stream from each episode's environment seed, but an agent object passed in may carry state
+    from episode to episode). Missing agents are trained first, here, once; the loads for the families then only
     read artifacts (an artifact gone stale in the meantime is an error, not a silent retraining).
 
     Args:
@@ -442,9 +443,11 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     """
     prof = prof or config.profile()
     family_list = [families.load(f) for f in (family_names or families.names())]
-    for a in agent_names:  # train what is missing here, once, before any worker starts
-        if isinstance(a, str):
-            load_agent(a, prof)
+    named = [a for a in agent_names if isinstance(a, str)]
+    if workers > 1 and len(named) > 1:  # train what is missing, in parallel, before any evaluation
+        importlib.import_module("shipstudy.agents").build_all(named, prof, workers=workers, progress=progress)
+    for a in named:  # (and check every name) here, once, before any worker starts
+        load_agent(a, prof)
     jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
     bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
     if workers <= 1 or not all(isinstance(a, str) for a in agent_names):

@@ -24,8 +24,13 @@ def versions() -> dict[str, str]:
     return out
 
 
-def execute(paths: list[str], timeout: int = 3600) -> None:
-    """Execute each notebook top to bottom in place, printing the time each took."""
+def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> None:
+    """Execute each notebook top to bottom in place, printing the time each took.
+
+    Each code cell that takes at least ``report_s`` seconds is reported as it finishes (its
+    number, time and first line), so a long run shows where it is and where the time goes.
+    A notebook whose cell fails is not written.
+    """
     import nbformat
     from nbclient import NotebookClient
 
@@ -34,8 +39,23 @@ def execute(paths: list[str], timeout: int = 3600) -> None:
         t0 = time.perf_counter()
         print(f"executing {path} ...", flush=True)
         nb = nbformat.read(path, as_version=4)
+        n_code = sum(c.cell_type == "code" for c in nb.cells)
+        clock = {}
+
+        def started(cell, cell_index, **_):
+            clock["cell"] = time.perf_counter()
+
+        def executed(cell, cell_index, **_):
+            seconds = time.perf_counter() - clock.get("cell", t0)
+            if seconds >= report_s:
+                number = sum(c.cell_type == "code" for c in nb.cells[:cell_index + 1])
+                first = next((line for line in cell.source.splitlines()
+                              if line.strip() and not line.startswith("#")), "")
+                print(f"  cell {number}/{n_code}: {seconds:5.0f} s  {first[:70]}", flush=True)
+
         NotebookClient(nb, timeout=timeout, kernel_name="python3",
-                       resources={"metadata": {"path": str(Path(path).parent)}}).execute()
+                       resources={"metadata": {"path": str(Path(path).parent)}},
+                       on_cell_start=started, on_cell_executed=executed).execute()
         nbformat.write(nb, path)
         print(f"  done in {time.perf_counter() - t0:.0f} s", flush=True)
     print(f"all {len(paths)} notebooks in {time.perf_counter() - start:.0f} s")

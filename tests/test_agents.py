@@ -344,3 +344,82 @@ def test_channel_situations_come_from_the_runs(tmp_path):
         np.testing.assert_array_equal([v.position for v in sc.vessels], run.others_pos[t0])
         assert sc.channel is lane
     assert situations.max_vessels == 2
+
+
+
+def _uniform_bc_agent(seed):
+    net = dqn.QNetwork(4, 3, (4,))
+    with torch.no_grad():  # equal logits: every action drawn with probability 1/3
+        for p in net.parameters():
+            p.zero_()
+    return agents.BCAgent(net, seed=seed)
+
+
+def test_bc_plays_an_episode_by_the_environment_seed_alone():
+    sc = vecenv.encounter(np.random.default_rng(3), n_vessels=1)
+    sc.max_steps = 150
+
+    def track(agent, seed):
+        env = gym.make(shipstudy.ENV_ID)
+        obs, _ = env.reset(seed=seed, options={"scenario": sc})
+        agent.reset(env)
+        rudders = []
+        for _ in range(sc.max_steps):
+            obs, _, term, trunc, _ = agents.step(env, agent, obs)
+            rudders.append(float(env.unwrapped.world.own_rudder[0]))
+            if term or trunc:
+                break
+        return rudders
+
+    fresh = track(_uniform_bc_agent(0), seed=11)
+    used = _uniform_bc_agent(5)  # another construction seed, and episodes played before
+    track(used, seed=12)
+    track(used, seed=13)
+    assert track(used, seed=11) == fresh
+    assert track(_uniform_bc_agent(0), seed=12) != fresh
+
+
+def test_an_agents_episode_stream_is_fixed_by_the_seed_and_leaves_the_environments_alone():
+    sc = vecenv.encounter(np.random.default_rng(3), n_vessels=1)
+
+    def draws(agent, seed, played=0):
+        env = gym.make(shipstudy.ENV_ID)
+        for k in range(played):  # earlier episodes, other seeds
+            env.reset(seed=100 + k, options={"scenario": sc})
+            agent.reset(env)
+            agent.controller.rng.random(7)
+        env.reset(seed=seed, options={"scenario": sc})
+        agent.reset(env)
+        return agent.controller.rng.random(5).tolist(), env.unwrapped.np_random.random(3).tolist()
+
+    env = gym.make(shipstudy.ENV_ID)
+    env.reset(seed=11, options={"scenario": sc})
+    untouched = env.unwrapped.np_random.random(3).tolist()
+    fresh, env_draws = draws(agents.ExpertAgent(seed=0), 11)
+    assert env_draws == untouched
+    assert draws(agents.ExpertAgent(seed=5), 11, played=2)[0] == fresh
+    assert draws(agents.ExpertAgent(seed=0), 12)[0] != fresh
+
+
+def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(monkeypatch, tmp_path):
+    # The worker processes start afresh: they find the data folder through the environment only.
+    # Ground-truth reward and open water alone, so nothing upstream has to be made.
+    prof = config.Profile(name="test", dqn_steps=1600, extra={
+        "dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2, "channel_share": 0.0})
+    names = ["penttinen", "gt-dqn"]
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "alone" / "processed")
+    assert set(agents.build_all(names, prof, workers=1, progress=False)) == set(names)
+    alone = {n: agents.artifacts.load(agents.artifact_path(n, prof))[0] for n in names}
+
+    monkeypatch.setenv("SHIPSTUDY_DATA", str(tmp_path / "parallel"))
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "parallel" / "processed")
+    seconds = agents.build_all(names, prof, workers=2, progress=False)
+    assert list(seconds) == ["gt-dqn", "penttinen"]  # longest first
+    for n in names:
+        path = agents.artifact_path(n, prof)
+        assert path.is_relative_to(tmp_path / "parallel")
+        together = agents.artifacts.load(path)[0]
+        assert together.keys() == alone[n].keys()
+        for key in alone[n]:
+            np.testing.assert_array_equal(together[key], alone[n][key], err_msg=f"{n}: {key}")
+    assert agents.build_all(names, prof, workers=2, progress=False) == {}  # up to date: nothing built

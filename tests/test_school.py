@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 from pathlib import Path
 
 import gymnasium as gym
@@ -283,3 +284,34 @@ def test_command_line_checks_its_arguments(tmp_path):
     args = parser.parse_args(["--out", str(tmp_path / "x"), "--runs", "1", "--route-km", "1.5",
                               "--quiet"])
     assert school.run(args) == 0 and (tmp_path / "x" / "run_001" / "Traffic.csv").exists()
+
+
+def test_a_school_made_by_other_code_is_stale(tmp_path, monkeypatch):
+    calls = []
+
+    def fake_generate(out, n_runs, seed, progress=True, **kw):
+        calls.append(generator.code_fingerprint())
+        Path(out).mkdir(parents=True, exist_ok=True)
+        params = generator._params(n_runs, seed, None, None)
+        (Path(out) / school.MANIFEST).write_text(json.dumps({"params": params, "runs": []}))
+        return {"n_runs": n_runs, "n_students": n_runs, "rows_dynamics": 0, "rows_traffic": 0,
+                "length_s": {"mean": 0, "min": 0, "max": 0}, "grade_mean": 0.0,
+                "share_mean_grade_ge_7": 0.0, "runs_with_collision": 0, "min_distance_m_median": 0.0}
+
+    monkeypatch.setattr(generator, "generate", fake_generate)
+    prof, target = config.profile("quick"), tmp_path / "raw"
+    school.ensure_dataset(prof, target)
+    school.ensure_dataset(prof, target)
+    assert len(calls) == 1
+    # the same package with one student-model line changed: another fingerprint, so regenerated
+    package = tmp_path / "copy" / "shipstudy"
+    shutil.copytree(Path(generator.__file__).resolve().parent.parent, package,
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    copied = package / "school" / "generator.py"
+    monkeypatch.setattr(generator, "__file__", str(copied))
+    assert generator.code_fingerprint() == calls[0]  # a copy of the same code: the same
+    students = package / "school" / "students.py"
+    students.write_text(students.read_text() + "\n# an edit\n")
+    assert generator.code_fingerprint() != calls[0]
+    school.ensure_dataset(prof, target)
+    assert len(calls) == 2
