@@ -283,11 +283,12 @@ def channel_source(prof: config.Profile) -> dict | None:
     return {"dataset": record["params"]["dataset"], "runs": runs, "map": "eurogeul"} if runs else None
 
 
-def channel_situations(prof: config.Profile, source: dict) -> vecenv.ChannelSituations:
+def channel_situations(prof: config.Profile, source: dict, progress: bool = True) -> vecenv.ChannelSituations:
     """The channel situations of :func:`channel_source`'s runs (reads the school's logs)."""
     from shipstudy import logs, maps, school
 
-    dataset = logs.load_dataset(school.ensure_dataset(prof), trajectory_length=prof.trajectory_length)
+    dataset = logs.load_dataset(school.ensure_dataset(prof, progress=progress),
+                                trajectory_length=prof.trajectory_length, progress=progress)
     runs = [r for r in dataset.runs if r.run_id in set(source["runs"])]
     return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source)
 
@@ -300,7 +301,7 @@ def situations_parameters(prof: config.Profile, task: ShipTask) -> dict:
             "channel_share": task.channel_share if source else 0.0, "channel": channel}
 
 
-def training_sampler(prof: config.Profile, task: ShipTask, situations: dict):
+def training_sampler(prof: config.Profile, task: ShipTask, situations: dict, progress: bool = True):
     """The mixture of random encounters and channel situations that :func:`situations_parameters` describes.
 
     Returns:
@@ -309,7 +310,7 @@ def training_sampler(prof: config.Profile, task: ShipTask, situations: dict):
     encounters = vecenv.encounter_sampler(None, task.max_vessels)
     if situations["channel"] is None:
         return encounters, task.max_vessels
-    channel = channel_situations(prof, situations["channel"])
+    channel = channel_situations(prof, situations["channel"], progress)
     share = situations["channel_share"]
     return (vecenv.mixture_sampler([(1.0 - share, encounters), (share, channel)]),
             max(task.max_vessels, channel.max_vessels))
@@ -409,7 +410,7 @@ def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Pro
     """Train a ship DQN on a reward per state; arrays (checkpoint, curves) and meta (timing, evaluation)."""
     task = ShipTask(**params["task"])
     cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
-    sampler, n_slots = training_sampler(prof, task, params["situations"])
+    sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
     env = ship_env(table, sampler, task, n_slots=n_slots)
     validate = validator(lambda n: ship_env(table, sampler, task, n_envs=n, n_slots=n_slots), prof)
     result = dqn.train(env, cfg, progress=progress, description=name, validate=validate)
@@ -424,7 +425,7 @@ def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tupl
     """Train the earlier baseline's DQN (:mod:`shipstudy.penttinen`)."""
     task = ShipTask(**params["task"])
     cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
-    sampler, n_slots = training_sampler(prof, task, params["situations"])
+    sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
     make = lambda n: penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(n, sampler, n_slots=n_slots))  # noqa: E731
     result = dqn.train(make(task.n_envs), cfg, progress=progress, description="penttinen",
                        validate=validator(make, prof))

@@ -5,7 +5,9 @@ Also small helpers the notebooks share (the versions cell).
 
 from __future__ import annotations
 
+import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -22,6 +24,22 @@ def versions() -> dict[str, str]:
     for mod in (shipstudy, numpy, pandas, torch, gymnasium, pyproj, matplotlib):
         out[mod.__name__] = mod.__version__
     return out
+
+
+def _kernel_config(sockets: str):
+    """Kernel settings: on POSIX, talk to the kernel over Unix sockets in the folder ``sockets``.
+
+    With the default TCP transport, kernel ports are chosen free and bound a moment later, and a
+    kernel started right after another can find one taken (ipykernel's heartbeat then fails to
+    bind); Unix sockets in a fresh folder cannot collide, and stay on this machine.
+    """
+    from traitlets.config import Config
+
+    config = Config()
+    if os.name == "posix":
+        config.KernelManager.transport = "ipc"
+        config.KernelManager.ip = str(Path(sockets) / "kernel")
+    return config
 
 
 def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> None:
@@ -53,9 +71,10 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
                               if line.strip() and not line.startswith("#")), "")
                 print(f"  cell {number}/{n_code}: {seconds:5.0f} s  {first[:70]}", flush=True)
 
-        NotebookClient(nb, timeout=timeout, kernel_name="python3",
-                       resources={"metadata": {"path": str(Path(path).parent)}},
-                       on_cell_start=started, on_cell_executed=executed).execute()
+        with tempfile.TemporaryDirectory() as sockets:
+            NotebookClient(nb, timeout=timeout, kernel_name="python3", config=_kernel_config(sockets),
+                           resources={"metadata": {"path": str(Path(path).parent)}},
+                           on_cell_start=started, on_cell_executed=executed).execute()
         nbformat.write(nb, path)
         print(f"  done in {time.perf_counter() - t0:.0f} s", flush=True)
     print(f"all {len(paths)} notebooks in {time.perf_counter() - start:.0f} s")
