@@ -243,11 +243,11 @@ def test_grades_are_calibrated_on_a_small_school(tmp_path):
 
 # --- ensure_dataset and the command line -------------------------------------------------------
 
-def test_ensure_dataset_regenerates_only_its_own_stale_data(tmp_path, monkeypatch):
-    calls = []
+def fake_generator(calls: list, record):
+    """A stand-in for ``generator.generate``: writes only the manifest, appends ``record(n_runs, seed)``."""
 
-    def fake_generate(out, n_runs, seed, progress=True, **kw):
-        calls.append((n_runs, seed))
+    def generate(out, n_runs, seed, progress=True, **kw):
+        calls.append(record(n_runs, seed))
         Path(out).mkdir(parents=True, exist_ok=True)
         params = generator._params(n_runs, seed, None, None)
         (Path(out) / school.MANIFEST).write_text(json.dumps({"params": params, "runs": []}))
@@ -255,7 +255,12 @@ def test_ensure_dataset_regenerates_only_its_own_stale_data(tmp_path, monkeypatc
                 "length_s": {"mean": 0, "min": 0, "max": 0}, "grade_mean": 0.0,
                 "share_mean_grade_ge_7": 0.0, "runs_with_collision": 0, "min_distance_m_median": 0.0}
 
-    monkeypatch.setattr(generator, "generate", fake_generate)
+    return generate
+
+
+def test_ensure_dataset_regenerates_only_its_own_stale_data(tmp_path, monkeypatch):
+    calls = []
+    monkeypatch.setattr(generator, "generate", fake_generator(calls, lambda n_runs, seed: (n_runs, seed)))
     prof = config.profile("quick")
     target = tmp_path / "raw"
     assert school.ensure_dataset(prof, target) == target and calls == [(prof.n_runs, prof.seed)]
@@ -288,17 +293,7 @@ def test_command_line_checks_its_arguments(tmp_path):
 
 def test_a_school_made_by_other_code_is_stale(tmp_path, monkeypatch):
     calls = []
-
-    def fake_generate(out, n_runs, seed, progress=True, **kw):
-        calls.append(generator.code_fingerprint())
-        Path(out).mkdir(parents=True, exist_ok=True)
-        params = generator._params(n_runs, seed, None, None)
-        (Path(out) / school.MANIFEST).write_text(json.dumps({"params": params, "runs": []}))
-        return {"n_runs": n_runs, "n_students": n_runs, "rows_dynamics": 0, "rows_traffic": 0,
-                "length_s": {"mean": 0, "min": 0, "max": 0}, "grade_mean": 0.0,
-                "share_mean_grade_ge_7": 0.0, "runs_with_collision": 0, "min_distance_m_median": 0.0}
-
-    monkeypatch.setattr(generator, "generate", fake_generate)
+    monkeypatch.setattr(generator, "generate", fake_generator(calls, lambda *_: generator.code_fingerprint()))
     prof, target = config.profile("quick"), tmp_path / "raw"
     school.ensure_dataset(prof, target)
     school.ensure_dataset(prof, target)
