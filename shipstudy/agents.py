@@ -79,7 +79,6 @@ class Agent:
         raise NotImplementedError
 
 
-
 def episode_rng(env) -> np.random.Generator:
     """A random stream for an agent's own draws in one episode, fixed by the environment's seed.
 
@@ -88,6 +87,7 @@ def episode_rng(env) -> np.random.Generator:
     the same seed, whatever episodes it played before.
     """
     return env.unwrapped.np_random.spawn(1)[0]
+
 
 def step(env, agent: Agent, observation: np.ndarray):
     """One environment step by the agent: ``env.step(a)`` or ``env.unwrapped.step_rudder(deg)``."""
@@ -692,10 +692,10 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     return _from_arrays(name, arrays, record)
 
 
-def _build_quietly(name: str, prof: config.Profile) -> float:
-    """:func:`build` without bars, for a worker process; returns the seconds it took."""
+def _timed_build(name: str, prof: config.Profile, progress: bool) -> float:
+    """:func:`build` (in this process or a worker's); returns the seconds it took."""
     t0 = time.perf_counter()
-    build(name, prof, progress=False)
+    build(name, prof, progress=progress)
     return time.perf_counter() - t0
 
 
@@ -721,19 +721,14 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     long_first = ("irl-dqn", "gt-dqn", "penttinen", "bc")
     missing.sort(key=lambda n: long_first.index(n) if n in long_first else len(long_first))
     if workers <= 1 or len(missing) <= 1:
-        seconds = {}
-        for name in missing:
-            t0 = time.perf_counter()
-            build(name, prof, progress=progress)
-            seconds[name] = time.perf_counter() - t0
-        return seconds
+        return {name: _timed_build(name, prof, progress) for name in missing}
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     bar = tqdm(total=len(missing), desc=f"agents trained ({workers} processes)", disable=not progress)
     seconds = {}
     with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = {pool.submit(_build_quietly, name, prof): name for name in missing}
+        futures = {pool.submit(_timed_build, name, prof, False): name for name in missing}  # no bars
         for future in as_completed(futures):
             seconds[futures[future]] = future.result()
             bar.set_postfix_str(f"{futures[future]} in {seconds[futures[future]]:.0f} s")

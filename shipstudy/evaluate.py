@@ -430,8 +430,9 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     An agent given by name is loaded afresh for each family, so that a family's numbers do not
     depend on which families came before (the shipped agents that draw, bc and expert, take their
     stream from each episode's environment seed, but an agent object passed in may carry state
-    from episode to episode). Missing agents are trained first, here, once; the loads for the families then only
-    read artifacts (an artifact gone stale in the meantime is an error, not a silent retraining).
+    from episode to episode). Missing agents are trained first, here, once (``workers`` at a
+    time); the loads for the families then only read artifacts (an artifact gone stale in the
+    meantime is an error, not a silent retraining).
 
     Args:
         agent_names: agent names (see :func:`load_agent`) or agent objects.
