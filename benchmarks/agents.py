@@ -1,6 +1,6 @@
 """Benchmark: training the agents one by one against two at a time in worker processes, in one run.
 
-Prints the wall time of :func:`shipstudy.agents.build_all` for two DQNs (``gt-dqn`` and
+Prints the wall time of :func:`shipstudy.agents.registry.build_all` for two DQNs (``gt-dqn`` and
 ``penttinen``: ground-truth reward and open water only, so nothing upstream is needed) with
 ``workers=1`` and ``workers=2``, each into an empty data folder, medians of a few repeats, and the
 ratio. The artifacts of the two ways are checked equal. On two cores the ideal ratio is 2 (each
@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from shipstudy import agents, artifacts, config
+from shipstudy import artifacts, config
+from shipstudy.agents import registry as agents
 
 REPEATS = 3
 STEPS = 40_000

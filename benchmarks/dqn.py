@@ -1,7 +1,7 @@
 """Benchmark: DQN training throughput, batched environments against a single one, in one run.
 
-Prints simulator steps per second of :func:`shipstudy.dqn.train` on the ship task
-(:func:`shipstudy.agents.ship_env`, ground-truth reward, random encounters) with the task's
+Prints simulator steps per second of :func:`shipstudy.agents.dqn.train` on the ship task
+(:func:`shipstudy.agents.registry.ship_env`, ground-truth reward, random encounters) with the task's
 ``n_envs`` environments stepped as one batch and with one environment, the same hyper-parameters
 otherwise (the same gradient steps per transition), medians of a few repeats; also the raw stepping
 rate of the batched environment against the gymnasium environment (no learning), and the time the
@@ -18,7 +18,9 @@ import gymnasium as gym
 import numpy as np
 
 import shipstudy
-from shipstudy import agents, config, dqn, groundtruth, vecenv
+from shipstudy import config
+from shipstudy.agents import dqn, registry as agents, vecenv
+from shipstudy.school import groundtruth
 
 REPEATS = 3
 BATCHED_STEPS = 40_000

@@ -1,6 +1,6 @@
 """Benchmark of the IRL stage (thesis §4.2.6): time per epoch and per full fit on the 1715 x 3 MDP.
 
-Times :func:`shipstudy.irl.deep_maxent_irl` (and linear MaxEnt, and the Theano-library variant)
+Times :func:`shipstudy.irl.maxent.deep_maxent_irl` (and linear MaxEnt, and the Theano-library variant)
 for a full fit (200 epochs, horizon 100 by default) with the 4-feature and the one-hot state
 representations, beside a plain NumPy implementation of the same epoch that loops over states and
 actions as the Theano library does. The NumPy epoch runs only a few times; its full-fit time is
@@ -24,7 +24,9 @@ import time
 import numpy as np
 import torch
 
-from shipstudy import config, irl, mdp, states
+from shipstudy import config, states
+from shipstudy.irl import maxent as irl
+from shipstudy.mdp import solvers as mdp
 
 FLOOR_SECONDS = 10.0
 """Target for one full 1715-state fit (200 epochs, horizon 100) on the study machine's 2 cores [s]."""
@@ -57,7 +59,8 @@ def synthetic_problem(n_traj: int, length: int, nnz: int, seed: int) -> tuple[np
 def study_problem() -> tuple[np.ndarray, np.ndarray, str] | None:
     """The profile's stored transition matrix and expert demos, if both artifacts exist (never built here)."""
     try:
-        from shipstudy import demonstrations, transitions
+        from shipstudy.demos import demonstrations
+        from shipstudy.mdp import transitions
 
         prof = config.profile()
         p_path = transitions.artifact_path(prof)
@@ -210,7 +213,7 @@ def parse_args() -> argparse.Namespace:
     parser.add_argument("--numpy-epochs", type=int, default=2, help="NumPy reference epochs (median)")
     parser.add_argument("--threads", type=int, default=2, help="torch threads (the study machine has 2 cores)")
     parser.add_argument("--solver-threads", type=int, default=None,
-                        help="shipstudy.mdp.SOLVER_THREADS (default: the library's, 1); 0 means all --threads")
+                        help="shipstudy.mdp.solvers.SOLVER_THREADS (default: the library's, 1); 0 means all --threads")
     parser.add_argument("--trajectories", type=int, default=50)
     parser.add_argument("--nnz", type=int, default=20)
     parser.add_argument("--gamma", type=float, default=0.9)
@@ -261,7 +264,7 @@ def main() -> None:
     print(f"NumPy loop reference ({args.numpy_epochs} epochs, 4-feature, deep (wulfmeier)) ...")
     np_epoch, gap = time_numpy_epochs(P, representations["4-feature"], demos, g, h, args.numpy_epochs, (32, 32))
     print(f"  NumPy loops: epoch {np_epoch:.2f} s, fit ({e} epochs, extrapolated) {np_epoch * e:.0f} s; "
-          f"its E[mu] matches shipstudy.mdp to {gap:.1e}")
+          f"its E[mu] matches shipstudy.mdp.solvers to {gap:.1e}")
     for name, t in deep.items():
         verdict = "meets" if t["fit"] < FLOOR_SECONDS else "MISSES"
         print(f"  {name} deep (wulfmeier): torch epoch {np_epoch / t['epoch']:.0f}x faster than the NumPy loops; "

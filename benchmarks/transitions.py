@@ -6,7 +6,7 @@ average is printed before and after):
 1. a full-budget estimate (20 million samples by default, the full profile's), its wall time,
    CPU time and the process's peak resident memory (``ru_maxrss``, imports included);
 2. the fast estimator's rate on a smaller budget (median of repeats), one thread and all threads;
-3. the per-sample reference (:func:`shipstudy.transitions.reference_estimate`: the foundation's
+3. the per-sample reference (:func:`shipstudy.mdp.transitions.reference_estimate`: the foundation's
    random encounter, a one-situation ``World``, ``world.step`` and ``world.observe`` per sample),
    median of repeats, and the ratio of the rates;
 4. with ``--audit``, the coverage of the plain and the stratified designs at the full budget.
@@ -25,7 +25,8 @@ import time
 import numba
 import pandas as pd
 
-from shipstudy import config, transitions as T
+from shipstudy import config
+from shipstudy.mdp import transitions as T
 
 
 def timed(fn, *args, **kwargs) -> tuple[float, float, object]:

@@ -3,9 +3,9 @@
 Commands (each lives in its stage's module, which provides ``add_arguments`` and ``run``):
 
 * ``generate-data``: write the synthetic navigation school's CSV logs (:mod:`shipstudy.school`);
-* ``validate``: check a folder of logs and print a summary (:mod:`shipstudy.logs`);
-* ``train``: train an agent by name (:mod:`shipstudy.agents`);
-* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluate`).
+* ``validate``: check a folder of logs and print a summary (:mod:`shipstudy.demos.logs`);
+* ``train``: train an agent by name (:mod:`shipstudy.agents.registry`);
+* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.evaluate`).
 
 Bad input (:class:`shipstudy.errors.InputError`) prints one line and exits with status 2.
 """
@@ -20,9 +20,9 @@ from shipstudy.errors import InputError
 
 COMMANDS = {
     "generate-data": ("shipstudy.school", "write the synthetic navigation school's CSV logs"),
-    "validate": ("shipstudy.logs", "validate a folder of logs and print a summary"),
-    "train": ("shipstudy.agents", "train an agent by name"),
-    "evaluate": ("shipstudy.evaluate", "evaluate an agent on scenarios"),
+    "validate": ("shipstudy.demos.logs", "validate a folder of logs and print a summary"),
+    "train": ("shipstudy.agents.registry", "train an agent by name"),
+    "evaluate": ("shipstudy.evaluation.evaluate", "evaluate an agent on scenarios"),
 }
 
 

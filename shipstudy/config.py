@@ -24,8 +24,12 @@ PROCESSED = DATA / "processed"
 FIGURES = Path(os.environ.get("SHIPSTUDY_FIGURES", ROOT / "figures"))
 SHARED_DATA = Path(os.environ.get("SHIPSTUDY_SHARED", ROOT.parent / "shared" / "data"))
 """Real data beside the project (AIS, charts), read by path, never copied into the repo."""
-SCENARIOS = Path(__file__).resolve().parent / "scenarios"
+PACKAGE = Path(__file__).resolve().parent
+"""The package folder (``shipstudy/``)."""
+SCENARIOS = PACKAGE / "scenarios"
 """Scenario YAML files shipped with the package."""
+MAPS = PACKAGE / "maps"
+"""Map files (channel polygons) shipped with the package."""
 
 
 @dataclass(frozen=True)

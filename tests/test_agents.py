@@ -6,7 +6,9 @@ import pytest
 import torch
 
 import shipstudy
-from shipstudy import agents, config, dqn, groundtruth, penttinen, states, vecenv
+from shipstudy import config, states
+from shipstudy.agents import dqn, penttinen, registry as agents, vecenv
+from shipstudy.school import groundtruth
 from shipstudy.errors import InputError
 from shipstudy.sim import world as W
 from shipstudy.sim.rewards import StateReward
@@ -327,7 +329,7 @@ def test_bc_agent_draws_actions_with_the_cloned_probabilities():
 def test_channel_situations_come_from_the_runs(tmp_path):
     from conftest import write_dataset
 
-    from shipstudy import logs
+    from shipstudy.demos import logs
 
     runs = logs.load_dataset(write_dataset(tmp_path / "school", n_samples=700)).runs
     lane = np.array([[-3000, -3000], [3000, -3000], [3000, 9000], [-3000, 9000]], float)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shipstudy import colregs
-from shipstudy.evaluate import track_from_positions
+from shipstudy.evaluation import colregs
+from shipstudy.evaluation.evaluate import track_from_positions
 
 T = np.arange(0.0, 401.0)  # 400 s at 1 s
 

@@ -7,7 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from shipstudy import config, demonstrations as dm, features, logs, states
+from shipstudy import config, features, states
+from shipstudy.demos import demonstrations as dm, logs
 
 from conftest import write_dataset, write_run
 

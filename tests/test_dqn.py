@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from shipstudy import dqn, vecenv
+from shipstudy.agents import dqn, vecenv
 
 CORRIDOR_LENGTH, STEP_COST, GAMMA = 6, 0.01, 0.9
 

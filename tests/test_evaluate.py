@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from shipstudy import __main__ as cli
-from shipstudy import colregs, config, evaluate, families, features, geo
+from shipstudy import config, features, geo
+from shipstudy.evaluation import colregs, evaluate, families
 from shipstudy.sim import scenario as sim_scenario
 from shipstudy.sim.scenario import ScenarioError
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from shipstudy import grading, logs, plots
+from shipstudy.demos import grading, logs, plots
 
 from conftest import write_dataset
 

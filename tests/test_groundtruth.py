@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shipstudy import groundtruth as gt, states
+from shipstudy import states
+from shipstudy.school import groundtruth as gt
 
 
 def test_reward_vector_shape_and_window_values():

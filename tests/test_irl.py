@@ -1,4 +1,4 @@
-"""Tests of shipstudy.irl: MaxEnt IRL against MDPs whose reward is known (thesis §2.4.3, §4.2.6).
+"""Tests of shipstudy.irl.maxent: MaxEnt IRL against MDPs whose reward is known (thesis §2.4.3, §4.2.6).
 
 The metrics and the Theano-library variant's update rules are checked against hand arithmetic;
 the fits are checked by what they recover: a linear reward by linear MaxEnt, a reward no linear
@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 import torch
 
-from shipstudy import irl, mdp
+from shipstudy.irl import maxent as irl
+from shipstudy.mdp import solvers as mdp
 from mdps import branch
 
 STAY, UP, DOWN, WEST, EAST = range(5)

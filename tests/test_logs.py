@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from shipstudy import geo, logs
+from shipstudy import geo
+from shipstudy.demos import logs
 from shipstudy.__main__ import main
 from shipstudy.errors import InputError
 

@@ -1,4 +1,4 @@
-"""Tests of shipstudy.mdp on MDPs small enough to solve by hand (thesis §2.4.3, §4.2.6).
+"""Tests of shipstudy.mdp.solvers on MDPs small enough to solve by hand (thesis §2.4.3, §4.2.6).
 
 Every expected number is worked out here, in closed form or by hand arithmetic, never by calling
 the code under test; the sparse and dense paths are then checked against each other on a random MDP.
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import torch
 
-from shipstudy import mdp
+from shipstudy.mdp import solvers as mdp
 from mdps import branch
 
 LEFT, RIGHT = 0, 1

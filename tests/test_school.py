@@ -13,7 +13,8 @@ import pandas as pd
 import pytest
 
 import shipstudy  # noqa: F401  (registers the environment)
-from shipstudy import charts, config, features, geo, maps, school
+from shipstudy import config, features, geo, school
+from shipstudy.sim import charts, maps
 from shipstudy.errors import InputError
 from shipstudy.sim import dynamics, world as W
 from shipstudy.school import generator, students as S, teachers as T, traffic, writer
@@ -225,7 +226,7 @@ def test_runs_follow_the_contract_and_stay_in_the_channel(small_school):
 
 
 def test_the_loader_accepts_the_school(small_school):
-    logs = pytest.importorskip("shipstudy.logs")
+    logs = pytest.importorskip("shipstudy.demos.logs")
     out, _ = small_school
     dataset = logs.load_dataset(out, trajectory_length=100, progress=False)
     assert len(dataset) == 3

@@ -7,7 +7,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from shipstudy import config, features, states, transitions as T
+from shipstudy import config, features, states
+from shipstudy.mdp import transitions as T
 from shipstudy.sim import dynamics, world as W
 
 # Chi-square critical values at p = 0.001 (standard tables), by degrees of freedom.

@@ -1,4 +1,4 @@
-# Written by `python -m shipstudy.charts` (shipstudy/charts.py); do not edit by hand.
+# Written by `python -m shipstudy.sim.charts` (shipstudy/sim/charts.py); do not edit by hand.
 name: eurogeul
 source: >-
   Chart 'nl_northsea_shipping_areas_2021.geojson' (Dutch North Sea shipping areas 2021), feature 'DW route naar Europoort'

@@ -3,7 +3,7 @@
 The thesis learned from 135 simulator runs by Aboa Mare navigation students, graded by two
 teachers; the data are private. This package generates a school of the same shape, in the same
 CSV form (``data/README.md``), whose students steer by a known intent, the ground-truth reward
-of :mod:`shipstudy.groundtruth`:
+of :mod:`shipstudy.school.groundtruth`:
 
 * :mod:`~shipstudy.school.route`: the channel, a section of the Eurogeul from a real chart;
 * :mod:`~shipstudy.school.traffic`: each run's exercise (start, destination, other ships);

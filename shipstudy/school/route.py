@@ -1,6 +1,6 @@
 """The exercise's channel as a route: coordinates along and across it (thesis §4.1).
 
-The map file ``shipstudy/maps/eurogeul.yaml`` (made by :mod:`shipstudy.charts`) holds the
+The map file ``shipstudy/maps/eurogeul.yaml`` (made by :mod:`shipstudy.sim.charts`) holds the
 channel polygon and the centre of its west and east cuts. A :class:`Route` turns positions of
 the local frame into route coordinates:
 
@@ -15,7 +15,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from shipstudy import charts, geo, maps
+from shipstudy import geo
+from shipstudy.sim import charts, maps
 
 
 @dataclass(frozen=True)

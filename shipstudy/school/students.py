@@ -5,7 +5,7 @@ Every :data:`DECISION_INTERVAL_S` seconds a student considers the candidate rudd
 horizon if the command were held for the first third of it and the rudder then put midships (a
 change of heading; the same Nomoto dynamics as the simulator, the other ships on their courses,
 batched over runs and candidates), and scores each prediction by the ground-truth reward
-(:mod:`shipstudy.groundtruth`) of the features seen at 1/3, 2/3 and all of the horizon, plus a
+(:mod:`shipstudy.school.groundtruth`) of the features seen at 1/3, 2/3 and all of the horizon, plus a
 penalty for nearing or leaving the channel edge (the exercise's rule, as the environment's
 channel penalty). The command is drawn from a softmax over the scores. It reaches the rudder
 after the student's reaction delay, and the rudder turns towards it at :data:`RUDDER_RATE_DEG_S`.
@@ -31,7 +31,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from shipstudy import geo, groundtruth
+from shipstudy import geo
+from shipstudy.school import groundtruth
 from shipstudy.sim import dynamics, world as W
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
@@ -215,7 +216,7 @@ def scores(world: W.World, skills: SkillArrays, channel: np.ndarray | None,
 
     Returns:
         ``(score (B, C), danger (B,))``: the mean predicted reward of each candidate, and the
-        danger level (:func:`shipstudy.groundtruth.danger_level`) of the perceived D_CPA at the
+        danger level (:func:`shipstudy.school.groundtruth.danger_level`) of the perceived D_CPA at the
         first look with the rudder midships.
     """
     B, C, E = world.batch_size, len(CANDIDATES_DEG), N_LOOKS

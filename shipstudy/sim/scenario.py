@@ -124,7 +124,7 @@ def _channel(value, source: str, frame: str) -> np.ndarray:
     if isinstance(value, dict):
         if set(value) != {"map"} or not isinstance(value["map"], str):
             raise ScenarioError(f"{source}: 'channel' as a mapping must be {{map: NAME}}, got {value!r}")
-        from shipstudy import maps
+        from shipstudy.sim import maps
 
         try:
             return maps.channel_polygon(value["map"])

@@ -2,7 +2,7 @@
 
 This is the planning half of the thesis's Deep MaxEnt IRL (background §2.4.3, method §4.2.6, over
 the 1715-state grid of §4.2.1 and the transition matrix of §4.2.4): the IRL stage
-(:mod:`shipstudy.irl`) calls these functions once per epoch, and the evaluation uses them to score
+(:mod:`shipstudy.irl.maxent`) calls these functions once per epoch, and the evaluation uses them to score
 a learned reward. Nothing here knows about ships; it sees arrays only.
 
 Conventions, used by every function below:

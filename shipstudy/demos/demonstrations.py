@@ -1,11 +1,11 @@
 """Expert demonstrations: the kept runs as (state, action) trajectories on the state grid (thesis §4.2.5).
 
-For every kept run (:mod:`shipstudy.grading`):
+For every kept run (:mod:`shipstudy.demos.grading`):
 
 1. **Features per sample** (:func:`shipstudy.features.observe`, all samples of a run as one batch):
    rudder, destination angle, D_CPA and max-D_CPA angle. The destination is the run's last
    position (thesis §4.2.5); the own ship's heading is the logged one, its speed and the other
-   vessels' courses and speeds are recomputed from positions (:mod:`shipstudy.logs`).
+   vessels' courses and speeds are recomputed from positions (:mod:`shipstudy.demos.logs`).
 2. **State** of each sample: :func:`shipstudy.states.encode_many`.
 3. **Action** of each sample: the change of the rudder *window* from this sample to the next:
    window index up = starboard (2), down = port (0), same = keep (1). A jump of more than one
@@ -34,7 +34,8 @@ import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
 
-from shipstudy import artifacts, config, features, geo, grading, logs, states
+from shipstudy import artifacts, config, features, geo, states
+from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError
 from shipstudy.sim.dynamics import COLLISION_DISTANCE
 
@@ -371,7 +372,7 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
         dataset: the runs (kept and rejected).
         threshold: the grade threshold.
         reward: ``reward(rudder, dest_angle, dcpa, max_dcpa_angle) -> (...)`` on continuous features
-            (default: the school's hidden ground truth, :func:`shipstudy.groundtruth.reward`).
+            (default: the school's hidden ground truth, :func:`shipstudy.school.groundtruth.reward`).
         demos: the demonstrations of this dataset (:func:`load_or_build`), whose per-sample
             features are reused for the runs they hold instead of being computed again.
 
@@ -379,7 +380,7 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
         DataFrame ``run_id, grade, kept, mean_reward, closest_m, collided, n_samples``.
     """
     if reward is None:
-        from shipstudy import groundtruth
+        from shipstudy.school import groundtruth
 
         reward = groundtruth.reward
     table = grading.grade_table(dataset, threshold).set_index("run_id")

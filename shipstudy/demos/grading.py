@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import config
-from shipstudy.logs import Dataset
+from shipstudy.demos.logs import Dataset
 
 DEFAULT_THRESHOLD = config.Profile.grade_threshold
 """The thesis's threshold on the mean grade (7): runs at or above it are kept."""

@@ -1,9 +1,9 @@
 """The IRL stage of the study: fit the reward on the expert demonstrations and measure its recovery.
 
-Thesis §4.2.6 and §5.2. :mod:`shipstudy.irl` sees arrays only; this module feeds it the study's
-artifacts (the demonstrations of :mod:`shipstudy.demonstrations`, ``P[s, a, s']`` of
-:mod:`shipstudy.transitions`), stores the learned reward with the parameters that made it, and
-compares rewards with the school's hidden intent (:mod:`shipstudy.groundtruth`), which the
+Thesis §4.2.6 and §5.2. :mod:`shipstudy.irl.maxent` sees arrays only; this module feeds it the study's
+artifacts (the demonstrations of :mod:`shipstudy.demos.demonstrations`, ``P[s, a, s']`` of
+:mod:`shipstudy.mdp.transitions`), stores the learned reward with the parameters that made it, and
+compares rewards with the school's hidden intent (:mod:`shipstudy.school.groundtruth`), which the
 thesis could not do:
 
 * **EVD** (expected value difference): how much ground-truth value the policy that is optimal
@@ -22,7 +22,11 @@ from dataclasses import dataclass, asdict
 import numpy as np
 import pandas as pd
 
-from shipstudy import artifacts, config, demonstrations, groundtruth, irl, mdp, states, transitions
+from shipstudy import artifacts, config, states
+from shipstudy.demos import demonstrations
+from shipstudy.irl import maxent as irl
+from shipstudy.mdp import solvers as mdp, transitions
+from shipstudy.school import groundtruth
 
 FORMAT = 1
 """Version of the reward artifact's layout; bump it when the fit changes meaning."""

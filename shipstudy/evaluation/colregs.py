@@ -50,7 +50,7 @@ from shipstudy.geo import bearing, wrap_relative
 from shipstudy.sim import dynamics
 
 if TYPE_CHECKING:  # pragma: no cover
-    from shipstudy.evaluate import Track
+    from shipstudy.evaluation.evaluate import Track
 
 HEAD_ON_TOLERANCE_DEG = 6.0
 """Courses within this of reciprocal make a head-on encounter (rule 14's "nearly reciprocal") [deg]."""

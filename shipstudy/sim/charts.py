@@ -12,8 +12,8 @@ from the section's west end.
 :func:`channel_section` clips that polygon between two cross lines perpendicular to the route
 and simplifies it with Douglas-Peucker (:func:`douglas_peucker`, written here); :func:`write_map`
 saves the result as ``shipstudy/maps/eurogeul.yaml`` (WGS84 [lat, lon]), which the package then
-reads with :func:`shipstudy.maps.channel_polygon`. The chart itself is never copied into the
-repository: ``python -m shipstudy.charts [CHART]`` rebuilds the map file from it.
+reads with :func:`shipstudy.sim.maps.channel_polygon`. The chart itself is never copied into the
+repository: ``python -m shipstudy.sim.charts [CHART]`` rebuilds the map file from it.
 
 All geometry is in the local frame of :mod:`shipstudy.geo` (metres, x east, y north).
 """
@@ -29,7 +29,7 @@ import numpy as np
 
 from shipstudy import config, geo
 from shipstudy.errors import InputError
-from shipstudy.maps import MAPS
+from shipstudy.sim.maps import MAPS
 
 DEFAULT_CHART = config.SHARED_DATA / "charts" / "nl_northsea_shipping_areas_2021.geojson"
 """The Dutch North Sea shipping-areas chart (GeoJSON, lon/lat), read by path, never copied."""
@@ -237,7 +237,7 @@ def map_text(section: ChannelSection, chart: Path | str = DEFAULT_CHART,
     length = np.hypot(*(section.east - section.west))
     widths = section.widths
     lines = [
-        "# Written by `python -m shipstudy.charts` (shipstudy/charts.py); do not edit by hand.",
+        "# Written by `python -m shipstudy.sim.charts` (shipstudy/sim/charts.py); do not edit by hand.",
         "name: eurogeul",
         "source: >-",
         f"  Chart '{Path(chart).name}' (Dutch North Sea shipping areas 2021), feature '{FEATURE}'",
@@ -268,8 +268,8 @@ def write_map(chart: Path | str = DEFAULT_CHART, path: Path | None = None) -> Pa
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m shipstudy.charts [CHART] [--out PATH]``: rebuild the Eurogeul map file."""
-    parser = argparse.ArgumentParser(prog="python -m shipstudy.charts", description=main.__doc__)
+    """``python -m shipstudy.sim.charts [CHART] [--out PATH]``: rebuild the Eurogeul map file."""
+    parser = argparse.ArgumentParser(prog="python -m shipstudy.sim.charts", description=main.__doc__)
     parser.add_argument("chart", nargs="?", default=str(DEFAULT_CHART), help="shipping-areas GeoJSON")
     parser.add_argument("--out", default=None, help="map file to write (default: the package's)")
     args = parser.parse_args(argv)

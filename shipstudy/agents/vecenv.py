@@ -24,7 +24,7 @@ Each ``step`` returns ``(obs, reward, terminated, truncated, info)`` with arrays
 * ``info["episodes"]``: a dict of arrays over the episodes that ended at this step (``index``,
   ``return``, ``length``, ``arrived``, ``collided``, ``left_channel``, ``truncated``).
 
-This module knows nothing about learning; :mod:`shipstudy.dqn` trains on any environment of this
+This module knows nothing about learning; :mod:`shipstudy.agents.dqn` trains on any environment of this
 shape (the tiny :class:`Corridor` included).
 """
 
@@ -103,7 +103,7 @@ class ShipVecEnv:
     Args:
         n_envs: ``B``.
         sampler: draws the scenario of each new episode from that environment's generator
-            (e.g. :func:`shipstudy.dqn.encounter_sampler`).
+            (e.g. :func:`shipstudy.agents.dqn.encounter_sampler`).
         reward: batched reward ``reward(obs (B, 4), events) -> dict of (B,)`` (default
             :class:`BatchEventReward`).
         n_slots: most other ships in one scenario (padding slots are ignored).
@@ -444,9 +444,9 @@ class ChannelSituations:
     """
 
     runs: list
-    """The :class:`shipstudy.logs.Run` s drawn from."""
+    """The :class:`shipstudy.demos.logs.Run` s drawn from."""
     channel: np.ndarray
-    """Channel polygon ``(m, 2)`` [m], e.g. ``shipstudy.maps.channel_polygon("eurogeul")``."""
+    """Channel polygon ``(m, 2)`` [m], e.g. ``shipstudy.sim.maps.channel_polygon("eurogeul")``."""
     distance_range: tuple[float, float] = DESTINATION_RANGE
     """The destination lies this far ahead along the run's track [m]."""
     step_factor: float = 3.0

@@ -9,16 +9,16 @@ This module gives
   two variants: ``"wulfmeier"`` (the method as the papers describe it) and ``"alger"`` (the Theano
   library's departures from the papers, so the thesis's conditions can be re-created);
 * recovery metrics: :func:`reward_correlation`, :func:`action_agreement` and
-  :func:`expected_value_difference` (from :mod:`shipstudy.mdp`).
+  :func:`expected_value_difference` (from :mod:`shipstudy.mdp.solvers`).
 
 Arguments follow Alger's library: ``features`` ``(n_states, n_features)``, ``P``
-``(n_states, n_actions, n_states)`` (see :mod:`shipstudy.mdp` for the conventions), ``demos``
+``(n_states, n_actions, n_states)`` (see :mod:`shipstudy.mdp.solvers` for the conventions), ``demos``
 ``(n_trajectories, length, 2 or more)`` of ``(state, action, ...)``. The IRL sees arrays only.
 
 One epoch of the paper method (both :func:`maxent_irl` and ``variant="wulfmeier"``):
 
 1. ``reward = f_theta(features)``, shape ``(n_states,)``;
-2. the MaxEnt forward-backward (:func:`shipstudy.mdp.maxent_forward_backward`): a finite-horizon soft
+2. the MaxEnt forward-backward (:func:`shipstudy.mdp.solvers.maxent_forward_backward`): a finite-horizon soft
    value iteration over ``horizon`` steps, discounted by ``gamma``, gives a time-varying MaxEnt
    policy, rolled forward from the demos' empirical start-state distribution to the expected state
    visitation frequencies ``E[mu]``. The horizon defaults to the demo length, so that ``E[mu]`` and
@@ -47,7 +47,7 @@ horizon); and five departures from the papers are kept:
    iteration and takes a softmax of the resulting Q as the policy. The paper uses the soft
    (log-sum-exp) backup, whose softmax is the MaxEnt policy. The library's Q puts the reward on
    arrival, ``Q(s, a) = sum_s' P[s, a, s'] (r(s') + gamma V(s'))``; at convergence that is the Q of
-   :mod:`shipstudy.mdp` less ``r(s)``, divided by ``gamma``, so the softmax has temperature
+   :mod:`shipstudy.mdp.solvers` less ``r(s)``, divided by ``gamma``, so the softmax has temperature
    ``gamma``. The policy is stationary, and the visitations run ``length - 1`` steps from the demos'
    start states (``length`` steps counted, as in the paper method).
 2. **Convergence judged on one state.** Each sweep is meant to keep the largest change over states,
@@ -80,7 +80,7 @@ import torch
 from torch import nn
 from tqdm.auto import tqdm
 
-from shipstudy.mdp import (
+from shipstudy.mdp.solvers import (
     LOG_FLOOR,
     TransitionOperator,
     as_operator,
@@ -293,7 +293,7 @@ def maxent_irl(
 
     Args:
         features: ``(n_states, n_features)``.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount of the soft backward pass (1 allowed: the horizon is finite).
         epochs: gradient steps.
@@ -353,7 +353,7 @@ def deep_maxent_irl(
     Args:
         features: ``(n_states, n_features)``, e.g. :func:`shipstudy.states.state_features` or
             :func:`shipstudy.states.one_hot_features`.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount (``"alger"`` needs ``gamma < 1``; ``"wulfmeier"`` allows 1).
         epochs: gradient steps.
@@ -433,7 +433,7 @@ def _alger_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, th
         if change < threshold:
             break
     q = op.expect(reward + gamma * v)  # reward on arrival, as the library's Q
-    z = (q - q.amax(dim=0)).clamp_min_(LOG_FLOOR)  # see shipstudy.mdp.LOG_FLOOR
+    z = (q - q.amax(dim=0)).clamp_min_(LOG_FLOOR)  # see shipstudy.mdp.solvers.LOG_FLOOR
     return z - z.exp().sum(dim=0).log_()
 
 

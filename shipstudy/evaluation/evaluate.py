@@ -3,7 +3,7 @@
 The thesis shows its agent in four simple situations (fig. 5.5) and one Rotterdam run (fig. 5.6)
 and claims (i) full AI control, (ii) safe handling of multi-ship situations and (iii) more
 efficient navigation than strict COLREGs. Here every claim gets numbers: each agent sails many
-seeded variants of each scenario family (:mod:`shipstudy.families`) and every episode is measured
+seeded variants of each scenario family (:mod:`shipstudy.evaluation.families`) and every episode is measured
 from its recorded :class:`Track`:
 
 ==========================  =====================================================================
@@ -17,14 +17,14 @@ min D_CPA [m]               smallest D_CPA feature over the episode (TCPA in [0,
 time [s]                    time to the destination, reached episodes only
 path ratio                  path length / straight distance from start to end, reached only
 rudder changes / min        moves of the rudder by at least 1 deg from where it was last set
-COLREGs                     encounters found and judged by :mod:`shipstudy.colregs` (rules 13-17)
+COLREGs                     encounters found and judged by :mod:`shipstudy.evaluation.colregs` (rules 13-17)
 ==========================  =====================================================================
 
 Aggregates carry 95 % confidence intervals: Wilson score intervals for rates and seeded
 percentile bootstrap intervals for means. ``python -m shipstudy evaluate --agent NAME
 --scenario FILE_OR_FAMILY`` prints the table; ``--json OUT`` keeps every episode's record.
 
-Agents come from :mod:`shipstudy.agents` (imported only when needed); any object with ``name``,
+Agents come from :mod:`shipstudy.agents.registry` (imported only when needed); any object with ``name``,
 ``discrete``, ``reset(env)`` and ``act(observation, env)`` will do.
 """
 
@@ -42,7 +42,8 @@ from statistics import NormalDist
 import numpy as np
 from tqdm.auto import tqdm
 
-from shipstudy import colregs, config, families, features
+from shipstudy import config, features
+from shipstudy.evaluation import colregs, families
 from shipstudy.errors import InputError
 from shipstudy.geo import bearing
 from shipstudy.sim import dynamics
@@ -147,7 +148,7 @@ class Episode:
 def step(env, agent, observation):
     """One environment step by the agent: ``env.step`` for discrete agents, else a rudder angle.
 
-    The same contract as ``shipstudy.agents.step``.
+    The same contract as ``shipstudy.agents.registry.step``.
     """
     action = agent.act(observation, env)
     if agent.discrete:
@@ -368,16 +369,16 @@ def aggregate(records: list[dict], seed: int = 0) -> dict:
 # --- evaluating agents on families ----------------------------------------------------------
 
 def load_agent(name: str, prof: config.Profile | None = None, train_if_missing: bool = True):
-    """The agent called ``name`` from :mod:`shipstudy.agents`, trained or loaded on demand.
+    """The agent called ``name`` from :mod:`shipstudy.agents.registry`, trained or loaded on demand.
 
     Raises:
         InputError: unknown name, no agents module in this version, or (with
             ``train_if_missing=False``) no up-to-date artifact of the agent.
     """
     try:
-        agents = importlib.import_module("shipstudy.agents")
+        agents = importlib.import_module("shipstudy.agents.registry")
     except ModuleNotFoundError as err:
-        if err.name != "shipstudy.agents":
+        if err.name != "shipstudy.agents.registry":
             raise
         raise InputError(f"agent {name!r}: this version has no agents (shipstudy/agents.py is "
                          "missing)") from None
@@ -446,7 +447,7 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     family_list = [families.load(f) for f in (family_names or families.names())]
     named = [a for a in agent_names if isinstance(a, str)]
     if workers > 1 and len(named) > 1:  # train what is missing, in parallel, before any evaluation
-        importlib.import_module("shipstudy.agents").build_all(named, prof, workers=workers, progress=progress)
+        importlib.import_module("shipstudy.agents.registry").build_all(named, prof, workers=workers, progress=progress)
     for a in named:  # (and check every name) here, once, before any worker starts
         load_agent(a, prof)
     jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
@@ -732,7 +733,7 @@ def write_results(results: list[dict], prof: config.Profile | None = None, path=
     seed = results[0]["seed"] if results else prof.seed
     parts = [
         "# Scenario evaluation (thesis §5.3, §5.4)",
-        f"Written by `shipstudy.evaluate.write_results` (notebook 06), profile `{prof.name}`, seed "
+        f"Written by `shipstudy.evaluation.evaluate.write_results` (notebook 06), profile `{prof.name}`, seed "
         f"{seed}. Rates are in percent with 95 % Wilson intervals, means with 95 % bootstrap "
         "intervals; success = reached without collision or leaving the channel.",
         "## All families pooled, by agent", markdown(table(results, by_agent=True, seed=seed)),
@@ -896,7 +897,7 @@ def resolve_families(spec: str) -> list:
 def add_arguments(parser) -> None:
     """Arguments of ``python -m shipstudy evaluate``."""
     parser.add_argument("--agent", required=True,
-                        help="agent name, as shipstudy.agents knows it (e.g. irl-dqn, expert)")
+                        help="agent name, as shipstudy.agents.registry knows it (e.g. irl-dqn, expert)")
     parser.add_argument("--scenario", required=True, metavar="FILE_OR_FAMILY",
                         help="a scenario or family YAML file, a shipped family name "
                              f"({', '.join(families.names())}), or 'all'")

@@ -486,7 +486,7 @@ def fingerprint(path: Path) -> str:
 
 def summary(dataset: Dataset, threshold: float = config.Profile.grade_threshold) -> dict:
     """Counts of a dataset: runs, rows, vessels, durations, runs kept by grade at ``threshold``."""
-    from shipstudy import grading
+    from shipstudy.demos import grading
 
     table = grading.grade_table(dataset, threshold)
     durations = np.array([r.duration_s for r in dataset.runs])

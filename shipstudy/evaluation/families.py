@@ -60,7 +60,7 @@ import numpy as np
 import yaml
 
 from shipstudy import config, features, geo
-from shipstudy.colregs import ENCOUNTER_TYPES
+from shipstudy.evaluation.colregs import ENCOUNTER_TYPES
 from shipstudy.sim import scenario as sc
 from shipstudy.sim.scenario import Scenario, ScenarioError, Vessel
 

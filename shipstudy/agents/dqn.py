@@ -4,10 +4,10 @@ The thesis steers the ship with a DQN (Mnih et al. 2015) trained on the reward l
 MaxEnt IRL: a Q-network over the four continuous features, a replay buffer, a target network,
 the Huber loss, and Boltzmann (softmax) exploration whose temperature falls during training
 (§2.5.1, §2.5.3). This module is that algorithm and nothing ship-specific: it trains on any
-batched environment with the interface of :class:`shipstudy.vecenv.ShipVecEnv` (``reset(seed)``,
+batched environment with the interface of :class:`shipstudy.agents.vecenv.ShipVecEnv` (``reset(seed)``,
 ``step(actions)`` with ``info["final_observation"]``, ``info["terminal"]`` and
 ``info["episodes"]``; ``obs_low`` / ``obs_high``, ``n_actions``, ``observation_size``), such as the
-ship environment or the tiny :class:`shipstudy.vecenv.Corridor`.
+ship environment or the tiny :class:`shipstudy.agents.vecenv.Corridor`.
 
 One iteration of :func:`train`:
 
@@ -57,7 +57,7 @@ class DQNConfig:
     """Seeds the environments, the network initialisation, the exploration and the minibatches."""
     gamma: float = 0.99
     """Discount factor per environment step (per decision for the ship: see
-    :class:`shipstudy.vecenv.DecisionInterval`, which also gives each step's own discount)."""
+    :class:`shipstudy.agents.vecenv.DecisionInterval`, which also gives each step's own discount)."""
     n_step: int = 1
     """Steps of real reward in each TD target before bootstrapping (n-step returns)."""
     learning_rate: float = 5e-4

@@ -1,8 +1,8 @@
 """Figures of the transition-matrix audit (thesis §4.2.4): coverage, state distribution, rows of P.
 
-Every function takes arrays from :mod:`shipstudy.transitions` (``counts`` and ``P`` of shape
+Every function takes arrays from :mod:`shipstudy.mdp.transitions` (``counts`` and ``P`` of shape
 ``(n_states, n_actions, n_states)``) and returns a matplotlib figure; saving is
-:func:`shipstudy.plots.save`'s job.
+:func:`shipstudy.demos.plots.save`'s job.
 
 The 1715 states are drawn as a 49 x 35 image: rows are (rudder, destination angle) windows,
 columns (D_CPA, max-D_CPA angle) windows, in state-index order (:mod:`shipstudy.states`).
@@ -13,7 +13,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from shipstudy import states, transitions
+from shipstudy import states
+from shipstudy.mdp import transitions
 
 DPI = 100
 """Figure resolution [dots per inch], kept modest so notebooks stay small."""

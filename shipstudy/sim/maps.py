@@ -17,9 +17,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from shipstudy import geo
+from shipstudy import config, geo
 
-MAPS = Path(__file__).resolve().parent / "maps"
+MAPS = config.MAPS
 """Folder of the map files shipped with the package."""
 
 

@@ -9,7 +9,7 @@ a :class:`~shipstudy.sim.world.World` of one situation:
 3. the four features and the state after the step.
 
 Between 1 and 2, a sample may be thinned out by its first state (the stratified design of
-:mod:`shipstudy.transitions`): it is kept when its uniform draw is below ``accept[state]``, and
+:mod:`shipstudy.mdp.transitions`): it is kept when its uniform draw is below ``accept[state]``, and
 otherwise stops there with next state -1. The samples are split into contiguous lanes shared out
 among numba's threads; each lane owns its scratch arrays, so the threads share nothing they write.
 
@@ -22,7 +22,7 @@ Both change results by rounding only (features agree to about 1e-11 m and deg).
 ``tests/test_transitions.py`` checks states equal and features ``allclose`` against the
 foundation on random and edge situations.
 
-The situations are those of :mod:`shipstudy.transitions`: the own ship at the origin, the other
+The situations are those of :mod:`shipstudy.mdp.transitions`: the own ship at the origin, the other
 ships steering straight at the own ship's destination.
 """
 

@@ -3,7 +3,7 @@
 Thesis §4.2.4. The thesis estimated the probability of moving from state ``s`` to state ``s'``
 under action ``a`` by counting tens of millions of random one-second steps of the simulator,
 and noted that rarely visited states get unreliable probabilities. This module does the same
-sampling as one compiled, batched computation (:mod:`shipstudy._fast`), keeps a slow per-sample
+sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`), keeps a slow per-sample
 reference built from the foundation's :class:`~shipstudy.sim.world.World`, and audits coverage.
 
 **Sampling design** (one sample = one situation, one action, one step):
@@ -23,7 +23,7 @@ reference built from the foundation's :class:`~shipstudy.sim.world.World`, and a
   (:func:`shipstudy.features.observe`) before and after the step.
 
 ``P[s, a, :]`` is the count of each ``s'`` divided by the count of ``(s, a)``. The axis order is
-the project's (see :mod:`shipstudy.mdp`). A pair ``(s, a)`` never sampled gets the
+the project's (see :mod:`shipstudy.mdp.solvers`). A pair ``(s, a)`` never sampled gets the
 **rudder-shift rule**: it moves with certainty to ``s`` with the rudder window moved by ``a``
 (:func:`fallback_next_state`), the physically plain guess, since in one second only the rudder
 window changes in most samples.
@@ -274,7 +274,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     """
     import numba
 
-    from shipstudy import _fast
+    from shipstudy.mdp import kernel as _fast
 
     n = len(sits)
     workers = min(n_workers or numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS)
@@ -366,7 +366,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
     """Counts of the first ``n_samples`` kept samples, and how many candidates were drawn."""
     from tqdm.auto import tqdm
 
-    from shipstudy import _fast
+    from shipstudy.mdp import kernel as _fast
 
     flat = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
     per_chunk = max(1, chunk_size // BLOCK_SIZE)

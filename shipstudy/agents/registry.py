@@ -3,10 +3,10 @@
 ===============  ====================================================================  ===============
 name             what it is                                                            acts by
 ===============  ====================================================================  ===============
-``irl-dqn``      DQN (:mod:`shipstudy.dqn`) on the Deep-IRL reward: the thesis's agent  3 actions / 5 s
+``irl-dqn``      DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward: the thesis's agent  3 actions / 5 s
 ``irl-tabular``  exact optimal policy of the estimated MDP ``P`` under the IRL reward   3 actions
 ``penttinen``    the earlier baseline: DQN on a hand-made reward, 15 rudder angles,    rudder [deg]
-                 in control only in risk situations (:mod:`shipstudy.penttinen`)
+                 in control only in risk situations (:mod:`shipstudy.agents.penttinen`)
 ``bc``           behavioural cloning: a classifier from expert features to actions,    3 actions
                  acting by drawing from the cloned action probabilities
 ``expert``       the school's best student model at the helm                           rudder [deg]
@@ -23,8 +23,8 @@ training it first if its artifact (``data/processed/PROFILE/agent-NAME.npz``, pa
 ``.json`` beside it) is missing or stale.
 
 **The DQN's task** (:class:`ShipTask`). Episodes are random open-water encounters
-(:func:`shipstudy.vecenv.encounter`: destination 2-5 km away, 0-3 converging ships) and channel
-situations from the school's training runs (:class:`shipstudy.vecenv.ChannelSituations`, in the
+(:func:`shipstudy.agents.vecenv.encounter`: destination 2-5 km away, 0-3 converging ships) and channel
+situations from the school's training runs (:class:`shipstudy.agents.vecenv.ChannelSituations`, in the
 Eurogeul). The reward is the learned reward of the discrete state the continuous observation falls
 in, plus the out-of-channel penalty (§4.2.2), nothing else. MaxEnt IRL learns a reward only up to
 an additive constant and a positive scale; the DQN sees it scaled to ``[-1, 0]`` over the 1715
@@ -32,7 +32,7 @@ states. Collision and channel exit are absorbing: the ship stays, as it were, in
 for ever (value ``-1 / (1 - gamma)``), so that no ending is better than any state, whatever the
 constant. Arrival and the step limit end an episode without being absorbing (bootstrapped), as
 the tabular MDP the reward was learned on has no terminal state. The agent decides every
-``decision_interval`` seconds (:class:`shipstudy.vecenv.DecisionInterval`).
+``decision_interval`` seconds (:class:`shipstudy.agents.vecenv.DecisionInterval`).
 
 Command line: ``python -m shipstudy train --agent NAME [--steps N] [--seed S]``.
 """
@@ -48,7 +48,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from shipstudy import artifacts, config, dqn, penttinen, states, vecenv
+from shipstudy import artifacts, config, states
+from shipstudy.agents import dqn, penttinen, vecenv
 from shipstudy.errors import InputError
 
 AGENT_NAMES = ("irl-dqn", "irl-tabular", "penttinen", "bc", "expert", "oracle")
@@ -108,7 +109,7 @@ def run_episode(env, agent: Agent, seed: int | None = None, options: dict | None
 
 
 class Autopilot(Agent):
-    """Heading autopilot towards the destination: P-D on the heading error (:func:`shipstudy.penttinen.autopilot_rudder`).
+    """Heading autopilot towards the destination: P-D on the heading error (:func:`shipstudy.agents.penttinen.autopilot_rudder`).
 
     Reads the yaw rate from ``env.unwrapped.world`` (taken as 0 without an env).
     """
@@ -274,7 +275,7 @@ def channel_source(prof: config.Profile) -> dict | None:
         data cannot be made here (the DQNs then train on open-water encounters alone).
     """
     try:
-        from shipstudy import demonstrations
+        from shipstudy.demos import demonstrations
     except ImportError:
         return None
     demos, record = demonstrations.load_or_build(prof)
@@ -285,7 +286,9 @@ def channel_source(prof: config.Profile) -> dict | None:
 
 def channel_situations(prof: config.Profile, source: dict, progress: bool = True) -> vecenv.ChannelSituations:
     """The channel situations of :func:`channel_source`'s runs (reads the school's logs)."""
-    from shipstudy import logs, maps, school
+    from shipstudy import school
+    from shipstudy.demos import logs
+    from shipstudy.sim import maps
 
     dataset = logs.load_dataset(school.ensure_dataset(prof, progress=progress),
                                 trajectory_length=prof.trajectory_length, progress=progress)
@@ -325,7 +328,7 @@ def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, s
         task: the task (decisions per second, discount).
         steps: simulator steps of training, all environments together (default ``prof.dqn_steps``).
         seed: default: derived from the profile's seed.
-        overrides: other :class:`~shipstudy.dqn.DQNConfig` fields.
+        overrides: other :class:`~shipstudy.agents.dqn.DQNConfig` fields.
     """
     seconds = prof.dqn_steps if steps is None else int(steps)
     decisions = max(task.n_envs, seconds // task.decision_interval)
@@ -350,7 +353,7 @@ apart from the held-out encounters the results are reported on (:data:`EVAL_SEED
 
 
 def validator(make_env, prof: config.Profile):
-    """``validate(q_network) -> success rate`` on the profile's validation episodes (:func:`shipstudy.dqn.train`).
+    """``validate(q_network) -> success rate`` on the profile's validation episodes (:func:`shipstudy.agents.dqn.train`).
 
     Args:
         make_env: ``n_envs -> batched environment`` drawing episodes as in training.
@@ -380,7 +383,7 @@ def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, 
     Args:
         agent_policy: ``obs (B, d) -> actions (B,)`` (e.g. ``QNetwork.greedy``).
         table: the reward per state of a ship DQN (its returns only), or None for the earlier
-            baseline (:class:`shipstudy.penttinen.PenttinenVecEnv`, autopilot outside risk).
+            baseline (:class:`shipstudy.agents.penttinen.PenttinenVecEnv`, autopilot outside risk).
         n_vessels: other ships per encounter (0: open water).
         episodes: number of episodes, played as one batch.
         seed: seeds the encounters; not a training seed. The same seed gives every agent the
@@ -422,7 +425,7 @@ def _train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Pro
 
 
 def _train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
-    """Train the earlier baseline's DQN (:mod:`shipstudy.penttinen`)."""
+    """Train the earlier baseline's DQN (:mod:`shipstudy.agents.penttinen`)."""
     task = ShipTask(**params["task"])
     cfg = dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
     sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
@@ -493,7 +496,7 @@ def train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
 
 
 def _train_bc(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
-    from shipstudy import demonstrations
+    from shipstudy.demos import demonstrations
 
     cfg = BCConfig(**{**params["bc"], "hidden": tuple(params["bc"]["hidden"])})
     phi, actions, _ = demonstrations.expert_samples(prof, split="train", mirror=cfg.mirror)
@@ -512,7 +515,7 @@ TABULAR_GAMMA = ShipTask.gamma
 
 
 def _build_tabular(table: np.ndarray, prof: config.Profile) -> tuple[dict, dict]:
-    from shipstudy import mdp, transitions
+    from shipstudy.mdp import solvers as mdp, transitions
 
     P, _, _ = transitions.load_or_build(prof)
     start = time.perf_counter()
@@ -528,19 +531,19 @@ def _build_tabular(table: np.ndarray, prof: config.Profile) -> tuple[dict, dict]
 def learned_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
     """The Deep-IRL reward per state ``(N_STATES,)`` and its record, fitted first if needed.
 
-    From :func:`shipstudy.learned_reward.load_or_build_reward` (the study's default fit settings).
+    From :func:`shipstudy.irl.reward.load_or_build_reward` (the study's default fit settings).
     """
-    from shipstudy import learned_reward as stage
+    from shipstudy.irl import reward as stage
 
     reward, record = stage.load_or_build_reward(prof)
     return np.asarray(reward, float), record
 
 
 def ground_truth_reward(prof: config.Profile | None = None) -> tuple[np.ndarray, dict]:
-    """The school's hidden reward per state (:func:`shipstudy.groundtruth.reward_vector`), for references."""
-    from shipstudy import groundtruth
+    """The school's hidden reward per state (:func:`shipstudy.school.groundtruth.reward_vector`), for references."""
+    from shipstudy.school import groundtruth
 
-    return groundtruth.reward_vector(), {"params": {"source": "shipstudy.groundtruth.reward_vector"}}
+    return groundtruth.reward_vector(), {"params": {"source": "shipstudy.school.groundtruth.reward_vector"}}
 
 
 def _reward_params(table: np.ndarray, record: dict) -> dict:
@@ -590,7 +593,7 @@ def _penttinen_params(prof, steps, seed) -> dict:
 
 
 def _bc_params(prof, steps, seed) -> dict:
-    from shipstudy import demonstrations
+    from shipstudy.demos import demonstrations
 
     _, record = demonstrations.load_or_build(prof)
     return {"agent": "bc", "format": FORMAT, "bc": BCConfig().to_dict(), "demonstrations": record["params"],
@@ -598,7 +601,7 @@ def _bc_params(prof, steps, seed) -> dict:
 
 
 def _tabular_params(name, prof, reward_fn) -> tuple[dict, np.ndarray]:
-    from shipstudy import transitions
+    from shipstudy.mdp import transitions
 
     table, record = reward_fn(prof)
     return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "gamma": TABULAR_GAMMA,
@@ -784,7 +787,7 @@ def training_summary(names, prof: config.Profile | None = None) -> "pd.DataFrame
 
 
 def learning_curves(names, prof: config.Profile | None = None, n_bins: int = 20) -> dict:
-    """Agent name -> :func:`shipstudy.dqn.learning_curves` table, for the DQN agents among ``names``."""
+    """Agent name -> :func:`shipstudy.agents.dqn.learning_curves` table, for the DQN agents among ``names``."""
     out = {}
     for name in names:
         if name in ("irl-dqn", "gt-dqn", "penttinen"):

@@ -34,7 +34,7 @@ import numpy as np
 from shipstudy import features
 from shipstudy.geo import bearing, wrap_relative
 from shipstudy.sim import dynamics, world as W
-from shipstudy.vecenv import ShipVecEnv
+from shipstudy.agents.vecenv import ShipVecEnv
 
 RUDDER_ACTIONS = -35.0 + 5.0 * np.arange(15)
 """The 15 absolute rudder angles of the earlier agent [deg, positive to starboard]: -35, -30, ..., 35."""
@@ -163,8 +163,8 @@ def choose_rudder(world: W.World, in_control: np.ndarray, actions: np.ndarray) -
 class PenttinenVecEnv:
     """Batched training environment of the baseline: the autopilot steers, the agent only in risk.
 
-    Wraps a :class:`~shipstudy.vecenv.ShipVecEnv` (the same ships, scenarios and physics). For the
-    learner (see :mod:`shipstudy.dqn`) an episode is one risk situation: ``terminated`` is true
+    Wraps a :class:`~shipstudy.agents.vecenv.ShipVecEnv` (the same ships, scenarios and physics). For the
+    learner (see :mod:`shipstudy.agents.dqn`) an episode is one risk situation: ``terminated`` is true
     when the agent's part ends (collision, channel exit, arrival, risk cleared), ``truncated`` at
     the voyage's step limit, and ``info["learn"]`` marks the environments the agent steered this
     second. ``info["episodes"]`` reports whole voyages, for the learning curves.

@@ -64,7 +64,7 @@ def plot_grade_distribution(table, threshold: float, ax=None):
     """Histogram of the mean grades, kept and rejected runs stacked, the threshold marked.
 
     Args:
-        table: :func:`shipstudy.grading.grade_table` (columns ``grade`` and ``kept``).
+        table: :func:`shipstudy.demos.grading.grade_table` (columns ``grade`` and ``kept``).
         threshold: the grade threshold drawn as a line.
     """
     fig, ax = _axes(ax)
@@ -87,7 +87,7 @@ def plot_grade_vs_reward(metrics, threshold: float, ax=None):
     """Each run's mean grade against its mean ground-truth reward per sample, collisions marked.
 
     Args:
-        metrics: :func:`shipstudy.demonstrations.run_metrics` (``grade, kept, mean_reward, collided``).
+        metrics: :func:`shipstudy.demos.demonstrations.run_metrics` (``grade, kept, mean_reward, collided``).
         threshold: the grade threshold drawn as a line.
     """
     fig, ax = _axes(ax)
@@ -114,7 +114,7 @@ def plot_run(run, ax=None, channel=None, marks_every_s: float = 300.0, scale: fl
     """One run on the map: own track, other vessels' tracks, ship outlines every few minutes.
 
     Args:
-        run: a :class:`shipstudy.logs.Run`.
+        run: a :class:`shipstudy.demos.logs.Run`.
         channel: optional channel polygon ``(n, 2)`` [m, local frame].
         marks_every_s: draw the ships every this many seconds [s].
         scale: ship outlines drawn this many times their size (150 m x 30 m).
@@ -181,8 +181,8 @@ def plot_chart(path: Path, ax=None, bounds=ROTTERDAM_BOUNDS, highlight=CHANNEL_N
         path: GeoJSON chart (e.g. ``config.SHARED_DATA / "charts" / ...``).
         bounds: (lon_min, lon_max, lat_min, lat_max) [deg] of the window drawn.
         highlight: names of the areas drawn as the channel.
-        runs: :class:`shipstudy.logs.Run` objects whose own tracks are drawn.
-        channel: optional polygon ``(n, 2)`` [m] (e.g. the simplified map of :mod:`shipstudy.maps`).
+        runs: :class:`shipstudy.demos.logs.Run` objects whose own tracks are drawn.
+        channel: optional polygon ``(n, 2)`` [m] (e.g. the simplified map of :mod:`shipstudy.sim.maps`).
         places: ``{label: (lat, lon)}`` written on the map.
     """
     fig, ax = _axes(ax, figsize=(9, 6))
