@@ -25,8 +25,8 @@ REPEATS = 3
 STEPS = 40_000
 """Simulator steps of each training."""
 NAMES = ["gt-dqn", "penttinen"]
-PROFILE = config.Profile(name="bench", dqn_steps=STEPS, extra={
-    "dqn_eval_episodes": 20, "dqn_validation_episodes": 8, "dqn_validations": 2, "channel_share": 0.0})
+PROFILE = config.Profile(name="bench", dqn_steps=STEPS, dqn_eval_episodes=20,
+                         dqn_validation_episodes=8, dqn_validations=2, channel_share=0.0)
 
 
 def build_seconds(workers: int) -> tuple[float, dict]:

@@ -12,7 +12,7 @@ or ``quick`` (a small, fast run for CI). ``SHIPSTUDY_DATA`` overrides the data f
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, asdict, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -54,9 +54,16 @@ class Profile:
     """Horizon of the expected state visitation frequencies [steps]."""
     dqn_steps: int = 600_000
     """Environment steps of DQN training (all parallel environments together)."""
+    dqn_validations: int = 6
+    """Validations of the greedy policy during a DQN's training; the best network is kept."""
+    dqn_validation_episodes: int = 128
+    """Episodes per validation of a DQN (drawn like its training episodes, from other seeds)."""
+    dqn_eval_episodes: int = 200
+    """Held-out encounters per family (open water, one ship) a DQN is scored on after training."""
+    channel_share: float = 0.3
+    """Share of a ship DQN's training episodes that are channel situations (when the school exists)."""
     eval_episodes: int = 50
     """Episodes per scenario family in the evaluation."""
-    extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -70,6 +77,8 @@ PROFILES = {
         n_transition_samples=1_000_000,
         irl_epochs=60,
         dqn_steps=20_000,
+        dqn_validation_episodes=8,
+        dqn_eval_episodes=20,
         eval_episodes=6,
     ),
 }

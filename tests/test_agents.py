@@ -250,7 +250,7 @@ def tiny(monkeypatch, tmp_path):
     monkeypatch.setattr(agents, "channel_source", lambda prof: None)
     table = np.random.default_rng(0).normal(size=states.N_STATES)
     monkeypatch.setattr(agents, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
-    return config.Profile(name="test", dqn_steps=3200, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2})
+    return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2, dqn_validations=2)
 
 
 def actions_of(agent, n: int = 40) -> list:
@@ -280,7 +280,7 @@ def test_smoke_train_save_and_reload(tiny, name):
 
 def test_stale_artifact_is_retrained_or_refused(tiny):
     agents.build("irl-dqn", tiny, progress=False)
-    bigger = config.Profile(name="test", dqn_steps=3520, extra={"dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2})
+    bigger = config.Profile(name="test", dqn_steps=3520, dqn_eval_episodes=2, dqn_validation_episodes=2, dqn_validations=2)
     with pytest.raises(InputError, match="stale"):
         agents.load("irl-dqn", bigger, train_if_missing=False)
     assert isinstance(agents.load("irl-dqn", bigger), agents.QAgent)
@@ -406,8 +406,8 @@ def test_an_agents_episode_stream_is_fixed_by_the_seed_and_leaves_the_environmen
 def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(monkeypatch, tmp_path):
     # The worker processes start afresh: they find the data folder through the environment only.
     # Ground-truth reward and open water alone, so nothing upstream has to be made.
-    prof = config.Profile(name="test", dqn_steps=1600, extra={
-        "dqn_eval_episodes": 2, "dqn_validation_episodes": 2, "dqn_validations": 2, "channel_share": 0.0})
+    prof = config.Profile(name="test", dqn_steps=1600, dqn_eval_episodes=2, dqn_validation_episodes=2,
+                          dqn_validations=2, channel_share=0.0)
     names = ["penttinen", "gt-dqn"]
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "alone" / "processed")
     assert set(agents.build_all(names, prof, workers=1, progress=False)) == set(names)

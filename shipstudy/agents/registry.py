@@ -338,15 +338,10 @@ def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, s
         terminal_value=-1.0 / (1.0 - task.gamma), learning_starts=min(2_000, decisions // 10),
         buffer_size=200_000, batch_size=256, train_frequency=2, target_update_interval=500,
         temperature_start=1.0, temperature_end=0.01,
-        validation_interval=max(1, decisions // prof.extra.get("dqn_validations", VALIDATIONS)))
+        validation_interval=max(1, decisions // prof.dqn_validations))
     return replace(base, **overrides)
 
 
-VALIDATIONS = 6
-"""Validations of the greedy policy during a DQN's training, the best network kept
-(``prof.extra["dqn_validations"]`` overrides)."""
-VALIDATION_EPISODES = {"full": 128, "quick": 8}
-"""Validation episodes per validation, per profile (``prof.extra["dqn_validation_episodes"]`` overrides)."""
 VALIDATION_SEED = 2_024_002
 """Seed of the validation episodes: drawn like the training episodes, from other generators, and
 apart from the held-out encounters the results are reported on (:data:`EVAL_SEED`)."""
@@ -358,7 +353,7 @@ def validator(make_env, prof: config.Profile):
     Args:
         make_env: ``n_envs -> batched environment`` drawing episodes as in training.
     """
-    env = make_env(prof.extra.get("dqn_validation_episodes", VALIDATION_EPISODES.get(prof.name, 16)))
+    env = make_env(prof.dqn_validation_episodes)
     return lambda net: float(dqn.evaluate(net.greedy, env, VALIDATION_SEED)["success"].mean())
 
 
@@ -370,8 +365,6 @@ def _seed(prof: config.Profile) -> int:
     return int(np.random.SeedSequence([prof.seed, SEED_STREAM]).generate_state(1)[0])
 
 
-EVAL_EPISODES = {"full": 200, "quick": 20}
-"""Held-out encounters per family (open water, one ship) a DQN is scored on after training, per profile."""
 EVAL_SEED = 2_024_001
 """Seed of the held-out evaluation encounters (training draws from other generators)."""
 
@@ -404,7 +397,7 @@ def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, 
 
 def _evaluation(policy, table, task: ShipTask, prof: config.Profile) -> dict:
     """Held-out rates in open water and with one converging ship, for an artifact's meta."""
-    episodes = prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))
+    episodes = prof.dqn_eval_episodes
     return {f"{n}-ships": evaluate_encounters(policy, table, task, n, episodes) for n in (0, 1)}
 
 
@@ -552,15 +545,15 @@ def _reward_params(table: np.ndarray, record: dict) -> dict:
 
 def _selection_params(prof: config.Profile) -> dict:
     """How a DQN's kept network is chosen and scored (validation and held-out episodes)."""
-    return {"validation_episodes": prof.extra.get("dqn_validation_episodes", VALIDATION_EPISODES.get(prof.name, 16)),
-            "validation_seed": VALIDATION_SEED, "validations": prof.extra.get("dqn_validations", VALIDATIONS),
+    return {"validation_episodes": prof.dqn_validation_episodes,
+            "validation_seed": VALIDATION_SEED, "validations": prof.dqn_validations,
             "evaluation_seed": EVAL_SEED,
-            "evaluation_episodes": prof.extra.get("dqn_eval_episodes", EVAL_EPISODES.get(prof.name, 20))}
+            "evaluation_episodes": prof.dqn_eval_episodes}
 
 
 def ship_task(prof: config.Profile) -> ShipTask:
-    """The task of the ship DQNs under a profile (``prof.extra["channel_share"]`` may override its share)."""
-    return ShipTask(channel_share=float(prof.extra.get("channel_share", ShipTask.channel_share)))
+    """The task of the ship DQNs under a profile (its share of channel situations from the profile)."""
+    return ShipTask(channel_share=float(prof.channel_share))
 
 
 def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
@@ -578,7 +571,7 @@ def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None
                          gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
                          train_frequency=10, target_update_interval=1_000, temperature_start=1.0,
                          temperature_end=0.01,
-                         validation_interval=max(1, total // prof.extra.get("dqn_validations", VALIDATIONS)))
+                         validation_interval=max(1, total // prof.dqn_validations))
 
 
 def _penttinen_params(prof, steps, seed) -> dict:
