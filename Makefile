@@ -1,17 +1,22 @@
 # Two commands do everything on a fresh machine:
 #   make study   set up .venv if needed, execute the notebooks in order, write figures and results
-#   make test    set up .venv if needed, run pytest on tests/ and nbval on the notebooks
-# PROFILE=quick gives a small, fast run (CI); the default, PROFILE=full, is thesis scale.
+#   make test    set up .venv if needed, lint, run pytest on tests/ and nbval on the notebooks
+# PROFILE picks the run's size: `make test` defaults to PROFILE=quick (a small, fast run, as in CI),
+# `make study` to PROFILE=full (thesis scale); set it to override either (`PROFILE=full make test`).
+# Only a full study rewrites the committed notebooks; other profiles write theirs to notebooks/PROFILE/.
 
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
-PROFILE ?= full
-export PROFILE
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]-*.ipynb))
+LINTED := shipstudy tests benchmarks
 
-.PHONY: setup study test test-unit test-notebooks bench clean-data
+.PHONY: setup study test lint test-unit test-notebooks bench clean-data
+
+# A PROFILE given on the command line or in the environment wins over these defaults.
+STUDY_PROFILE := $(or $(PROFILE),full)
+TEST_PROFILE := $(or $(PROFILE),quick)
 
 $(STAMP): environment.txt pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -22,18 +27,21 @@ $(STAMP): environment.txt pyproject.toml
 setup: $(STAMP)
 
 study: $(STAMP)
-	$(PY) -m shipstudy.notebooks $(NOTEBOOKS)
+	PROFILE=$(STUDY_PROFILE) $(PY) -m shipstudy.notebooks $(NOTEBOOKS)
 
-test: test-unit test-notebooks
+test: lint test-unit test-notebooks
+
+lint: $(STAMP)
+	$(PY) -m ruff check $(LINTED)
 
 test-unit: $(STAMP)
-	$(PY) -m pytest tests -q
+	PROFILE=$(TEST_PROFILE) $(PY) -m pytest tests -q
 
 test-notebooks: $(STAMP)
-	$(PY) -m pytest --nbval-lax --nbval-cell-timeout=1200 -q $(NOTEBOOKS)
+	PROFILE=$(TEST_PROFILE) $(PY) -m pytest --nbval-lax --nbval-cell-timeout=1200 -q $(NOTEBOOKS)
 
 bench: $(STAMP)
-	@for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+	@for b in benchmarks/*.py; do echo "== $$b"; PROFILE=$(STUDY_PROFILE) $(PY) $$b || exit 1; done
 
 clean-data:
-	rm -rf data/raw data/interim data/processed figures/quick
+	rm -rf data/raw data/interim data/processed figures/quick notebooks/quick

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from shipstudy import artifacts, config
-from shipstudy.agents import registry as agents
+from shipstudy.agents import registry
 
 REPEATS = 3
 STEPS = 40_000
@@ -35,9 +35,9 @@ def build_seconds(workers: int) -> tuple[float, dict]:
         os.environ["SHIPSTUDY_DATA"] = tmp  # the worker processes find the folder by this
         config.PROCESSED = Path(tmp) / "processed"
         start = time.perf_counter()
-        agents.build_all(NAMES, PROFILE, workers=workers, progress=False)
+        registry.build_all(NAMES, PROFILE, workers=workers, progress=False)
         seconds = time.perf_counter() - start
-        arrays = {n: artifacts.load(agents.artifact_path(n, PROFILE))[0] for n in NAMES}
+        arrays = {n: artifacts.load(registry.artifact_path(n, PROFILE))[0] for n in NAMES}
     return seconds, arrays
 
 

@@ -1,7 +1,7 @@
 """Benchmark: DQN training throughput, batched environments against a single one, in one run.
 
 Prints simulator steps per second of :func:`shipstudy.agents.dqn.train` on the ship task
-(:func:`shipstudy.agents.registry.ship_env`, ground-truth reward, random encounters) with the task's
+(:func:`shipstudy.agents.task.ship_env`, ground-truth reward, random encounters) with the task's
 ``n_envs`` environments stepped as one batch and with one environment, the same hyper-parameters
 otherwise (the same gradient steps per transition), medians of a few repeats; also the raw stepping
 rate of the batched environment against the gymnasium environment (no learning), and the time the
@@ -19,7 +19,7 @@ import numpy as np
 
 import shipstudy
 from shipstudy import config
-from shipstudy.agents import dqn, registry as agents, vecenv
+from shipstudy.agents import dqn, task, vecenv
 from shipstudy.school import groundtruth
 
 REPEATS = 3
@@ -33,14 +33,14 @@ RAW_STEPS = 3_000
 
 def training_rate(n_envs: int, steps: int, seed: int) -> float:
     """Simulator steps per second of one short DQN training run with ``n_envs`` environments."""
-    task = agents.ShipTask(n_envs=n_envs)
+    ship = task.ShipTask(n_envs=n_envs)
     table = groundtruth.reward_vector()
-    env = agents.ship_env(table, vecenv.encounter_sampler(None, task.max_vessels), task, n_slots=task.max_vessels)
+    env = task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
     prof = config.Profile(name="bench", dqn_steps=steps)
-    cfg = agents.dqn_config(prof, task, seed=seed, learning_starts=0)
+    cfg = task.dqn_config(prof, ship, seed=seed, learning_starts=0)
     start = time.perf_counter()
     dqn.train(env, cfg, progress=False)
-    return cfg.total_steps * task.decision_interval / (time.perf_counter() - start)
+    return cfg.total_steps * ship.decision_interval / (time.perf_counter() - start)
 
 
 def stepping_rates(n_envs: int) -> tuple[float, float]:
@@ -65,18 +65,18 @@ def stepping_rates(n_envs: int) -> tuple[float, float]:
 
 def main() -> None:
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}")
-    task = agents.ShipTask()
+    ship = task.ShipTask()
     dqn.train(vecenv.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up (imports)
-    batched = [training_rate(task.n_envs, BATCHED_STEPS, seed) for seed in range(REPEATS)]
+    batched = [training_rate(ship.n_envs, BATCHED_STEPS, seed) for seed in range(REPEATS)]
     single = [training_rate(1, SINGLE_STEPS, seed) for seed in range(REPEATS)]
     b, s = statistics.median(batched), statistics.median(single)
-    print(f"DQN training, {task.n_envs} environments as one batch: {b:,.0f} simulator steps/s "
+    print(f"DQN training, {ship.n_envs} environments as one batch: {b:,.0f} simulator steps/s "
           f"(median of {REPEATS}: {', '.join(f'{x:,.0f}' for x in batched)})")
     print(f"DQN training, one environment:            {s:,.0f} simulator steps/s "
           f"(median of {REPEATS}: {', '.join(f'{x:,.0f}' for x in single)})")
-    print(f"batched / single: {b / s:.1f}x   (decision every {task.decision_interval} s: one learner step = "
-          f"{task.decision_interval} simulator steps)")
-    raw = [stepping_rates(task.n_envs) for _ in range(REPEATS)]
+    print(f"batched / single: {b / s:.1f}x   (decision every {ship.decision_interval} s: one learner step = "
+          f"{ship.decision_interval} simulator steps)")
+    raw = [stepping_rates(ship.n_envs) for _ in range(REPEATS)]
     rb, rg = statistics.median(r[0] for r in raw), statistics.median(r[1] for r in raw)
     print(f"stepping only (no learning): batched env {rb:,.0f} steps/s, gymnasium env {rg:,.0f} steps/s, "
           f"{rb / rg:.1f}x")

@@ -1,10 +1,14 @@
-"""Benchmark: full feature evaluations per second, batched NumPy path against the per-ship reference.
+"""Benchmark: full feature evaluations per second, compiled kernel against the NumPy path and the reference.
 
 A full evaluation is the destination angle, the D_CPA feature and the 41-heading D_CPA trace (with
-its max-D_CPA angle) of one situation against 3 ships. Both paths run in this process on the same
-random situations; the figure that matters is their ratio (this machine is noisy).
+its max-D_CPA angle) of one situation against 3 ships. The three paths run in this process on the
+same random situations: the compiled kernel (:func:`shipstudy.kernels.observe_fast`, what the
+transition sampler and the students' perception run), the batched NumPy path
+(:func:`shipstudy.features.observe`) and the plain-Python per-ship reference
+(:func:`shipstudy.features.observe_reference`); the figures that matter are their ratios (this
+machine is noisy). The compiled kernel's features are checked against the NumPy path's first.
 
-    .venv/bin/python benchmarks/features.py [--situations N] [--repeats R]
+    .venv/bin/python benchmarks/features.py [--situations N] [--reference N] [--repeats R]
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ import time
 
 import numpy as np
 
-from shipstudy import features as F
+from shipstudy import features as F, kernels as K
 
 
 def situations(n: int, seed: int = 0):
@@ -26,28 +30,13 @@ def situations(n: int, seed: int = 0):
             rng.uniform(0, 360, (n, 3)), np.full((n, 3), 6.0))
 
 
-def time_batched(args, chunk: int) -> float:
+def time_chunked(observe, args, chunk: int) -> float:
+    """Seconds for ``observe`` (features.observe or kernels.observe_fast) over all situations."""
     rudder, own, heading, dest, others, oh, ov = args
     t0 = time.perf_counter()
     for i in range(0, len(rudder), chunk):
         s = slice(i, i + chunk)
-        F.observe(rudder[s], own[s], heading[s], 9.26, dest[s], others[s], oh[s], ov[s])
-    return time.perf_counter() - t0
-
-
-def time_compiled(args, chunk: int) -> float:
-    """The school's compiled perception kernel (numba) on the same situations, one group each."""
-    from shipstudy.school.perception import predicted_features
-
-    rudder, own, heading, dest, others, oh, ov = args
-    valid = np.ones(oh.shape, bool)
-    predicted_features(own[:10], heading[:10], 9.26, dest[:10], np.arange(10), others[:10], oh[:10],
-                       ov[:10], valid[:10])  # compile outside the timing
-    t0 = time.perf_counter()
-    for i in range(0, len(rudder), chunk):
-        s = slice(i, i + chunk)
-        n = len(rudder[s])
-        predicted_features(own[s], heading[s], 9.26, dest[s], np.arange(n), others[s], oh[s], ov[s], valid[s])
+        observe(rudder[s], own[s], heading[s], 9.26, dest[s], others[s], oh[s], ov[s])
     return time.perf_counter() - t0
 
 
@@ -60,6 +49,14 @@ def time_reference(args, n: int) -> float:
     return time.perf_counter() - t0
 
 
+def check(args, n: int = 2000) -> None:
+    """The compiled kernel gives the NumPy path's features (max-D_CPA angle exactly)."""
+    head = tuple(a[:n] for a in args)
+    fast = K.observe_fast(*head[:3], 9.26, *head[3:])  # also compiles outside the timing
+    ref = F.observe(*head[:3], 9.26, *head[3:])
+    assert (fast[:, 3] == ref[:, 3]).all() and np.allclose(fast, ref, rtol=0, atol=1e-9)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--situations", type=int, default=200_000)
@@ -68,16 +65,20 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     a = parser.parse_args()
     data = situations(a.situations)
+    check(data)
     print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    batched = [a.situations / time_batched(data, a.chunk) for _ in range(a.repeats)]
-    compiled = [a.situations / time_compiled(data, a.chunk) for _ in range(a.repeats)]
+    compiled = [a.situations / time_chunked(K.observe_fast, data, a.chunk) for _ in range(a.repeats)]
+    batched = [a.situations / time_chunked(F.observe, data, a.chunk) for _ in range(a.repeats)]
     reference = [a.reference / time_reference(data, a.reference) for _ in range(a.repeats)]
-    fast, jit, slow = (statistics.median(x) for x in (batched, compiled, reference))
-    print(f"batched NumPy (features.observe) : {fast:12,.0f} evaluations/s (median of {a.repeats}, chunk {a.chunk})")
-    print(f"compiled numba (school kernel)   : {jit:12,.0f} evaluations/s (median of {a.repeats})")
-    print(f"per-ship Python (reference)      : {slow:12,.0f} evaluations/s (median of {a.repeats})")
-    print(f"ratio batched / reference        : {fast / slow:12.1f} x")
-    print(f"ratio compiled / reference       : {jit / slow:12.1f} x")
+    jit, fast, slow = (statistics.median(x) for x in (compiled, batched, reference))
+    print(f"compiled kernel (kernels.observe_fast) : {jit:12,.0f} evaluations/s "
+          f"(median of {a.repeats}, chunk {a.chunk})")
+    print(f"batched NumPy (features.observe)       : {fast:12,.0f} evaluations/s "
+          f"(median of {a.repeats}, chunk {a.chunk})")
+    print(f"per-ship Python (reference)            : {slow:12,.0f} evaluations/s (median of {a.repeats})")
+    print(f"ratio compiled / NumPy                 : {jit / fast:12.1f} x")
+    print(f"ratio compiled / reference             : {jit / slow:12.1f} x")
+    print(f"ratio NumPy / reference                : {fast / slow:12.1f} x")
 
 
 if __name__ == "__main__":

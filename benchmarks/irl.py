@@ -1,8 +1,8 @@
 """Benchmark of the IRL stage (thesis §4.2.6): time per epoch and per full fit on the 1715 x 3 MDP.
 
-Times :func:`shipstudy.irl.maxent.deep_maxent_irl` (and linear MaxEnt, and the Theano-library variant)
-for a full fit (200 epochs, horizon 100 by default) with the 4-feature and the one-hot state
-representations, beside a plain NumPy implementation of the same epoch that loops over states and
+Times :func:`shipstudy.irl.maxent.deep_maxent_irl` (and linear MaxEnt, and the Theano-library variant of
+:mod:`shipstudy.irl.alger`) for a full fit (200 epochs, horizon 100 by default) with the 4-feature and
+the one-hot state representations, beside a plain NumPy implementation of the same epoch that loops over states and
 actions as the Theano library does. The NumPy epoch runs only a few times; its full-fit time is
 extrapolated. Every figure is the median of repeats, timed in the same run.
 
@@ -25,7 +25,7 @@ import numpy as np
 import torch
 
 from shipstudy import config, states
-from shipstudy.irl import maxent as irl
+from shipstudy.irl import maxent as irl, problem
 from shipstudy.mdp import solvers as mdp
 
 FLOOR_SECONDS = 10.0
@@ -142,7 +142,7 @@ def numpy_epoch(P, phi, weights, demos, gamma, horizon, lr) -> np.ndarray:
             v[t, s] = top + np.log(np.exp(q[t, s] - top).sum())
     policy = np.exp(q - v[:, :, None])
     # Forward: expected state visitation frequencies from the demos' start states.
-    d = irl.start_distribution(demos, n_states)
+    d = problem.start_distribution(demos, n_states)
     svf = d.copy()
     for t in range(horizon - 1):
         nxt = np.zeros(n_states)
@@ -151,7 +151,7 @@ def numpy_epoch(P, phi, weights, demos, gamma, horizon, lr) -> np.ndarray:
                 nxt += d[s] * policy[t, s, a] * P[s, a]
         d = nxt
         svf += d
-    ascend((irl.empirical_svf(demos, n_states, horizon) - svf) / horizon)
+    ascend((problem.empirical_svf(demos, n_states, horizon) - svf) / horizon)
     return svf
 
 
@@ -179,7 +179,7 @@ def time_fit(run, repeats: int) -> dict[str, float]:
 def time_solver_threads(op, demos, gamma, horizon, threads: int, repeats: int = 7) -> dict[int, float]:
     """Median wall time [s] of one MaxEnt forward-backward with 1 and with ``threads`` solver threads."""
     reward = np.random.default_rng(0).normal(size=op.n_states)
-    start = irl.start_distribution(demos, op.n_states)
+    start = problem.start_distribution(demos, op.n_states)
     chosen, times = mdp.SOLVER_THREADS, {1: [], threads: []}
     for _ in range(repeats):  # interleaved, so that both see the same load
         for n in times:
@@ -201,7 +201,7 @@ def time_numpy_epochs(P, phi, demos, gamma, horizon, n_epochs, hidden) -> tuple[
         times.append(time.perf_counter() - began)
         first = svf if first is None else first
     reward, _ = numpy_reward_and_backprop(phi, weights, 0.0)
-    check, _ = mdp.maxent_forward_backward(P, reward, gamma, irl.start_distribution(demos, len(phi)), horizon)
+    check, _ = mdp.maxent_forward_backward(P, reward, gamma, problem.start_distribution(demos, len(phi)), horizon)
     return statistics.median(times), np.abs(check - first).max()
 
 

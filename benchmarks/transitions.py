@@ -9,7 +9,8 @@ average is printed before and after):
 3. the per-sample reference (:func:`shipstudy.mdp.transitions.reference_estimate`: the foundation's
    random encounter, a one-situation ``World``, ``world.step`` and ``world.observe`` per sample),
    median of repeats, and the ratio of the rates;
-4. with ``--audit``, the coverage of the plain and the stratified designs at the full budget.
+4. with ``--audit``, the coverage of the plain and the stratified designs at the full budget
+   (:func:`shipstudy.mdp.coverage.compare_designs`).
 
     .venv/bin/python benchmarks/transitions.py [--samples N] [--rate-samples N] [--audit]
 """
@@ -26,7 +27,7 @@ import numba
 import pandas as pd
 
 from shipstudy import config
-from shipstudy.mdp import transitions as T
+from shipstudy.mdp import coverage as C, sampling, transitions as T
 
 
 def timed(fn, *args, **kwargs) -> tuple[float, float, object]:
@@ -51,7 +52,7 @@ def main() -> None:
     parser.add_argument("--audit", action="store_true", help="also compare designs at --samples")
     a = parser.parse_args()
     threads = numba.config.NUMBA_NUM_THREADS
-    T.count_transitions(T.BLOCK_SIZE, a.seed, progress=False)  # compile / load the kernel cache
+    T.count_transitions(sampling.BLOCK_SIZE, a.seed, progress=False)  # compile / load the kernel cache
     print(f"before: {load()}; numba: {threads} threads, {numba.threading_layer()} layer")
 
     wall, cpu, counts = timed(T.count_transitions, a.samples, a.seed, progress=False)
@@ -76,7 +77,7 @@ def main() -> None:
     print(f"20 M at the fast rate: {20e6 / fast:.1f} s; at the reference rate: {20e6 / slow / 60:.0f} min")
 
     if a.audit:
-        table, _ = T.compare_designs(a.samples, a.seed, progress=False)
+        table, _ = C.compare_designs(a.samples, a.seed, progress=False)
         with pd.option_context("display.width", 160, "display.max_columns", 20):
             print(table.round(3).T)
     print(f"after: {load()}")

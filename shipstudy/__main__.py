@@ -1,11 +1,11 @@
 """Command line: ``python -m shipstudy COMMAND ...``.
 
-Commands (each lives in its stage's module, which provides ``add_arguments`` and ``run``):
+Commands (each lives in its stage's command-line module, which provides ``add_arguments`` and ``run``):
 
 * ``generate-data``: write the synthetic navigation school's CSV logs (:mod:`shipstudy.school`);
-* ``validate``: check a folder of logs and print a summary (:mod:`shipstudy.demos.logs`);
-* ``train``: train an agent by name (:mod:`shipstudy.agents.registry`);
-* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.evaluate`).
+* ``validate``: check a folder of logs and print a summary (:mod:`shipstudy.demos.validate`);
+* ``train``: train an agent by name (:mod:`shipstudy.agents.cli`);
+* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.cli`).
 
 Bad input (:class:`shipstudy.errors.InputError`) prints one line and exits with status 2.
 """
@@ -20,9 +20,9 @@ from shipstudy.errors import InputError
 
 COMMANDS = {
     "generate-data": ("shipstudy.school", "write the synthetic navigation school's CSV logs"),
-    "validate": ("shipstudy.demos.logs", "validate a folder of logs and print a summary"),
-    "train": ("shipstudy.agents.registry", "train an agent by name"),
-    "evaluate": ("shipstudy.evaluation.evaluate", "evaluate an agent on scenarios"),
+    "validate": ("shipstudy.demos.validate", "validate a folder of logs and print a summary"),
+    "train": ("shipstudy.agents.cli", "train an agent by name"),
+    "evaluate": ("shipstudy.evaluation.cli", "evaluate an agent on scenarios"),
 }
 
 

@@ -9,6 +9,12 @@
 Positions are ``(..., 2)`` in the local frame [m], headings in degrees clockwise from north,
 speeds in m/s, relative angles positive to starboard (see :mod:`shipstudy.geo`). Every function
 broadcasts over leading axes; the other ships sit on the last axis (``(..., n_ships)``).
+
+Three implementations, one arithmetic: the batched NumPy functions here are the readable
+reference; :func:`observe_reference` (plain Python, one ship at a time) is the test oracle; the
+compiled scalar kernel :mod:`shipstudy.kernels` is what the fast callers run (its
+:func:`~shipstudy.kernels.observe_fast` is :func:`observe` compiled, the same arguments and
+values). ``tests/test_kernels.py`` holds all three to the same max-D_CPA angles and states.
 """
 
 from __future__ import annotations
@@ -135,6 +141,7 @@ def observe(rudder, own_pos, own_heading, own_speed, destination, others_pos, ot
     """The four features of situations, ``(..., 4)``: rudder, destination angle, D_CPA, max-D_CPA angle.
 
     The D_CPA feature is the trace's value at relative heading 0, so one trace gives both.
+    :func:`shipstudy.kernels.observe_fast` computes the same, compiled and without temporaries.
     """
     angles, trace = dcpa_trace(own_pos, own_heading, own_speed, others_pos, others_heading,
                                others_speed, valid)
@@ -154,8 +161,9 @@ def observe_reference(rudder: float, own_pos, own_heading: float, own_speed: flo
                       others: list[tuple[tuple[float, float], float, float]]) -> tuple[float, ...]:
     """The four features of one situation, in plain Python (``math``), one ship at a time.
 
-    The readable per-ship reference the vectorised :func:`observe` is tested and benchmarked
-    against. ``others`` is a list of ``((x, y), heading_deg, speed)``.
+    The readable per-ship reference that :func:`observe` and the compiled kernel
+    (:mod:`shipstudy.kernels`) are tested and benchmarked against. ``others`` is a list of
+    ``((x, y), heading_deg, speed)``.
     """
     import math
 

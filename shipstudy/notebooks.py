@@ -1,6 +1,9 @@
-"""Running the study's notebooks: ``python -m shipstudy.notebooks NB ...`` executes them in order, in place.
+"""Running the study's notebooks: ``python -m shipstudy.notebooks NB ...`` executes them in order.
 
-Also small helpers the notebooks share (the versions cell).
+The committed notebooks hold the outputs of the full run (``PROFILE=full``), which rewrites them in
+place; any other profile writes its executed copies to ``PROFILE/`` beside them
+(``notebooks/quick/``, ignored by git), as figures go to ``figures/PROFILE/``. Also small helpers
+the notebooks share (the versions cell).
 """
 
 from __future__ import annotations
@@ -11,18 +14,19 @@ import tempfile
 import time
 from pathlib import Path
 
+from shipstudy import config
+
 
 def versions() -> dict[str, str]:
     """Versions of Python and the study's main packages, for the last cell of each notebook."""
+    import importlib
     import platform
-
-    import gymnasium, matplotlib, numpy, pandas, pyproj, torch  # noqa: E401
 
     import shipstudy
 
-    out = {"python": platform.python_version()}
-    for mod in (shipstudy, numpy, pandas, torch, gymnasium, pyproj, matplotlib):
-        out[mod.__name__] = mod.__version__
+    out = {"python": platform.python_version(), "shipstudy": shipstudy.__version__}
+    for name in ("numpy", "pandas", "torch", "gymnasium", "pyproj", "matplotlib"):
+        out[name] = importlib.import_module(name).__version__
     return out
 
 
@@ -35,25 +39,44 @@ def _kernel_config(sockets: str):
     """
     from traitlets.config import Config
 
-    config = Config()
+    settings = Config()
     if os.name == "posix":
-        config.KernelManager.transport = "ipc"
-        config.KernelManager.ip = str(Path(sockets) / "kernel")
-    return config
+        settings.KernelManager.transport = "ipc"
+        settings.KernelManager.ip = str(Path(sockets) / "kernel")
+    return settings
+
+
+def executed_path(path: str | Path, profile_name: str | None = None) -> Path:
+    """Where the executed copy of the notebook at ``path`` is written.
+
+    Args:
+        path: the notebook, e.g. ``notebooks/04-deep-irl.ipynb``.
+        profile_name: the run profile; ``None`` reads ``$PROFILE`` (see :func:`shipstudy.config.profile`).
+
+    Returns:
+        ``path`` itself for the full profile (the committed notebooks are the full run's), else
+        ``PROFILE/`` beside it: ``notebooks/quick/04-deep-irl.ipynb``.
+    """
+    name = config.profile(profile_name).name
+    path = Path(path)
+    return path if name == "full" else path.parent / name / path.name
 
 
 def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> None:
-    """Execute each notebook top to bottom in place, printing the time each took.
+    """Execute each notebook top to bottom under ``$PROFILE``, printing the time each took.
 
-    Each code cell that takes at least ``report_s`` seconds is reported as it finishes (its
-    number, time and first line), so a long run shows where it is and where the time goes.
-    A notebook whose cell fails is not written.
+    The kernel runs in the notebook's own folder and inherits ``$PROFILE``; the executed notebook
+    is written to :func:`executed_path` (in place only for the full profile). Each code cell that
+    takes at least ``report_s`` seconds is reported as it finishes (its number, time and first
+    line), so a long run shows where it is and where the time goes. A notebook whose cell fails
+    is not written.
     """
     import nbformat
     from nbclient import NotebookClient
 
+    targets = [executed_path(path) for path in paths]  # an unknown $PROFILE fails here, before any run
     start = time.perf_counter()
-    for path in paths:
+    for path, target in zip(paths, targets):
         t0 = time.perf_counter()
         print(f"executing {path} ...", flush=True)
         nb = nbformat.read(path, as_version=4)
@@ -75,12 +98,13 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
             NotebookClient(nb, timeout=timeout, kernel_name="python3", config=_kernel_config(sockets),
                            resources={"metadata": {"path": str(Path(path).parent)}},
                            on_cell_start=started, on_cell_executed=executed).execute()
-        nbformat.write(nb, path)
-        print(f"  done in {time.perf_counter() - t0:.0f} s", flush=True)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        nbformat.write(nb, target)
+        print(f"  done in {time.perf_counter() - t0:.0f} s, written to {target}", flush=True)
     print(f"all {len(paths)} notebooks in {time.perf_counter() - start:.0f} s")
 
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
-        sys.exit("usage: python -m shipstudy.notebooks NOTEBOOK.ipynb ...")
+        sys.exit("usage: [PROFILE=quick] python -m shipstudy.notebooks NOTEBOOK.ipynb ...")
     execute(sys.argv[1:])

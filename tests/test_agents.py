@@ -6,11 +6,11 @@ import pytest
 import torch
 
 import shipstudy
-from shipstudy import config, states
-from shipstudy.agents import dqn, penttinen, registry as agents, vecenv
-from shipstudy.school import groundtruth
+from shipstudy import artifacts, config, states
+from shipstudy.agents import bc, dqn, penttinen, policies, registry, task, vecenv
 from shipstudy.errors import InputError
-from shipstudy.sim import world as W
+from shipstudy.school import groundtruth
+from shipstudy.sim import episode, world as W
 from shipstudy.sim.rewards import StateReward
 
 LANE = [[-600, -300], [600, -300], [600, 9000], [-600, 9000]]
@@ -146,15 +146,16 @@ def test_encounters_converge_on_the_own_route():
 def test_q_agent_in_the_gym_env_repeats_the_batched_decisions():
     """The same network plays one scenario in both: the gym-side agent keeps between decisions."""
     table = groundtruth.reward_vector()
-    task = agents.ShipTask(decision_interval=5)
+    ship = task.ShipTask(decision_interval=5)
     torch_seed_net = dqn.QNetwork(4, 3, (16,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
     sc = vecenv.encounter(np.random.default_rng(4), n_vessels=1)
-    batched = agents.ship_env(table, lambda rng: sc, task, n_envs=1, n_slots=1)
+    batched = task.ship_env(table, lambda rng: sc, ship, n_envs=1, n_slots=1)
     out = dqn.evaluate(torch_seed_net.greedy, batched, seed=0)
     env = gym_env()
-    info = agents.run_episode(env, agents.QAgent(torch_seed_net, 5), options={"scenario": sc})
-    assert info["steps"] == out["length"][0]
-    assert info["arrived"] == out["arrived"][0] and info["collided"] == out["collided"][0]
+    ep = episode.run_episode(policies.QAgent(torch_seed_net, 5), sc, env=env)
+    assert ep.steps == out["length"][0] == env.steps
+    assert ep.reached == out["arrived"][0] and ep.collided == out["collided"][0]
+    np.testing.assert_array_equal(ep.track.own_pos[-1], env.world.own_pos[0])
 
 
 def test_autopilot_brings_the_ship_home_from_any_heading():
@@ -162,21 +163,21 @@ def test_autopilot_brings_the_ship_home_from_any_heading():
     for heading in (0.0, 90.0, 179.0, 270.0):
         sc = {"agent": {"position": [0, 0], "heading": heading, "speed": 9.26, "destination": [0, 4000]},
               "vessels": [], "max_steps": 2000}
-        info = agents.run_episode(env, agents.Autopilot(), options={"scenario": sc})
+        ep = episode.run_episode(policies.Autopilot(), sc, env=env)
         turn = min(heading, 360 - heading)
         # straight run, the turn at the autopilot's rudder limit (20 deg: 1 deg/s, radius 530 m),
         # the detour of the turning circle (up to its diameter), and slack
         radius = 9.26 / np.radians(1.0)
         limit = (4000 - 250) / 9.26 + turn / 1.0 + 2 * radius / 9.26 * turn / 180 + 60
-        assert info["arrived"] and info["steps"] < limit
+        assert ep.reached and ep.steps < limit
 
 
 def test_step_applies_discrete_and_rudder_actions():
     env = gym_env()
     obs, _ = env.reset(seed=0)
-    obs, *_ = agents.step(env, agents.TabularAgent(np.full(states.N_STATES, states.STARBOARD), "t"), obs)
+    obs, *_ = episode.step(env, policies.TabularAgent(np.full(states.N_STATES, states.STARBOARD), "t"), obs)
     assert obs[0] == 6.0  # one window to starboard
-    obs, *_ = agents.step(env, agents.Autopilot(kp=0, kd=0, limit=35), obs)
+    obs, *_ = episode.step(env, policies.Autopilot(kp=0, kd=0, limit=35), obs)
     assert obs[0] == 0.0
 
 
@@ -247,10 +248,11 @@ def test_penttinen_env_learns_only_in_risk():
 def tiny(monkeypatch, tmp_path):
     """A profile with a tiny DQN budget, artifacts in tmp_path, open-water situations only."""
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
-    monkeypatch.setattr(agents, "channel_source", lambda prof: None)
+    monkeypatch.setattr(task, "channel_source", lambda prof: None)
     table = np.random.default_rng(0).normal(size=states.N_STATES)
-    monkeypatch.setattr(agents, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
-    return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2, dqn_validations=2)
+    monkeypatch.setattr(registry, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
+    return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2,
+                          dqn_validations=2)
 
 
 def actions_of(agent, n: int = 40) -> list:
@@ -267,10 +269,12 @@ def actions_of(agent, n: int = 40) -> list:
 
 @pytest.mark.parametrize("name", ["irl-dqn", "penttinen"])
 def test_smoke_train_save_and_reload(tiny, name):
-    arrays, record = agents.build(name, tiny, progress=False)
+    arrays, record = registry.build(name, tiny, progress=False)
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
-    agent = agents.load(name, tiny, train_if_missing=False)
-    again = agents.load(name, tiny, train_if_missing=False)
+    stored, stored_record = registry.load_or_build(tiny, name)  # the stage contract: read, not retrained
+    assert stored_record["meta"] == record["meta"] and stored.keys() == arrays.keys()
+    agent = registry.load(name, tiny, train_if_missing=False)
+    again = registry.load(name, tiny, train_if_missing=False)
     assert actions_of(agent) == actions_of(again)
     net = dqn.q_network_from_arrays(arrays)
     low, high = net.centre - net.half_range, net.centre + net.half_range
@@ -279,18 +283,19 @@ def test_smoke_train_save_and_reload(tiny, name):
 
 
 def test_stale_artifact_is_retrained_or_refused(tiny):
-    agents.build("irl-dqn", tiny, progress=False)
-    bigger = config.Profile(name="test", dqn_steps=3520, dqn_eval_episodes=2, dqn_validation_episodes=2, dqn_validations=2)
+    registry.build("irl-dqn", tiny, progress=False)
+    bigger = config.Profile(name="test", dqn_steps=3520, dqn_eval_episodes=2, dqn_validation_episodes=2,
+                            dqn_validations=2)
     with pytest.raises(InputError, match="stale"):
-        agents.load("irl-dqn", bigger, train_if_missing=False)
-    assert isinstance(agents.load("irl-dqn", bigger), agents.QAgent)
-    record = agents.artifacts.read_params(agents.artifact_path("irl-dqn", bigger))
+        registry.load("irl-dqn", bigger, train_if_missing=False)
+    assert isinstance(registry.load("irl-dqn", bigger), policies.QAgent)
+    record = artifacts.read_params(registry.artifact_path("irl-dqn", bigger))
     assert record["params"]["dqn"]["total_steps"] == 3520 // 5
 
 
 def test_unknown_agent_name_lists_the_names():
     with pytest.raises(InputError, match="irl-dqn.*oracle"):
-        agents.load("dqn")
+        registry.load("dqn")
 
 
 def test_cli_rejects_bad_input(capsys):
@@ -305,12 +310,12 @@ def test_bc_learns_a_rule_and_round_trips():
     rng = np.random.default_rng(0)
     phi = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (6000, 4)).astype(np.float32)
     actions = np.where(phi[:, 1] < -20, 0, np.where(phi[:, 1] > 20, 2, 1))  # steer towards the destination
-    net, losses = agents.train_bc(phi, actions, agents.BCConfig(epochs=20, batch_size=256), seed=0)
+    net, losses = bc.train_bc(phi, actions, bc.BCConfig(epochs=20, batch_size=256), seed=0)
     assert losses[-1] < 0.5 * losses[0]
     test = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (2000, 4)).astype(np.float32)
     truth = np.where(test[:, 1] < -20, 0, np.where(test[:, 1] > 20, 2, 1))
     assert (net.greedy(test) == truth).mean() > 0.95
-    again = agents.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True)
+    again = policies.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True)
     assert [again.act(x) for x in test[:50]] == net.greedy(test[:50]).tolist()
 
 
@@ -320,10 +325,10 @@ def test_bc_agent_draws_actions_with_the_cloned_probabilities():
         for p in net.parameters():
             p.zero_()
         net.mlp[-1].bias.copy_(torch.log(torch.tensor([0.1, 0.7, 0.2])))
-    agent = agents.BCAgent(net, seed=0)
+    agent = policies.BCAgent(net, seed=0)
     freq = np.bincount([agent.act(np.zeros(4)) for _ in range(4000)], minlength=3) / 4000
     np.testing.assert_allclose(freq, [0.1, 0.7, 0.2], atol=0.03)
-    assert agents.BCAgent(net, greedy=True).act(np.zeros(4)) == 1
+    assert policies.BCAgent(net, greedy=True).act(np.zeros(4)) == 1
 
 
 def test_channel_situations_come_from_the_runs(tmp_path):
@@ -354,7 +359,7 @@ def _uniform_bc_agent(seed):
     with torch.no_grad():  # equal logits: every action drawn with probability 1/3
         for p in net.parameters():
             p.zero_()
-    return agents.BCAgent(net, seed=seed)
+    return policies.BCAgent(net, seed=seed)
 
 
 def test_bc_plays_an_episode_by_the_environment_seed_alone():
@@ -367,7 +372,7 @@ def test_bc_plays_an_episode_by_the_environment_seed_alone():
         agent.reset(env)
         rudders = []
         for _ in range(sc.max_steps):
-            obs, _, term, trunc, _ = agents.step(env, agent, obs)
+            obs, _, term, trunc, _ = episode.step(env, agent, obs)
             rudders.append(float(env.unwrapped.world.own_rudder[0]))
             if term or trunc:
                 break
@@ -397,10 +402,10 @@ def test_an_agents_episode_stream_is_fixed_by_the_seed_and_leaves_the_environmen
     env = gym.make(shipstudy.ENV_ID)
     env.reset(seed=11, options={"scenario": sc})
     untouched = env.unwrapped.np_random.random(3).tolist()
-    fresh, env_draws = draws(agents.ExpertAgent(seed=0), 11)
+    fresh, env_draws = draws(policies.ExpertAgent(seed=0), 11)
     assert env_draws == untouched
-    assert draws(agents.ExpertAgent(seed=5), 11, played=2)[0] == fresh
-    assert draws(agents.ExpertAgent(seed=0), 12)[0] != fresh
+    assert draws(policies.ExpertAgent(seed=5), 11, played=2)[0] == fresh
+    assert draws(policies.ExpertAgent(seed=0), 12)[0] != fresh
 
 
 def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(monkeypatch, tmp_path):
@@ -410,18 +415,18 @@ def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(mon
                           dqn_validations=2, channel_share=0.0)
     names = ["penttinen", "gt-dqn"]
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "alone" / "processed")
-    assert set(agents.build_all(names, prof, workers=1, progress=False)) == set(names)
-    alone = {n: agents.artifacts.load(agents.artifact_path(n, prof))[0] for n in names}
+    assert set(registry.build_all(names, prof, workers=1, progress=False)) == set(names)
+    alone = {n: artifacts.load(registry.artifact_path(n, prof))[0] for n in names}
 
     monkeypatch.setenv("SHIPSTUDY_DATA", str(tmp_path / "parallel"))
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "parallel" / "processed")
-    seconds = agents.build_all(names, prof, workers=2, progress=False)
+    seconds = registry.build_all(names, prof, workers=2, progress=False)
     assert list(seconds) == ["gt-dqn", "penttinen"]  # longest first
     for n in names:
-        path = agents.artifact_path(n, prof)
+        path = registry.artifact_path(n, prof)
         assert path.is_relative_to(tmp_path / "parallel")
-        together = agents.artifacts.load(path)[0]
+        together = artifacts.load(path)[0]
         assert together.keys() == alone[n].keys()
         for key in alone[n]:
             np.testing.assert_array_equal(together[key], alone[n][key], err_msg=f"{n}: {key}")
-    assert agents.build_all(names, prof, workers=2, progress=False) == {}  # up to date: nothing built
+    assert registry.build_all(names, prof, workers=2, progress=False) == {}  # up to date: nothing built

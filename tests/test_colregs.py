@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from shipstudy.evaluation import colregs
-from shipstudy.evaluation.evaluate import track_from_positions
+from shipstudy.sim.episode import track_from_positions
 
 T = np.arange(0.0, 401.0)  # 400 s at 1 s
 

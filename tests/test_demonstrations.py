@@ -6,11 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import write_dataset, write_run
 
 from shipstudy import config, features, states
 from shipstudy.demos import demonstrations as dm, logs
-
-from conftest import write_dataset, write_run
 
 
 def test_actions_from_hand_built_rudder_sequence():
@@ -123,6 +122,7 @@ def test_artifact_rebuilt_when_the_data_change(tmp_path, capsys):
     demos, record = dm.load_or_build(prof, dataset_dir=root, path=out)
     assert "building demos.npz" in capsys.readouterr().out
     assert record["params"]["threshold"] == 7.0 and record["params"]["mirror"] is True
+    assert record["params"]["code"]["module"] == "shipstudy.demos.demonstrations"
     assert demos["trajectories"].shape == (10, 100, 2)
     assert demos["held_out"].sum() == 1  # 20 % of 5 runs
     dm.load_or_build(prof, dataset_dir=root, path=out)

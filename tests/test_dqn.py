@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from shipstudy.agents import dqn, vecenv
+from shipstudy.agents import dqn, plots as agent_plots, replay, vecenv
 
 CORRIDOR_LENGTH, STEP_COST, GAMMA = 6, 0.01, 0.9
 
@@ -104,7 +104,7 @@ def test_nstep_collector_matches_the_plain_reference(n, own_discounts):
         steps.append((rng.normal(size=(B, 2)).astype(np.float32), rng.integers(0, 3, B), rng.normal(size=B),
                       rng.normal(size=(B, 2)).astype(np.float32), ended, ended & (rng.uniform(size=B) < 0.5),
                       rng.uniform(size=B) < 0.8, disc))
-    collector = dqn.NStepCollector(n, gamma, B, 2)
+    collector = replay.NStepCollector(n, gamma, B, 2)
     got = []
     for s in steps:
         got += list(zip(*[x.tolist() for x in collector.push(*s)]))
@@ -141,7 +141,7 @@ def test_exploration_schedules_end_points():
 
 
 def test_replay_buffer_overwrites_the_oldest():
-    buf = dqn.ReplayBuffer(4, 1)
+    buf = replay.ReplayBuffer(4, 1)
     for k in range(3):
         x = np.full((2, 1), k, np.float32)
         buf.add(x, np.full(2, k), np.full(2, k), x, np.zeros(2), np.ones(2))
@@ -149,11 +149,11 @@ def test_replay_buffer_overwrites_the_oldest():
     assert sorted(buf.actions.tolist()) == [1, 1, 2, 2]
 
 
-def test_learning_curves_bin_by_step():
+def test_learning_curve_bins_by_step():
     episodes = {"step": np.array([10, 20, 60, 90, 100]), "return": np.array([1.0, 3.0, 5.0, 7.0, 9.0]),
                 "success": np.array([0, 1, 1, 1, 0], bool), "collided": np.array([1, 0, 0, 0, 0], bool),
                 "left_channel": np.zeros(5, bool)}
-    c = dqn.learning_curves(episodes, n_bins=2)  # bins (0, 50], (50, 100]
+    c = agent_plots.learning_curve(episodes, n_bins=2)  # bins (0, 50], (50, 100]
     assert c["step"].tolist() == [50, 100] and c["episodes"].tolist() == [2, 3]
     np.testing.assert_allclose(c["return"], [2.0, 7.0])
     np.testing.assert_allclose(c["success"], [0.5, 2 / 3])

@@ -129,7 +129,8 @@ def test_scenario_yaml_and_latlon(tmp_path):
      "missing field agent.'destination'"),
     ("agent: {position: [0, 0], heading: 0, speed: fast, destination: [0, 1]}\nvessels: []\nmax_steps: 10\n",
      "agent.'speed' must be a number"),
-    ("agent: {position: [0, 0], heading: 0, speed: 9, destination: [0, 1]}\nvessels: [{position: [1, 2], speed: 3}]\nmax_steps: 10\n",
+    ("agent: {position: [0, 0], heading: 0, speed: 9, destination: [0, 1]}\n"
+     "vessels: [{position: [1, 2], speed: 3}]\nmax_steps: 10\n",
      "missing field vessels\\[0\\].'heading'"),
     ("agent: {position: [0], heading: 0, speed: 9, destination: [0, 1]}\nvessels: []\nmax_steps: 10\n",
      "agent.'position' must be a pair of numbers"),

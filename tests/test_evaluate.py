@@ -5,16 +5,16 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from statistics import NormalDist
 
 import numpy as np
 import pytest
 import yaml
 
-from shipstudy import __main__ as cli
-from shipstudy import config, features, geo
-from shipstudy.evaluation import colregs, evaluate, families
-from shipstudy.sim import scenario as sim_scenario
+from shipstudy import __main__ as cli, config, features, geo
+from shipstudy.evaluation import colregs, families, metrics, plots, report, runner, stats
+from shipstudy.sim import episode, scenario as sim_scenario
 from shipstudy.sim.scenario import ScenarioError
 
 QUICK = config.profile("quick")
@@ -68,31 +68,31 @@ def test_closest_approach_and_min_dcpa_of_a_known_pass():
     own = straight([0, 0], 0.0, 10.0)
     other = straight([300, 2000], 180.0, 10.0)
     far = straight([-9000, 0], 0.0, 1.0)
-    track = evaluate.track_from_positions(own, np.stack([other, far], axis=1))
-    assert evaluate.min_distance(track) == pytest.approx(300.0)
-    assert evaluate.min_dcpa(track) == pytest.approx(300.0)
+    track = episode.track_from_positions(own, np.stack([other, far], axis=1))
+    assert metrics.min_distance(track) == pytest.approx(300.0)
+    assert metrics.min_dcpa(track) == pytest.approx(300.0)
     track.valid[:] = [False, True]                         # padding slots are ignored
-    assert evaluate.min_distance(track) == pytest.approx(np.hypot(9000, 0), rel=1e-6)
-    empty = evaluate.track_from_positions(own)
-    assert math.isnan(evaluate.min_distance(empty)) and math.isnan(evaluate.min_dcpa(empty))
+    assert metrics.min_distance(track) == pytest.approx(np.hypot(9000, 0), rel=1e-6)
+    empty = episode.track_from_positions(own)
+    assert math.isnan(metrics.min_distance(empty)) and math.isnan(metrics.min_dcpa(empty))
 
 
 def test_path_ratio_of_an_l_shaped_track():
     east = np.stack([np.linspace(0, 3000, 31), np.zeros(31)], axis=1)
     north = np.stack([np.full(40, 3000.0), np.linspace(100, 4000, 40)], axis=1)
     path = np.concatenate([east, north])
-    assert evaluate.path_length(path) == pytest.approx(7000.0)
-    assert evaluate.path_ratio(path) == pytest.approx(7.0 / 5.0)   # a 3-4-5 triangle
-    assert evaluate.path_ratio(straight([0, 0], 33.0, 9.0)) == pytest.approx(1.0)
+    assert metrics.path_length(path) == pytest.approx(7000.0)
+    assert metrics.path_ratio(path) == pytest.approx(7.0 / 5.0)   # a 3-4-5 triangle
+    assert metrics.path_ratio(straight([0, 0], 33.0, 9.0)) == pytest.approx(1.0)
 
 
 def test_rudder_activity_counts_moves():
     rudder = np.array([0, 0, 6, 6, 6, 15, 15, 6, 6, 0], float)  # 4 moves in 9 s
-    assert evaluate.rudder_changes(rudder) == 4
-    assert evaluate.rudder_changes_per_minute(rudder, dt=1.0) == pytest.approx(4 / (9 / 60))
+    assert metrics.rudder_changes(rudder) == 4
+    assert metrics.rudder_changes_per_minute(rudder, dt=1.0) == pytest.approx(4 / (9 / 60))
     creep = np.array([0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4])       # moves once 1 deg is reached
-    assert evaluate.rudder_changes(creep) == 2
-    assert evaluate.rudder_changes_per_minute(np.zeros(1)) == 0.0
+    assert metrics.rudder_changes(creep) == 2
+    assert metrics.rudder_changes_per_minute(np.zeros(1)) == 0.0
 
 
 # --- intervals -----------------------------------------------------------------------------------
@@ -119,19 +119,19 @@ def wilson_by_bisection(k, n, level=0.95):
 
 @pytest.mark.parametrize("k, n", [(8, 10), (0, 6), (6, 6), (1, 50), (37, 50)])
 def test_wilson_interval_matches_the_score_test(k, n):
-    lo, hi = evaluate.wilson_interval(k, n)
+    lo, hi = stats.wilson_interval(k, n)
     ref_lo, ref_hi = wilson_by_bisection(k, n)
     assert lo == pytest.approx(ref_lo, abs=1e-9) and hi == pytest.approx(ref_hi, abs=1e-9)
 
 
 def test_bootstrap_interval_is_seeded_and_near_the_normal_one():
     x = np.random.default_rng(3).normal(10.0, 2.0, 400)
-    a = evaluate.bootstrap_interval(x, seed=1)
-    assert a == evaluate.bootstrap_interval(x, seed=1)
+    a = stats.bootstrap_interval(x, seed=1)
+    assert a == stats.bootstrap_interval(x, seed=1)
     half = 1.96 * x.std(ddof=1) / np.sqrt(x.size)
     assert a[0] == pytest.approx(x.mean() - half, abs=0.2 * half)
     assert a[1] == pytest.approx(x.mean() + half, abs=0.2 * half)
-    assert all(math.isnan(v) for v in evaluate.bootstrap_interval([1.0], seed=0))
+    assert all(math.isnan(v) for v in stats.bootstrap_interval([1.0], seed=0))
 
 
 # --- scenario families ---------------------------------------------------------------------------
@@ -241,7 +241,7 @@ def test_evaluate_a_hand_written_scenario_file(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
     agent = Autopilot()
-    result = evaluate.evaluate(agent, path, episodes=2, seed=0, prof=QUICK, progress=False)
+    result = runner.evaluate(agent, path, episodes=2, seed=0, prof=QUICK, progress=False)
     assert agent.resets == 2 and result["family"] == "hand-written"
     rec = result["episodes"][0]
     assert rec["reached"] and not rec["collided"] and not rec["left_channel"]
@@ -251,14 +251,14 @@ def test_evaluate_a_hand_written_scenario_file(tmp_path):
     assert rec["min_distance_m"] > 2000.0 and rec["encounters"] == []
     agg = result["aggregates"]
     assert agg["reached"]["k"] == 2 and agg["reached"]["lo"] == pytest.approx(
-        evaluate.wilson_interval(2, 2)[0])
-    again = evaluate.evaluate(Autopilot(), path, episodes=2, seed=0, prof=QUICK, progress=False)
-    assert json.dumps(evaluate.json_safe(again)) == json.dumps(evaluate.json_safe(result))
+        stats.wilson_interval(2, 2)[0])
+    again = runner.evaluate(Autopilot(), path, episodes=2, seed=0, prof=QUICK, progress=False)
+    assert json.dumps(report.json_safe(again)) == json.dumps(report.json_safe(result))
 
 
 def test_evaluate_measures_a_collision_and_the_encounter():
     fam = families.load("head-on")
-    result = evaluate.evaluate(KeepRudder(), fam, episodes=1, seed=0, prof=QUICK, progress=False)
+    result = runner.evaluate(KeepRudder(), fam, episodes=1, seed=0, prof=QUICK, progress=False)
     rec = result["episodes"][0]
     (enc,) = rec["encounters"]
     assert rec["collided"] and rec["min_distance_m"] < 150.0 and not rec["reached"]
@@ -270,16 +270,64 @@ def test_evaluate_measures_a_collision_and_the_encounter():
 def test_tables_and_reading_follow_the_numbers(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
-    results = [evaluate.evaluate(a, f, episodes=2, seed=0, prof=QUICK, progress=False)
+    results = [runner.evaluate(a, f, episodes=2, seed=0, prof=QUICK, progress=False)
                for a in (Autopilot(), KeepRudder()) for f in (path, "head-on")]
-    pooled = evaluate.table(results, by_agent=True)
+    pooled = report.table(results, by_agent=True)
     assert list(pooled.index) == ["test-autopilot", "keep-rudder"]
     assert pooled.loc["keep-rudder", "collided"].startswith("50 %")  # 2 of 4 episodes
-    text = evaluate.reading(results, agent="keep-rudder")
-    assert "0 of 4" in text and "**not" in text               # no success anywhere: not supported
-    out = evaluate.write_results(results, QUICK, tmp_path / "results.md", agent="keep-rudder")
+    text = report.reading(results, agent="keep-rudder")
+    control, multi, efficiency = claims(text)
+    # keep-rudder: no success in 4 episodes, and the whole score interval of 0/4 lies below the bar
+    assert "in 0 of 4 (0 % (0-49))" in control
+    assert verdict(control) == expected_verdict(0, 4) == "not supported"
+    # both families hold one other ship: the multi-ship claim cannot be read
+    assert multi == "**2. Multi-ship situations.** Not tested: no family with two or more other ships."
+    # the other agent complies no more than keep-rudder (0 of 2 head-on encounters each)
+    assert "most COLREGs-compliant other agent is test-autopilot" in efficiency
+    assert verdict(efficiency) == "not tested"
+    # the autopilot reached the hand-written destination twice: 2 of 4, interval across the bar
+    control = claims(report.reading(results, agent="test-autopilot"))[0]
+    assert "in 2 of 4 (50 % (15-85))" in control
+    assert verdict(control) == expected_verdict(2, 4) == "not settled by 4 episodes"
+    out = report.write_results(results, QUICK, tmp_path / "results.md", agent="keep-rudder")
     body = out.read_text()
     assert "| agent | family |" in body and "head-on" in body and text in body
+
+
+def claims(text: str) -> list[str]:
+    """The reading's three paragraphs, checked to be claims 1, 2 and 3 in order."""
+    parts = text.split("\n\n")
+    assert [p[:4] for p in parts] == ["**1.", "**2.", "**3."]
+    return parts
+
+
+def verdict(paragraph: str) -> str:
+    """The last bold phrase of a claim's paragraph: its verdict."""
+    return re.findall(r"\*\*([^*]+)\*\*", paragraph)[-1]
+
+
+def expected_verdict(k: int, n: int) -> str:
+    """The stated rule on success, from the slow score-test interval: lower bound at the bar or above
+    supports a claim, upper bound below it does not, anything else is not settled."""
+    lo, hi = wilson_by_bisection(k, n)
+    if lo >= report.CLAIM_BAR:
+        return "supported"
+    return "not supported" if hi < report.CLAIM_BAR else f"not settled by {n} episodes"
+
+
+def test_multi_ship_claim_reads_the_families_with_two_ships_or_more():
+    sure = fake_result("sure", [1.0] * 20, [True] * 20, family="multi-ship", vessels=3)
+    lost = fake_result("lost", [math.nan] * 20, [False] * 20, family="multi-ship", vessels=3)
+    alone = fake_result("sure", [math.nan] * 5, [False] * 5, family="open-water", vessels=0)
+    multi = claims(report.reading([sure, lost, alone], agent="sure"))[1]
+    assert "On multi-ship (20 episodes), sure succeeded in 20 of 20" in multi  # open water left out
+    assert verdict(multi) == expected_verdict(20, 20) == "supported"
+    assert "For comparison: lost 0 % (0-16)." in multi
+    multi = claims(report.reading([sure, lost, alone], agent="lost"))[1]
+    assert verdict(multi) == expected_verdict(0, 20) == "not supported"
+    few = fake_result("few", [1.0] * 12, [True] * 12, family="multi-ship", vessels=2)
+    assert verdict(claims(report.reading([few], agent="few"))[1]) == expected_verdict(12, 12) == \
+        "not settled by 12 episodes"
 
 
 def fake_record(variant, ratio, compliant):
@@ -293,32 +341,32 @@ def fake_record(variant, ratio, compliant):
             "encounters": [enc]}
 
 
-def fake_result(agent, ratios, compliant):
+def fake_result(agent, ratios, compliant, family="head-on", vessels=1):
     records = [fake_record(i, r, c) for i, (r, c) in enumerate(zip(ratios, compliant))]
-    return {"agent": agent, "family": "head-on", "seed": 0, "vessels": 1, "episodes": records,
-            "aggregates": evaluate.aggregate(records)}
+    return {"agent": agent, "family": family, "seed": 0, "vessels": vessels, "episodes": records,
+            "aggregates": stats.aggregate(records)}
 
 
 def test_efficiency_claim_pairs_the_same_variants():
     nan = math.nan
     fast = fake_result("fast", [1.0, 1.1, 1.2, nan], [False, False, True, True])
     strict = fake_result("strict", [1.2, 1.3, nan, 1.0], [True, True, True, True])
-    diff = evaluate.paired_difference([fast, strict], "fast", "strict")
+    diff = stats.paired_difference([fast, strict], "fast", "strict")
     assert diff["n"] == 2 and diff["mean"] == pytest.approx(-0.2)   # variants 0 and 1 only
     assert diff["lo"] == pytest.approx(-0.2) and diff["hi"] == pytest.approx(-0.2)
-    text = evaluate.reading([fast, strict], agent="fast")
+    text = report.reading([fast, strict], agent="fast")
     assert "most COLREGs-compliant other agent is strict" in text and "**supported** on path" in text
     slow = fake_result("slow", [1.3, 1.4, 1.5, 1.6], [False] * 4)
-    assert "**not supported**" in evaluate.reading([slow, strict], agent="slow")
-    assert "**not tested**" in evaluate.reading([strict, slow], agent="strict")  # nobody stricter
+    assert "**not supported**" in report.reading([slow, strict], agent="slow")
+    assert "**not tested**" in report.reading([strict, slow], agent="strict")  # nobody stricter
     reckless = fake_result("reckless", [1.0, 1.0] + [nan] * 10, [False] * 12)
     safe = fake_result("safe", [1.1] * 12, [True] * 12)
-    text = evaluate.reading([reckless, safe], agent="reckless")  # shorter, but 2 of 12 reached
+    text = report.reading([reckless, safe], agent="reckless")  # shorter, but 2 of 12 reached
     assert "measurably lower" in text and "**not supported**" in text
 
 
 def test_json_safe_writes_no_nan():
-    safe = evaluate.json_safe({"a": float("nan"), "b": [np.inf, 1.0], "c": np.float64(2),
+    safe = report.json_safe({"a": float("nan"), "b": [np.inf, 1.0], "c": np.float64(2),
                                "d": np.bool_(True)})
     assert safe == {"a": None, "b": [None, 1.0], "c": 2.0, "d": True}
     json.dumps(safe, allow_nan=False)
@@ -327,15 +375,15 @@ def test_json_safe_writes_no_nan():
 def test_stage_moments_bracket_the_closest_approach():
     own = straight([0, 0], 0.0, 10.0)                      # north at 10 m/s for 300 s
     buoys = np.tile([[[100.0, 1000.0], [-100.0, 2500.0], [0.0, 9000.0]]], (len(own), 1, 1))
-    track = evaluate.track_from_positions(own, buoys)
-    moments = evaluate.stage_moments(track, {"first": [0], "second": [1], "far": [2]}, lead_s=60)
+    track = episode.track_from_positions(own, buoys)
+    moments = plots.stage_moments(track, {"first": [0], "second": [1], "far": [2]}, lead_s=60)
     assert moments == {"first": (40, 160), "second": (190, 300), "far": None}
 
 
 def test_evaluate_all_keeps_agent_and_family_order(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
-    results = evaluate.evaluate_all([KeepRudder(), Autopilot()], [path, "overtaking"], episodes=1,
+    results = runner.evaluate_all([KeepRudder(), Autopilot()], [path, "overtaking"], episodes=1,
                                     seed=0, prof=QUICK, progress=False)
     assert [(r["agent"], r["family"]) for r in results] == [
         ("keep-rudder", "hand-written"), ("keep-rudder", "overtaking"),
@@ -347,9 +395,9 @@ def test_worker_processes_give_the_same_results(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
     args = (["expert"], [path, "crossing-port"], 2, 5, QUICK)     # expert: no artifact to train
-    serial = evaluate.evaluate_all(*args, progress=False, workers=1)
-    parallel = evaluate.evaluate_all(*args, progress=False, workers=2)
-    assert json.dumps(evaluate.json_safe(parallel)) == json.dumps(evaluate.json_safe(serial))
+    serial = runner.evaluate_all(*args, progress=False, workers=1)
+    parallel = runner.evaluate_all(*args, progress=False, workers=2)
+    assert json.dumps(report.json_safe(parallel)) == json.dumps(report.json_safe(serial))
     assert [r["family"] for r in parallel] == ["hand-written", "crossing-port"]
 
 
@@ -383,7 +431,7 @@ def test_unknown_agent_exits_2_with_one_line(tmp_path, capsys):
 def test_evaluate_command_prints_the_table_and_writes_json(tmp_path, capsys, monkeypatch):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
-    monkeypatch.setattr(evaluate, "load_agent", lambda name, prof=None: Autopilot())
+    monkeypatch.setattr(runner, "load_agent", lambda name, prof=None: Autopilot())
     out = tmp_path / "eval.json"
     assert cli.main(["evaluate", "--agent", "whatever", "--scenario", str(path), "--episodes", "2",
                      "--seed", "3", "--json", str(out)]) == 0

@@ -43,7 +43,8 @@ def test_parallel_same_speed_has_zero_relative_speed():
 
 
 def test_diverging_ships_have_negative_tcpa():
-    # Other 1000 m behind heading south, own heading north: relative position (0, -1000), relative velocity (0, -20): TCPA = -50 s, DCPA = 0 (in the past).
+    # Other 1000 m behind heading south, own heading north: relative position (0, -1000),
+    # relative velocity (0, -20): TCPA = -50 s, DCPA = 0 (in the past).
     d, t = F.cpa([0, 0], 0, 10, [0, -1000], 180, 10)
     assert t == pytest.approx(-50.0)
     assert d == pytest.approx(0.0, abs=1e-9)
@@ -143,3 +144,4 @@ def test_vectorised_observe_equals_per_ship_reference():
         ref = F.observe_reference(rudder[i], own[i], heading[i], 9.26, dest[i],
                                   [(tuple(others[i, j]), oh[i, j], ov[i, j]) for j in range(k)])
         np.testing.assert_allclose(fast[i], ref, rtol=1e-9, atol=1e-6)
+        assert fast[i, 3] == ref[3]  # the max-D_CPA angle exactly

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from conftest import write_dataset
 
 from shipstudy.demos import grading, logs, plots
-
-from conftest import write_dataset
 
 
 def test_mean_and_threshold_edge():

@@ -1,4 +1,4 @@
-"""Tests of shipstudy.irl.maxent: MaxEnt IRL against MDPs whose reward is known (thesis §2.4.3, §4.2.6).
+"""Tests of shipstudy.irl (maxent, alger, problem, metrics) against MDPs whose reward is known (§2.4.3, §4.2.6).
 
 The metrics and the Theano-library variant's update rules are checked against hand arithmetic;
 the fits are checked by what they recover: a linear reward by linear MaxEnt, a reward no linear
@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
-
-from shipstudy.irl import maxent as irl
-from shipstudy.mdp import solvers as mdp
 from mdps import branch
+
+from shipstudy.irl import alger, maxent as irl, metrics, problem
+from shipstudy.mdp import solvers as mdp
 
 STAY, UP, DOWN, WEST, EAST = range(5)
 
@@ -75,24 +75,24 @@ def ring_world():
 
 def test_empirical_svf_and_start_distribution_by_hand():
     demos = np.array([[[0, 1, 9], [2, 0, 9], [2, 1, 9]], [[1, 0, 9], [2, 0, 9], [0, 0, 9]]])
-    np.testing.assert_allclose(irl.empirical_svf(demos, 4), [1.0, 0.5, 1.5, 0.0])  # counts / 2 trajectories
-    np.testing.assert_allclose(irl.empirical_svf(demos, 4, horizon=1), [0.5, 0.5, 0.0, 0.0])
-    np.testing.assert_allclose(irl.start_distribution(demos, 4), [0.5, 0.5, 0.0, 0.0])
+    np.testing.assert_allclose(problem.empirical_svf(demos, 4), [1.0, 0.5, 1.5, 0.0])  # counts / 2 trajectories
+    np.testing.assert_allclose(problem.empirical_svf(demos, 4, horizon=1), [0.5, 0.5, 0.0, 0.0])
+    np.testing.assert_allclose(problem.start_distribution(demos, 4), [0.5, 0.5, 0.0, 0.0])
 
 
 def test_reward_correlation_by_hand():
-    assert irl.reward_correlation([1, 2, 3], [2, 4, 6]) == pytest.approx(1.0)
-    assert irl.reward_correlation([1, 2, 3], [3, 2, 1]) == pytest.approx(-1.0)
+    assert metrics.reward_correlation([1, 2, 3], [2, 4, 6]) == pytest.approx(1.0)
+    assert metrics.reward_correlation([1, 2, 3], [3, 2, 1]) == pytest.approx(-1.0)
     # Centred: (-1, 0, 1) and (-1, 1, 0): dot 1, norms^2 2 and 2 -> 1/2.
-    assert irl.reward_correlation([1, 2, 3], [1, 3, 2]) == pytest.approx(0.5)
-    assert np.isnan(irl.reward_correlation([1, 2, 3], [5, 5, 5]))
+    assert metrics.reward_correlation([1, 2, 3], [1, 3, 2]) == pytest.approx(0.5)
+    assert np.isnan(metrics.reward_correlation([1, 2, 3], [5, 5, 5]))
 
 
 def test_action_agreement_by_hand():
     q = np.array([[0.0, 1.0], [2.0, 1.0], [0.5, 0.5]])  # argmax: 1, 0, 0 (tie -> lowest)
     demos = np.array([[[0, 1], [1, 1], [2, 0], [2, 1]]])  # agree, disagree, agree, disagree
-    assert irl.action_agreement(q, demos) == pytest.approx(0.5)
-    assert irl.action_agreement(np.array([1, 1, 1]), demos) == pytest.approx(0.75)
+    assert metrics.action_agreement(q, demos) == pytest.approx(0.5)
+    assert metrics.action_agreement(np.array([1, 1, 1]), demos) == pytest.approx(0.75)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -123,7 +123,7 @@ def test_log_likelihood_curve_is_the_objective_for_deterministic_dynamics():
     demos = np.array([[[0, 0], [1, 0], [1, 1]], [[0, 1], [2, 0], [2, 0]]])
     fit = irl.maxent_irl(phi, P, demos, 1.0, epochs=1, lr=0.0, seed=3, return_history=True)
     v, _ = mdp.soft_value_iteration(P, fit.reward, 1.0, horizon=3)
-    objective = (irl.empirical_svf(demos, 3) @ fit.reward - irl.start_distribution(demos, 3) @ v[0]) / 3
+    objective = (problem.empirical_svf(demos, 3) @ fit.reward - problem.start_distribution(demos, 3) @ v[0]) / 3
     assert fit.history["log_likelihood"][0] == pytest.approx(objective, rel=1e-6)
 
 
@@ -138,7 +138,7 @@ def test_linear_maxent_recovers_a_linear_reward():
     true = phi @ np.array([1.0, 0.5])
     demos = sample_demos(P, 5.0 * true, gamma, n_traj=48, length=15, seed=1)
     learned = irl.maxent_irl(phi, P, demos, gamma, epochs=80, lr=0.1, seed=0)
-    assert irl.reward_correlation(true, learned) > 0.99
+    assert metrics.reward_correlation(true, learned) > 0.99
     assert mdp.expected_value_difference(P, true, learned, gamma) < 1e-6
 
 
@@ -158,7 +158,7 @@ def test_deep_irl_beats_linear_on_a_nonlinear_reward(ring_world):
     # only tilt the grid, heads for an edge, off the ring, and loses about 7.5 of it.
     assert evd_linear > 3.0
     assert evd_deep < 0.25 * evd_linear
-    assert irl.reward_correlation(true, deep) > irl.reward_correlation(true, linear) + 0.3
+    assert metrics.reward_correlation(true, deep) > metrics.reward_correlation(true, linear) + 0.3
 
 
 def test_deep_irl_with_one_hot_features_finds_the_ring(ring_world):
@@ -227,15 +227,15 @@ def test_alger_update_is_a_sign_step_with_the_penalty_value_subtracted():
     w, b, alpha = torch.tensor([[-0.5]]), torch.tensor([0.2]), torch.tensor([1.5])
     phi, d = torch.tensor([[0.0], [1.0]], dtype=torch.float64), torch.tensor([1.0, -1.0], dtype=torch.float64)
     params = [p.double().requires_grad_() for p in (w, b, alpha)]
-    h, reward = irl._alger_forward(phi, params)
+    h, reward = alger.forward(phi, params)
     np.testing.assert_allclose(reward.detach().numpy(), [1.0, -1.0])  # alpha > 0, h falls with phi
-    irl._alger_step(params, h.detach(), reward, d, 0.01, 0.1, 0.1)
+    alger.step(params, h.detach(), reward, d, 0.01, 0.1, 0.1)
     sign_h = np.sign(1 / (1 + np.exp(-0.2)) - 1 / (1 + np.exp(0.3)))  # h(0) - h(1) > 0
     np.testing.assert_allclose([p.item() for p in params], [-0.5 - 0.01, 0.2 - 0.01, 1.5 + 0.01 * sign_h], atol=1e-6)
     # Without penalties the hidden gradient is 0 and g / (1e-6 + |g|) leaves W and b where they were.
     params = [p.double().requires_grad_() for p in (w, b, alpha)]
-    h, reward = irl._alger_forward(phi, params)
-    irl._alger_step(params, h.detach(), reward, d, 0.01, 0.0, 0.0)
+    h, reward = alger.forward(phi, params)
+    alger.step(params, h.detach(), reward, d, 0.01, 0.0, 0.0)
     np.testing.assert_allclose([p.item() for p in params[:2]], [-0.5, 0.2])
 
 
@@ -247,6 +247,6 @@ def test_alger_value_iteration_stops_when_the_last_state_settles():
     # (1 / (1 - gamma), 0).
     gamma = 0.9
     op = mdp.as_operator(branch())
-    log_policy = irl._alger_policy(op, torch.tensor([0.0, 1.0, 0.0], dtype=torch.float64), gamma, 1e-2)
+    log_policy = alger.log_policy(op, torch.tensor([0.0, 1.0, 0.0], dtype=torch.float64), gamma, 1e-2)
     p_to_1 = 1.0 / (1.0 + np.exp(-(1.0 + gamma)))
     np.testing.assert_allclose(np.exp(log_policy[:, 0].numpy()), [p_to_1, 1 - p_to_1], rtol=1e-12)

@@ -1,4 +1,5 @@
-"""Loading and validating the school's CSV logs: each kind of bad file gives its specific error."""
+"""Loading and validating the school's CSV logs (each kind of bad file gives its specific error), and
+the ``validate`` command that summarises them (:mod:`shipstudy.demos.validate`)."""
 
 from __future__ import annotations
 
@@ -8,13 +9,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import KNOT, simulate_run, write_run
 
 from shipstudy import geo
-from shipstudy.demos import logs
 from shipstudy.__main__ import main
+from shipstudy.demos import logs, validate
 from shipstudy.errors import InputError
-
-from conftest import KNOT, simulate_run, write_run
 
 
 def edit_cell(path: Path, row: int, column: str, value: str) -> None:
@@ -144,6 +144,33 @@ def test_validate_summary(dataset_dir, capsys):
     assert "kept at mean grade >= 7: 2 of 3 runs" in out  # 8.5 and exactly 7 kept, 5.5 not
     assert main(["validate", str(dataset_dir), "--threshold", "8"]) == 0
     assert "kept at mean grade >= 8: 1 of 3 runs" in capsys.readouterr().out
+
+
+def test_summary_counts_by_hand(dataset_dir):
+    # Three runs of 150 samples (times 0..149 s), each with two other vessels logged every second;
+    # mean grades 8.5, 7 and 5.5.
+    dataset = logs.load_dataset(dataset_dir, progress=False)
+    assert validate.summary(dataset) == {
+        "runs": 3, "skipped": 0, "own_rows": 450, "traffic_rows": 900, "vessels_min": 2,
+        "vessels_max": 2, "vessels_total": 6, "duration_min_s": 149.0, "duration_max_s": 149.0,
+        "threshold": 7.0, "kept": 2}
+    assert validate.summary(dataset, threshold=5.5)["kept"] == 3
+    assert validate.summary(dataset, threshold=9.0)["kept"] == 0
+
+
+def test_reading_the_logs_imports_nothing_downstream():
+    """``logs`` is upstream of ``grading`` and the rest of the stage: no import of them, not even
+    one inside a function (the import circle ``grading`` <-> ``logs`` stays gone)."""
+    import ast
+
+    tree = ast.parse(Path(logs.__file__).read_text())
+    imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {f"{n.module}.{a.name}" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)
+                 for a in n.names}
+    downstream = ("shipstudy.demos.", "shipstudy.mdp", "shipstudy.irl", "shipstudy.agents",
+                  "shipstudy.evaluation")
+    assert not [m for m in imported if m and m.startswith(downstream)]
 
 
 def test_projection_and_recomputed_course_speed(dataset_dir):

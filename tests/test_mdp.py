@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from mdps import branch
 
 from shipstudy.mdp import solvers as mdp
-from mdps import branch
 
 LEFT, RIGHT = 0, 1
 STAY, UP, DOWN, WEST, EAST = range(5)
@@ -276,7 +276,8 @@ def test_sparse_and_dense_paths_agree(both_paths):
     for a, b in zip(mdp.maxent_forward_backward(dense, reward, 0.95, start, 25),
                     mdp.maxent_forward_backward(sparse, reward, 0.95, start, 25)):
         np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-12)
-    np.testing.assert_allclose(mdp.policy_value(dense, policy, reward, 0.9), mdp.policy_value(sparse, policy, reward, 0.9))
+    np.testing.assert_allclose(mdp.policy_value(dense, policy, reward, 0.9),
+                               mdp.policy_value(sparse, policy, reward, 0.9))
     other = rng.normal(size=80)
     assert mdp.expected_value_difference(dense, reward, other, 0.9) == pytest.approx(
         mdp.expected_value_difference(sparse, reward, other, 0.9))

@@ -13,13 +13,13 @@ import pandas as pd
 import pytest
 
 import shipstudy  # noqa: F401  (registers the environment)
-from shipstudy import config, features, geo, school
-from shipstudy.sim import charts, maps
+from shipstudy import config, features, geo, school, states
+from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError
-from shipstudy.sim import dynamics, world as W
 from shipstudy.school import generator, students as S, teachers as T, traffic, writer
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import eurogeul
+from shipstudy.sim import charts, dynamics, maps, world as W
 
 SHORT_ROUTE_M = 3000.0
 """Own-ship route of the small test schools [m] (about 330 s)."""
@@ -84,9 +84,10 @@ def test_predicted_features_match_the_reference():
     fast = predicted_features(own, heading, 9.26, dest, group, others, o_heading, o_speed, valid)
     ref = features.observe(np.zeros(G * per), own, heading, np.full(G * per, 9.26), dest,
                            others[group], o_heading[group], o_speed[group], valid[group])
-    np.testing.assert_allclose(fast[:, 0], ref[:, 1], atol=1e-9)
-    np.testing.assert_allclose(fast[:, 1], ref[:, 2], atol=1e-6)
-    assert (fast[:, 2] == ref[:, 3]).mean() > 0.99  # ties within rounding may fall either way
+    # The same compiled kernel as everywhere (tests/test_kernels.py): no tie falls another way.
+    np.testing.assert_array_equal(fast[:, 2], ref[:, 3])
+    np.testing.assert_allclose(fast[:, :2], ref[:, 1:3], rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(states.encode_many(0.0, *fast.T), states.encode_observation(ref))
     assert (ref[:, 2] < features.DCPA_CAP).mean() > 0.2  # the cases are not all trivial
 
 
@@ -226,18 +227,26 @@ def test_runs_follow_the_contract_and_stay_in_the_channel(small_school):
 
 
 def test_the_loader_accepts_the_school(small_school):
-    logs = pytest.importorskip("shipstudy.demos.logs")
     out, _ = small_school
     dataset = logs.load_dataset(out, trajectory_length=100, progress=False)
     assert len(dataset) == 3
 
 
-def test_grades_are_calibrated_on_a_small_school(tmp_path):
-    summary = school.generate(tmp_path / "s", n_runs=16, seed=1, progress=False, route_length_m=8000.0)
-    assert 0.2 <= summary["share_mean_grade_ge_7"] <= 0.85
-    assert summary["runs_not_finished"] == 0
-    grades = np.array([pd.read_csv(d / "Log.csv").iloc[0, 2:].to_numpy(float)
+QUICK_SCHOOL_KEPT = 13
+"""Runs of the quick profile's school (24 runs, seed 0) at mean grade >= 7, as its seed gives them
+(13 of 24, 54 %; the thesis kept 68 of 135, 50 %). A change to the students, the teachers or the
+traffic moves it: check the new share is still like the thesis's, then update it."""
+
+
+def test_the_quick_school_keeps_what_its_seed_gives(tmp_path):
+    prof = config.profile("quick")
+    summary = school.generate(tmp_path / "s", n_runs=prof.n_runs, seed=prof.seed, progress=False)
+    grades = np.array([pd.read_csv(d / "Log.csv")[["grade_teacher_1", "grade_teacher_2"]].to_numpy()[0]
                        for d in sorted((tmp_path / "s").glob("run_*"))])
+    kept = grading.is_kept(grading.mean_grade(grades[:, 0], grades[:, 1]), prof.grade_threshold)
+    assert len(grades) == prof.n_runs and kept.sum() == QUICK_SCHOOL_KEPT
+    assert summary["share_mean_grade_ge_7"] == round(kept.mean(), 3)  # the summary from the files
+    assert summary["runs_not_finished"] == 0
     assert grades.std() > 0.5  # students differ
     assert 1 <= summary["n_runs"] - summary["n_students"] <= 3  # some students sail twice
 

@@ -26,7 +26,8 @@ def test_dcpa_windows(dcpa, expected):
     assert S.decode(S.encode(0, 0, dcpa, 0))[2] == expected
 
 
-@pytest.mark.parametrize("angle, expected", [(-180, -67), (-49.4, -32), (-49.6, -67), (-5.9, 0), (6.1, 12), (22.1, 32), (179, 67)])
+@pytest.mark.parametrize("angle, expected", [(-180, -67), (-49.4, -32), (-49.6, -67), (-5.9, 0), (6.1, 12),
+                                             (22.1, 32), (179, 67)])
 def test_destination_angle_windows(angle, expected):
     assert S.decode(S.encode(0, angle, 2000, 0))[1] == expected
 

@@ -8,14 +8,14 @@ import numpy as np
 import pytest
 
 from shipstudy import config, features, states
-from shipstudy.mdp import transitions as T
+from shipstudy.mdp import coverage as C, sampling, transitions as T
 from shipstudy.sim import dynamics, world as W
 
 # Chi-square critical values at p = 0.001 (standard tables), by degrees of freedom.
 CHI2_999 = {4: 18.467, 6: 22.458}
 
 
-def _foundation(sits: T.Situations):
+def _foundation(sits: sampling.Situations):
     """Features and states before/after one step, by the NumPy foundation on a batched World."""
     world = sits.to_world()
     obs0 = W.observe(world)
@@ -28,15 +28,17 @@ def _foundation(sits: T.Situations):
 
 @pytest.mark.parametrize("design", ["plain", "stratified"])
 def test_kernel_matches_foundation_on_random_situations(design):
-    sits = T.draw_situations(np.random.default_rng(11), 3000, design)
+    sits = sampling.draw_situations(np.random.default_rng(11), 3000, design)
     rng = np.random.default_rng(12)
     sits.yaw_rate = rng.uniform(-1.5, 1.5, len(sits))  # also yaw rates off the sampling rule
     s0, s1, feats = T.transition_states(sits, with_features=True)
     obs0, obs1, r0, r1 = _foundation(sits)
     np.testing.assert_array_equal(s0, r0)
     np.testing.assert_array_equal(s1, r1)
-    np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-7)
-    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-7)
+    # The same arithmetic (shipstudy.kernels): the max-D_CPA angle exactly, the rest to rounding.
+    np.testing.assert_array_equal(feats[..., 3], np.stack([obs0, obs1], axis=1)[..., 3])
+    np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-9)
     assert len(set(r0.tolist())) > 300  # the situations cover many states
 
 
@@ -46,13 +48,14 @@ def test_kernel_matches_foundation_on_edge_situations():
     # further to port (stays at -27).
     dest = np.array([3000.0, 1000.0])
     others = np.array([dest, dest - [3.0, 0.0], dest - [0.0, 7.0]])
-    sits = T.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
+    sits = sampling.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
                              [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
     s0, s1, feats = T.transition_states(sits, with_features=True)
     obs0, obs1, r0, r1 = _foundation(sits)
     np.testing.assert_array_equal(s0, r0)
     np.testing.assert_array_equal(s1, r1)
-    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-9)
     assert (feats[1, 1, 0], feats[1, 0, 0]) == (-27.0, -27.0)
 
 
@@ -65,7 +68,7 @@ def test_clear_water_turn_to_starboard_by_hand():
     # 6 m/s: the own ship pulls away, so TCPA < 0 for every trace heading and each D_CPA is the
     # present distance, above the 4200 m cap: a flat trace, max-D_CPA angle 0.
     others = [[-4900.0, 0.0], [-4800.0, 50.0], [-4800.0, -50.0]]
-    sits = T.make_situations(90.0, 0.75, 5, states.STARBOARD, [4000.0, 0.0], others)
+    sits = sampling.make_situations(90.0, 0.75, 5, states.STARBOARD, [4000.0, 0.0], others)
     s0, s1, feats = T.transition_states(sits, with_features=True)
     assert s0[0] == states.encode(15.0, 0.0, 4200.0, 0.0)
     np.testing.assert_allclose(feats[0, 0], [15.0, 0.0, 4200.0, 0.0], atol=1e-9)
@@ -87,7 +90,7 @@ def test_head_on_meeting_turning_to_port_by_hand():
     # is a V with equal maxima at -20 and +20 deg, and the starboard one wins the tie. The other
     # two ships are 4.8-4.9 km astern, pulling away (capped).
     others = [[0.0, 4500.0], [0.0, -4900.0], [50.0, -4800.0]]
-    sits = T.make_situations(0.0, 0.0, 3, states.PORT, [0.0, 4000.0], others)
+    sits = sampling.make_situations(0.0, 0.0, 3, states.PORT, [0.0, 4000.0], others)
     s0, s1, feats = T.transition_states(sits, with_features=True)
     np.testing.assert_allclose(feats[0, 0], [0.0, 0.0, 0.0, 20.0], atol=1e-6)
     assert s0[0] == states.encode(0.0, 0.0, 0.0, 20.0)
@@ -113,7 +116,7 @@ def test_head_on_meeting_turning_to_port_by_hand():
 
 @pytest.mark.parametrize("design", ["plain", "stratified"])
 def test_fast_and_reference_give_identical_states_on_the_same_samples(design):
-    sits = T.sample_situations(1500, seed=5, design=design)
+    sits = sampling.sample_situations(1500, seed=5, design=design)
     fast = T.transition_states(sits)
     ref = T.reference_states(sits)
     np.testing.assert_array_equal(fast[0], ref[0])
@@ -155,12 +158,12 @@ def test_reference_estimator_agrees_statistically_with_the_fast_one():
 # --- reproducibility -------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("design", [T.DESIGNS["plain"],
-                                    replace(T.DESIGNS["stratified"], pilot_samples=20_000)])
+@pytest.mark.parametrize("design", [sampling.DESIGNS["plain"],
+                                    replace(sampling.DESIGNS["stratified"], pilot_samples=20_000)])
 def test_same_seed_same_counts_whatever_chunk_size_and_threads(design):
-    n = 3 * T.BLOCK_SIZE + 1234
-    one = T.count_transitions(n, 9, design, chunk_size=T.BLOCK_SIZE, n_workers=1, progress=False)
-    two = T.count_transitions(n, 9, design, chunk_size=4 * T.BLOCK_SIZE, n_workers=2, progress=False)
+    n = 3 * sampling.BLOCK_SIZE + 1234
+    one = T.count_transitions(n, 9, design, chunk_size=sampling.BLOCK_SIZE, n_workers=1, progress=False)
+    two = T.count_transitions(n, 9, design, chunk_size=4 * sampling.BLOCK_SIZE, n_workers=2, progress=False)
     np.testing.assert_array_equal(one, two)
     assert one.sum() == n
     # A smaller budget counts the first samples of the larger one.
@@ -207,7 +210,7 @@ def test_rudder_shift_rule_at_the_limits():
 
 
 def test_stratified_destination_angle_is_uniform_over_windows_and_within_them():
-    sits = T.draw_situations(np.random.default_rng(1), 70_000, "stratified")
+    sits = sampling.draw_situations(np.random.default_rng(1), 70_000, "stratified")
     angle = features.destination_angle(np.zeros(2), sits.heading, sits.destination)
     windows = states.feature_windows(0.0, angle, 0.0, 0.0)[:, 1]
     per_window = np.bincount(windows, minlength=7)
@@ -217,10 +220,10 @@ def test_stratified_destination_angle_is_uniform_over_windows_and_within_them():
 
 
 def test_thinning_keeps_rare_states_and_the_share_asked_for():
-    design = T.DESIGNS["stratified"]
+    design = sampling.DESIGNS["stratified"]
     accept = T.acceptance_table(design, seed=0)
     assert accept.shape == (states.N_STATES,) and (accept > 0).all() and (accept <= 1).all()
-    sits = T.sample_situations(50_000, seed=0, design=design)
+    sits = sampling.sample_situations(50_000, seed=0, design=design)
     s0, s1 = T.transition_states(sits, accept=accept)
     kept = s1 >= 0
     assert kept.mean() == pytest.approx(design.keep_rate, abs=0.05)
@@ -231,13 +234,13 @@ def test_thinning_keeps_rare_states_and_the_share_asked_for():
 
 def test_stratified_design_covers_better_and_estimates_the_same_rows():
     # Both knobs reweight by the state alone, so the rows must agree within sampling noise.
-    table, counts = T.compare_designs(300_000, seed=1, progress=False)
+    table, counts = C.compare_designs(300_000, seed=1, progress=False)
     plain, strat = table.loc["plain"], table.loc["stratified"]
     assert strat["samples"] == plain["samples"] == 300_000
     assert strat["pairs_below"] < 0.5 * plain["pairs_below"]
     assert strat["states_below"] < plain["states_below"]
     assert strat["kl_to_uniform"] < 0.5 * plain["kl_to_uniform"]
-    test = T.homogeneity_test(counts["plain"], counts["stratified"], min_samples=30)
+    test = C.homogeneity_test(counts["plain"], counts["stratified"], min_samples=30)
     assert test["pairs"] > 100 and test["p_value"] > 1e-3
 
 
@@ -247,24 +250,24 @@ def test_stratified_design_covers_better_and_estimates_the_same_rows():
 def test_coverage_of_hand_built_counts():
     counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
     counts[np.arange(states.N_STATES), 1, np.arange(states.N_STATES)] = 40  # uniform, keep only
-    cov = T.coverage(counts)
+    cov = C.coverage(counts)
     assert cov["kl_to_uniform"] == pytest.approx(0.0, abs=1e-12)
     assert cov["effective_states"] == pytest.approx(states.N_STATES)
     assert cov["states_below"] == 0 and cov["pairs_below"] == cov["pairs_unsampled"] == 2 * states.N_STATES
     counts[:] = 0
     counts[5, 0, 6] = 100
-    cov = T.coverage(counts)
+    cov = C.coverage(counts)
     assert cov["kl_to_uniform"] == pytest.approx(math.log(states.N_STATES))
     assert cov["effective_states"] == pytest.approx(1.0)
-    table = T.state_table(counts)
+    table = C.state_table(counts)
     assert table.loc[5, "samples"] == 100 and not table.loc[5, "reliable"]
     assert table.loc[5, "worst_row_error"] == np.inf  # actions 1 and 2 never sampled
     counts[5, 1:, 6] = 50
-    table = T.state_table(counts)
+    table = C.state_table(counts)
     assert table.loc[5, "reliable"] and table.loc[5, "worst_row_error"] == 0.0  # certain rows
     counts[5, 2, 7] = 50  # row (5, 2): two next states, 50 each
     expected = 0.5 * 2 * math.sqrt(2 * 0.25 / (math.pi * 100))
-    assert T.state_table(counts).loc[5, "worst_row_error"] == pytest.approx(expected)
+    assert C.state_table(counts).loc[5, "worst_row_error"] == pytest.approx(expected)
 
 
 def test_homogeneity_test_tells_same_from_different_rows():
@@ -279,8 +282,8 @@ def test_homogeneity_test_tells_same_from_different_rows():
         return counts
 
     a, b = sample(p), sample(p)
-    assert T.homogeneity_test(a, b)["p_value"] > 1e-3
-    assert T.homogeneity_test(a, sample(q))["p_value"] < 1e-9
+    assert C.homogeneity_test(a, b)["p_value"] > 1e-3
+    assert C.homogeneity_test(a, sample(q))["p_value"] < 1e-9
 
 
 # --- the stored artifact ----------------------------------------------------------------------------
@@ -289,16 +292,19 @@ def test_homogeneity_test_tells_same_from_different_rows():
 def test_load_or_build_stores_and_reuses_the_counts(tmp_path, monkeypatch):
     monkeypatch.setattr(config, "INTERIM", tmp_path)
     prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
-    P, counts, record = T.load_or_build(prof, verbose=False)
+    arrays, record = T.load_or_build(prof, verbose=False)
+    P, counts = arrays["P"], arrays["counts"]
     assert T.artifact_path(prof).exists() and record["params"]["n_samples"] == 5000
+    assert record["params"]["code"]["module"] == "shipstudy.mdp.transitions"
     assert record["meta"]["n_unsampled_pairs"] == len(T.unsampled_pairs(counts))
     np.testing.assert_array_equal(counts, T.count_transitions(5000, 3, progress=False))
     np.testing.assert_allclose(P.sum(axis=2), 1.0)
     stamp = T.artifact_path(prof).stat().st_mtime_ns
-    P2, counts2, _ = T.load_or_build(prof, verbose=False)
+    again, _ = T.load_or_build(prof, verbose=False)
     assert T.artifact_path(prof).stat().st_mtime_ns == stamp  # loaded, not rebuilt
-    np.testing.assert_array_equal(counts2, counts)
-    np.testing.assert_array_equal(P2, P)
+    np.testing.assert_array_equal(again["counts"], counts)
+    np.testing.assert_array_equal(again["P"], P)
+    np.testing.assert_array_equal(T.load_P(prof, verbose=False), P)
 
 
 def test_bad_budget_is_refused():

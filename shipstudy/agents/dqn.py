@@ -15,7 +15,7 @@ One iteration of :func:`train`:
    (or epsilon-greedy), the temperature falling geometrically from ``temperature_start`` to
    ``temperature_end`` over the first ``exploration_fraction`` of training;
 2. the ``B`` transitions go into the replay buffer, as ``n_step``-step transitions
-   (:class:`NStepCollector`; rows an environment marks with ``info["learn"] = False`` are left
+   (:class:`shipstudy.agents.replay.NStepCollector`; rows an environment marks with ``info["learn"] = False`` are left
    out: the earlier baseline uses this while its autopilot steers);
 3. every ``train_frequency`` environment steps, one gradient step on a minibatch:
    the TD target ``y = G + gamma^n * max_a' Q_target(s', a')`` with ``G`` the discounted
@@ -38,11 +38,12 @@ import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-import pandas as pd
 import torch
 from torch import nn
 from torch.nn import functional as F
 from tqdm.auto import tqdm
+
+from shipstudy.agents.replay import NStepCollector, ReplayBuffer
 
 
 @dataclass
@@ -105,7 +106,7 @@ class DQNConfig:
 
 
 # ---------------------------------------------------------------------------------------------
-# Q-network and replay buffer
+# Q-network
 # ---------------------------------------------------------------------------------------------
 
 
@@ -142,92 +143,6 @@ class QNetwork(nn.Module):
     def greedy(self, obs: np.ndarray) -> np.ndarray:
         """Greedy actions ``(batch,)`` (ties to the lowest action)."""
         return self.q_values(obs).argmax(axis=1)
-
-
-class ReplayBuffer:
-    """A ring buffer of transitions ``(obs, action, reward, next_obs, terminal, discount)`` in NumPy arrays.
-
-    ``reward`` is the discounted sum of the rewards the transition spans and ``discount`` the
-    factor its bootstrap value is multiplied by (``gamma`` for a one-step transition, ``gamma^m``
-    for one of ``m`` steps, see :class:`NStepCollector`).
-    """
-
-    def __init__(self, capacity: int, observation_size: int):
-        self.obs = np.zeros((capacity, observation_size), np.float32)
-        self.next_obs = np.zeros((capacity, observation_size), np.float32)
-        self.actions = np.zeros(capacity, np.int64)
-        self.rewards = np.zeros(capacity, np.float32)
-        self.terminal = np.zeros(capacity, np.float32)
-        self.discount = np.zeros(capacity, np.float32)
-        self.capacity, self.size, self.cursor = capacity, 0, 0
-
-    def add(self, obs, actions, rewards, next_obs, terminal, discount) -> None:
-        """Store a batch of ``n`` transitions (arrays with ``n`` rows)."""
-        n = len(actions)
-        idx = (self.cursor + np.arange(n)) % self.capacity
-        self.obs[idx], self.next_obs[idx], self.actions[idx] = obs, next_obs, actions
-        self.rewards[idx], self.terminal[idx], self.discount[idx] = rewards, terminal, discount
-        self.cursor = (self.cursor + n) % self.capacity
-        self.size = min(self.size + n, self.capacity)
-
-    def sample(self, batch_size: int, rng: np.random.Generator) -> tuple[torch.Tensor, ...]:
-        """A minibatch drawn uniformly with replacement, as torch tensors."""
-        i = rng.integers(0, self.size, batch_size)
-        return tuple(torch.from_numpy(a[i]) for a in
-                     (self.obs, self.actions, self.rewards, self.next_obs, self.terminal, self.discount))
-
-
-class NStepCollector:
-    """Turns the one-step transitions of ``B`` environments into ``n``-step ones (Sutton 1988).
-
-    Each environment keeps its last ``n`` (obs, action) pairs with their discounted return so far
-    ``G`` and discount ``D``. A new reward ``r`` adds ``D * r`` to every pending ``G`` and multiplies
-    ``D`` by ``gamma`` (or by the step's own discount, when the environment gives one). When
-    ``n`` are pending the oldest leaves as the transition
-    ``(obs, action, G, next_obs, terminal=False, D = gamma^n)``; when the episode ends, all pending
-    ones leave with the episode's last observation (and its terminal flag). With ``n = 1`` this
-    is the plain one-step transition.
-    """
-
-    def __init__(self, n: int, gamma: float, n_envs: int, observation_size: int):
-        self.n, self.gamma = int(n), float(gamma)
-        self.obs = np.zeros((self.n, n_envs, observation_size), np.float32)
-        self.actions = np.zeros((self.n, n_envs), np.int64)
-        self.ret = np.zeros((self.n, n_envs))
-        self.disc = np.ones((self.n, n_envs))
-        self.count = np.zeros(n_envs, int)
-
-    def push(self, obs, actions, rewards, next_obs, ended, terminal, learn,
-             discount=None) -> tuple[np.ndarray, ...]:
-        """Add one step of every environment (rows with ``learn`` False are skipped); returns the
-        finished transitions ``(obs, actions, returns, next_obs, terminal, discount)``.
-
-        ``discount`` ``(B,)``, if given, is this step's own discount per environment in place of
-        ``gamma`` (an environment whose steps last several seconds, and may end inside one, says
-        how many: ``gamma_per_second ** seconds``)."""
-        envs = np.flatnonzero(learn)
-        slot = self.count[envs]
-        self.obs[slot, envs], self.actions[slot, envs] = obs[envs], actions[envs]
-        self.ret[slot, envs], self.disc[slot, envs] = 0.0, 1.0
-        self.count[envs] += 1
-        pending = np.arange(self.n)[:, None] < self.count[None, :]
-        self.ret += np.where(pending, self.disc * np.where(learn, rewards, 0.0)[None, :], 0.0)
-        factor = self.gamma if discount is None else np.asarray(discount, float)[None, :]
-        self.disc = np.where(pending & learn[None, :], self.disc * factor, self.disc)
-        out = []
-        flush = np.flatnonzero(learn & ended)  # every pending transition, to the episode's end
-        for j in range(self.n):
-            e = flush[self.count[flush] > j]
-            out.append((self.obs[j, e], self.actions[j, e], self.ret[j, e], next_obs[e], terminal[e],
-                        self.disc[j, e]))
-        self.count[flush] = 0
-        full = np.flatnonzero(learn & ~ended & (self.count == self.n))  # the oldest, n steps on
-        out.append((self.obs[0, full], self.actions[0, full], self.ret[0, full], next_obs[full],
-                    np.zeros(len(full), bool), self.disc[0, full]))
-        for a in (self.obs, self.actions, self.ret, self.disc):
-            a[:, full] = np.roll(a[:, full], -1, axis=0)
-        self.count[full] -= 1
-        return tuple(np.concatenate(parts) for parts in zip(*out))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -483,7 +398,7 @@ def evaluate(policy, env, seed: int) -> dict[str, np.ndarray]:
 
 
 # ---------------------------------------------------------------------------------------------
-# Checkpoints and learning curves
+# Checkpoints
 # ---------------------------------------------------------------------------------------------
 
 
@@ -517,44 +432,3 @@ def curves_from_arrays(arrays: dict[str, np.ndarray], prefix: str) -> dict[str, 
     """The ``episode`` or ``loss`` curves saved by :func:`to_arrays`."""
     return {k[len(prefix) + 1:]: v for k, v in arrays.items() if k.startswith(prefix + "/")}
 
-
-def learning_curves(episodes: dict[str, np.ndarray], n_bins: int = 20) -> pd.DataFrame:
-    """Mean return, success, collision and channel-exit rates of episodes binned by training step.
-
-    Args:
-        episodes: as :attr:`TrainResult.episodes`.
-        n_bins: number of equal step bins.
-
-    Returns:
-        A table with one row per non-empty bin: ``step`` (bin end), ``episodes``, ``return``,
-        ``success``, ``collision``, ``left_channel``.
-    """
-    df = pd.DataFrame({k: episodes[k] for k in ("step", "return", "success", "collided", "left_channel")})
-    if df.empty:
-        return pd.DataFrame(columns=["step", "episodes", "return", "success", "collision", "left_channel"])
-    edges = np.linspace(0, df["step"].max(), n_bins + 1)
-    df["bin"] = np.clip(np.searchsorted(edges, df["step"], side="left"), 1, n_bins)
-    g = df.groupby("bin")
-    out = pd.DataFrame({"step": edges[g.size().index].astype(int), "episodes": g.size().values,
-                        "return": g["return"].mean().values, "success": g["success"].mean().values,
-                        "collision": g["collided"].mean().values, "left_channel": g["left_channel"].mean().values})
-    return out.reset_index(drop=True)
-
-
-def plot_learning_curves(axes, curves: dict[str, pd.DataFrame]) -> None:
-    """Plot return and success / collision rates against training steps, one line per agent.
-
-    Args:
-        axes: two matplotlib axes (return; rates).
-        curves: agent name -> table from :func:`learning_curves`.
-    """
-    ax_ret, ax_rate = axes
-    for name, c in curves.items():
-        ax_ret.plot(c["step"], c["return"], label=name)
-        line, = ax_rate.plot(c["step"], c["success"], label=f"{name}: success")
-        ax_rate.plot(c["step"], c["collision"], ls="--", color=line.get_color(), label=f"{name}: collision")
-    ax_ret.set(xlabel="training steps (simulator seconds)", ylabel="mean episode return", title="return")
-    ax_rate.set(xlabel="training steps (simulator seconds)", ylabel="share of episodes", ylim=(-0.02, 1.02),
-                title="success (solid) and collision (dashed)")
-    ax_ret.legend(fontsize=8)
-    ax_rate.legend(fontsize=7)

@@ -32,9 +32,9 @@ from __future__ import annotations
 import numpy as np
 
 from shipstudy import features
+from shipstudy.agents.vecenv import ShipVecEnv
 from shipstudy.geo import bearing, wrap_relative
 from shipstudy.sim import dynamics, world as W
-from shipstudy.agents.vecenv import ShipVecEnv
 
 RUDDER_ACTIONS = -35.0 + 5.0 * np.arange(15)
 """The 15 absolute rudder angles of the earlier agent [deg, positive to starboard]: -35, -30, ..., 35."""
@@ -184,7 +184,8 @@ class PenttinenVecEnv:
         return closest_ship_state(self.env.world)
 
     def step(self, actions):
-        """One second: the agent's rudder angles ``RUDDER_ACTIONS[actions]`` where in control, the autopilot's elsewhere."""
+        """One second: the agent's rudder angles ``RUDDER_ACTIONS[actions]`` where in control,
+        the autopilot's elsewhere."""
         env, control = self.env, self.in_control
         before = closest_ship_state(env.world)
         rudder = choose_rudder(env.world, control, actions)

@@ -1,6 +1,7 @@
 """The demonstrations stage (thesis §3.1-§3.3): from a folder of CSV runs to expert trajectories.
 
-``logs`` reads and validates the ShipDynamics, Traffic and Log files of each run; ``grading``
-keeps the runs whose mean teacher grade reaches the threshold; ``demonstrations`` turns the kept
+``logs`` reads and validates the ShipDynamics, Traffic and Log files of each run; ``validate`` is
+the command that checks a folder of them and prints what it holds; ``grading`` keeps the runs
+whose mean teacher grade reaches the threshold; ``demonstrations`` turns the kept
 runs into state-action trajectories on the 1715-state grid; ``plots`` draws this stage's figures.
 """

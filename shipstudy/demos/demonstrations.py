@@ -22,8 +22,9 @@ For every kept run (:mod:`shipstudy.demos.grading`):
 The artifact ``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz`` also keeps the per-sample
 continuous features and actions of the kept runs (the behavioural-cloning baseline trains on
 them) and a seeded train/held-out split of the kept runs (the evaluation replays held-out runs).
-Its parameters record the dataset's fingerprint, seed, threshold, mirroring and length, so a
-stale artifact is rebuilt.
+Its parameters record the dataset's fingerprint, seed, threshold, mirroring and length, and the
+code that made it (:mod:`shipstudy.artifacts`), so a stale artifact is rebuilt. :func:`load_or_build`
+is the stage, in the study's one contract: ``(demos, record)``, ``demos`` the arrays above.
 """
 
 from __future__ import annotations
@@ -222,7 +223,8 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
         dataset: the runs of ``dataset_dir`` already loaded (saves reading them again).
 
     Returns:
-        ``(demos, record)``: the arrays of :func:`build` and ``{"params": ..., "meta": ...}``.
+        ``(demos, record)``: the arrays of :func:`build` and ``{"params": ..., "meta": ...}``
+        (``params["code"]``: this module's code and its imports, :mod:`shipstudy.artifacts`).
     """
     prof = prof or config.profile()
     threshold = prof.grade_threshold if threshold is None else float(threshold)

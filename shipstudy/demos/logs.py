@@ -20,11 +20,13 @@ thesis did, its course and speed over ground are recomputed from successive posi
 differences, one-sided at the two ends); the logged COG/SOG are kept beside them. The features of
 the later stages use the logged heading of the own ship (as the simulator's observation does) and
 the recomputed speeds and courses (the other vessels log no heading).
+
+The counts of a dataset and the ``python -m shipstudy validate`` command are in
+:mod:`shipstudy.demos.validate`.
 """
 
 from __future__ import annotations
 
-import argparse
 import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,7 +35,7 @@ import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
 
-from shipstudy import config, geo
+from shipstudy import geo
 from shipstudy.errors import InputError
 from shipstudy.sim.dynamics import RUDDER_LIMIT
 
@@ -478,68 +480,3 @@ def fingerprint(path: Path) -> str:
             if f.is_file():
                 h.update(f.read_bytes())
     return h.hexdigest()
-
-
-# ----------------------------------------------------------------------------------------------
-# Summary and command line
-
-
-def summary(dataset: Dataset, threshold: float = config.Profile.grade_threshold) -> dict:
-    """Counts of a dataset: runs, rows, vessels, durations, runs kept by grade at ``threshold``."""
-    from shipstudy.demos import grading
-
-    table = grading.grade_table(dataset, threshold)
-    durations = np.array([r.duration_s for r in dataset.runs])
-    vessels = np.array([len(r.vessel_ids) for r in dataset.runs])
-    return {
-        "runs": len(dataset.runs),
-        "skipped": len(dataset.skipped),
-        "own_rows": int(sum(r.n_samples for r in dataset.runs)),
-        "traffic_rows": int(sum(len(r.traffic) for r in dataset.runs)),
-        "vessels_min": int(vessels.min()),
-        "vessels_max": int(vessels.max()),
-        "vessels_total": int(vessels.sum()),
-        "duration_min_s": float(durations.min()),
-        "duration_max_s": float(durations.max()),
-        "threshold": float(threshold),
-        "kept": int(table["kept"].sum()),
-    }
-
-
-def summary_text(dataset: Dataset, threshold: float = config.Profile.grade_threshold) -> str:
-    """The summary as the few lines the ``validate`` command prints."""
-    s = summary(dataset, threshold)
-    lines = [f"skipped {k.run_id}: {k.reason}" for k in dataset.skipped]
-    if dataset.skipped:
-        lines.append(f"skipped {s['skipped']} of {s['runs'] + s['skipped']} runs")
-    lines += [
-        f"dataset {dataset.path}: {s['runs']} valid runs",
-        f"rows: {s['own_rows']} own-ship, {s['traffic_rows']} traffic",
-        f"vessels per run: {s['vessels_min']}-{s['vessels_max']} ({s['vessels_total']} in all)",
-        f"duration: {s['duration_min_s']:.0f}-{s['duration_max_s']:.0f} s",
-        f"kept at mean grade >= {s['threshold']:g}: {s['kept']} of {s['runs']} runs",
-    ]
-    return "\n".join(lines)
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """Arguments of ``python -m shipstudy validate``."""
-    parser.add_argument("dir", nargs="?", type=Path, default=None,
-                        help="dataset folder (default: the profile's data/raw/school-PROFILE)")
-    parser.add_argument("--skip-bad", action="store_true",
-                        help="leave bad runs out, reporting each, instead of stopping at the first")
-    parser.add_argument("--threshold", type=float, default=None,
-                        help="mean grade a run needs to be kept (default: the profile's, 7)")
-    parser.add_argument("--trajectory-length", type=int, default=None,
-                        help="samples per trajectory; shorter runs are bad (default: the profile's)")
-
-
-def run(args: argparse.Namespace) -> int:
-    """Validate a dataset folder and print its summary; bad input raises :class:`InputError`."""
-    prof = config.profile()
-    path = args.dir if args.dir is not None else config.raw_dir(prof)
-    length = args.trajectory_length or prof.trajectory_length
-    threshold = prof.grade_threshold if args.threshold is None else args.threshold
-    dataset = load_dataset(path, skip_bad=args.skip_bad, trajectory_length=length, progress=False)
-    print(summary_text(dataset, threshold))
-    return 0

@@ -1,5 +1,8 @@
 """The evaluation stage (thesis §5.3-§5.4): agents sailed on scenario families and measured.
 
-``families`` generates seeded scenario variants, ``colregs`` finds and judges encounters,
-``evaluate`` runs episodes and aggregates their metrics into the study's tables and figures.
+``families`` generates seeded scenario variants, ``colregs`` finds and judges encounters in a
+recorded track, ``metrics`` measures one episode, ``stats`` aggregates episodes with confidence
+intervals, ``runner`` sails agents on families, ``report`` makes the tables and the reading of the
+thesis's claims, ``plots`` the thesis's figures 5.5 and 5.6, ``cli`` the ``evaluate`` command.
+Episodes themselves are recorded by :mod:`shipstudy.sim.episode`.
 """

@@ -41,16 +41,13 @@ judged (``None``).
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from shipstudy import features
 from shipstudy.geo import bearing, wrap_relative
 from shipstudy.sim import dynamics
-
-if TYPE_CHECKING:  # pragma: no cover
-    from shipstudy.evaluation.evaluate import Track
+from shipstudy.sim.episode import Track
 
 HEAD_ON_TOLERANCE_DEG = 6.0
 """Courses within this of reciprocal make a head-on encounter (rule 14's "nearly reciprocal") [deg]."""
@@ -184,7 +181,7 @@ def crossed_ahead(own_pos, other_pos, other_heading) -> bool:
     return bool(np.any(along[crossing + 1] > 0))
 
 
-def _onset(track: "Track", k: int) -> int | None:
+def _onset(track: Track, k: int) -> int | None:
     """First step at which ship ``k`` is a risk of collision (see the module docstring), or None."""
     dcpa, tcpa = features.cpa(track.own_pos, track.own_heading, track.own_speed,
                               track.others_pos[:, k], track.others_heading[:, k],
@@ -208,7 +205,7 @@ def _judge(kind: str, distance: float, passed: str, acted: bool, side: str | Non
     return None
 
 
-def encounter_with(track: "Track", k: int) -> Encounter | None:
+def encounter_with(track: Track, k: int) -> Encounter | None:
     """The encounter with other ship ``k`` in a track, or None if she was never a risk of collision."""
     start = _onset(track, k)
     if start is None:
@@ -230,7 +227,7 @@ def encounter_with(track: "Track", k: int) -> Encounter | None:
                      _judge(kind, float(dist[cpa]), passed, acted, side, ahead) if resolved else None)
 
 
-def encounters(track: "Track") -> list[Encounter]:
+def encounters(track: Track) -> list[Encounter]:
     """Every encounter of an episode: one per other ship that became a risk of collision."""
     found = (encounter_with(track, k) for k in range(track.others_pos.shape[1]) if track.valid[k])
     return [e for e in found if e is not None]

@@ -13,18 +13,21 @@ thesis could not do:
 * **agreement**: how often the learned reward's optimal policy picks the expert's action on
   held-out expert runs; and the same over the experts' rudder changes only (``turns``), since
   most expert samples are "keep" and a policy that always keeps already agrees on most.
+
+The stage (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build` returns
+``({"reward": reward}, record)`` for one :class:`FitSettings`; :func:`fit_all` does it for several.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, asdict
+from dataclasses import asdict, dataclass
 
 import numpy as np
 import pandas as pd
 
 from shipstudy import artifacts, config, states
 from shipstudy.demos import demonstrations
-from shipstudy.irl import maxent as irl
+from shipstudy.irl import maxent as irl, metrics, problem
 from shipstudy.mdp import solvers as mdp, transitions
 from shipstudy.school import groundtruth
 
@@ -73,7 +76,7 @@ def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = Non
         progress: bool = True) -> irl.IRLResult:
     """Fit a reward on the profile's expert demonstrations (training runs only) and its ``P``."""
     prof = prof or config.profile()
-    P, _, _ = transitions.load_or_build(prof)
+    P = transitions.load_P(prof)
     demos, _ = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
     train = demonstrations.select(demos, "train")
     phi = _features(settings.representation)
@@ -92,15 +95,23 @@ def artifact_name(settings: FitSettings) -> str:
             f"-thr{thr}.npz")
 
 
-def load_or_build_reward(prof: config.Profile | None = None, settings: FitSettings = FitSettings(),
-                         progress: bool = True) -> tuple[np.ndarray, dict]:
-    """The learned reward ``(N_STATES,)`` and its record, fitted once per profile and settings.
+def load_or_build(prof: config.Profile | None = None, settings: FitSettings = FitSettings(),
+                  progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+    """The learned reward of one fit setting, fitted once per profile and settings.
 
-    The record's ``params`` hold the settings, the profile's budgets and the upstream artifacts'
-    parameters, so a change anywhere upstream refits; ``meta`` holds the training curves.
+    Args:
+        prof: run profile (default ``$PROFILE``): its IRL epochs, horizon and seed.
+        settings: the fit's hyper-parameters.
+        progress: show the fit's progress bar.
+
+    Returns:
+        ``(arrays, record)``: ``arrays["reward"]`` ``(n_states,)``; the record's ``params`` hold
+        the settings, the profile's budgets, the upstream artifacts' parameters (their code
+        included) and this stage's code, so a change anywhere upstream refits; ``meta`` holds
+        the training curves.
     """
     prof = prof or config.profile()
-    _, _, p_record = transitions.load_or_build(prof, verbose=False)
+    _, p_record = transitions.load_or_build(prof, verbose=False)
     _, d_record = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
     params = {"stage": "reward", "format": FORMAT, "settings": asdict(settings), "epochs": prof.irl_epochs,
               "horizon": prof.irl_horizon, "seed": prof.seed, "transitions": p_record["params"],
@@ -110,18 +121,16 @@ def load_or_build_reward(prof: config.Profile | None = None, settings: FitSettin
         result = fit(settings, prof, progress)
         return {"reward": result.reward}, {"history": result.history}
 
-    arrays, record = artifacts.load_or_build(config.processed_path(artifact_name(settings), prof),
-                                             params, build)
-    return arrays["reward"], record
+    return artifacts.load_or_build(config.processed_path(artifact_name(settings), prof), params, build)
 
 
 def fit_all(fits: dict[str, FitSettings], prof: config.Profile | None = None,
             progress: bool = True) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
-    """:func:`load_or_build_reward` for each named setting: ``(rewards, training histories)``."""
+    """:func:`load_or_build` for each named setting: ``(rewards, training histories)``."""
     rewards, histories = {}, {}
     for name, settings in fits.items():
-        rewards[name], record = load_or_build_reward(prof, settings, progress)
-        histories[name] = record["meta"]["history"]
+        arrays, record = load_or_build(prof, settings, progress)
+        rewards[name], histories[name] = arrays["reward"], record["meta"]["history"]
     return rewards, histories
 
 
@@ -160,11 +169,10 @@ def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
     nothing), which set the scale of the EVD.
     """
     prof = prof or config.profile()
-    P, _, _ = transitions.load_or_build(prof, verbose=False)
-    op = mdp.as_operator(P)
+    op = mdp.as_operator(transitions.load_P(prof, verbose=False))
     demos, _ = demonstrations.load_or_build(prof, mirror=False)
     held, train = demonstrations.select(demos, "held_out"), demonstrations.select(demos, "train")
-    start = irl.start_distribution(held, states.N_STATES)
+    start = problem.start_distribution(held, states.N_STATES)
     true = groundtruth.reward_vector()
     v_best = start @ mdp.policy_value(op, mdp.optimal_policy(op, true, gamma), true, gamma)
     policies = {name: mdp.optimal_policy(op, r, gamma) for name, r in rewards.items()}
@@ -176,55 +184,10 @@ def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
         r = rewards.get(name)
         rows.append({"reward": name,
                      "EVD": float(v_best - start @ mdp.policy_value(op, policy, true, gamma)),
-                     "correlation": irl.reward_correlation(true, r) if r is not None and np.std(r) > 0 else np.nan,
-                     "agreement (held-out)": irl.action_agreement(policy, held),
+                     "correlation": metrics.reward_correlation(true, r) if r is not None and np.std(r) > 0 else np.nan,
+                     "agreement (held-out)": metrics.action_agreement(policy, held),
                      "agreement on turns": _turn_agreement(policy, held)})
     return pd.DataFrame(rows).set_index("reward")
-
-
-def reward_views(reward: np.ndarray) -> dict[str, np.ndarray]:
-    """The thesis's three views of a reward (fig. 5.4): the mean over the other features of
-    rudder x destination angle ``(7, 7)``, rudder x D_CPA ``(7, 7)`` and rudder x max-D_CPA angle ``(7, 5)``."""
-    grid = np.asarray(reward).reshape(states.SHAPE)
-    return {"destination angle": grid.mean(axis=(2, 3)), "D_CPA": grid.mean(axis=(1, 3)),
-            "max-D_CPA angle": grid.mean(axis=(1, 2))}
-
-
-def plot_reward_views(reward: np.ndarray, title: str = "", axes=None):
-    """Draw the three views of :func:`reward_views` as images (rudder on the vertical axis)."""
-    import matplotlib.pyplot as plt
-
-    if axes is None:
-        fig, axes = plt.subplots(1, 3, figsize=(15, 3.8), dpi=100)
-        fig.subplots_adjust(wspace=0.45)
-    values = dict(zip(["destination angle", "D_CPA", "max-D_CPA angle"],
-                      [states.DEST_ANGLE_VALUES, states.DCPA_VALUES, states.MAX_DCPA_ANGLE_VALUES]))
-    for ax, (name, image) in zip(axes, reward_views(reward).items()):
-        im = ax.imshow(image, origin="lower", cmap="viridis", aspect="auto")
-        ax.set_xticks(range(len(values[name])), [f"{v:g}" for v in values[name]])
-        ax.set_yticks(range(7), [f"{v:g}" for v in states.RUDDER_VALUES])
-        ax.set_xlabel(name + (" [m]" if name == "D_CPA" else " [deg]"))
-        ax.set_ylabel("rudder [deg]")
-        ax.figure.colorbar(im, ax=ax, fraction=0.046)
-    axes[0].figure.suptitle(title)
-    return axes[0].figure
-
-
-def plot_training_curves(histories: dict[str, dict], axes=None):
-    """Visitation gap and demo log-likelihood per epoch, one line per fit."""
-    import matplotlib.pyplot as plt
-
-    if axes is None:
-        fig, axes = plt.subplots(1, 2, figsize=(11, 3.5), dpi=100)
-    for name, h in histories.items():
-        axes[0].plot(h["epoch"], h["svf_gap"], label=name)
-        axes[1].plot(h["epoch"], h["log_likelihood"], label=name)
-    axes[0].set_ylabel("visitation gap  sum|mu_demo - E[mu]| / T")
-    axes[1].set_ylabel("demo log-likelihood per step")
-    for ax in axes:
-        ax.set_xlabel("epoch")
-        ax.legend()
-    return axes[0].figure
 
 
 def sensitivity(prof: config.Profile | None = None, thresholds=(6.0, 7.0, 8.0),
@@ -234,10 +197,10 @@ def sensitivity(prof: config.Profile | None = None, thresholds=(6.0, 7.0, 8.0),
     rewards, sizes = {}, {}
     for mirror in (True, False):
         for thr in thresholds:
-            s = FitSettings(mirror=mirror, threshold=thr)
-            rewards[f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"], _ = load_or_build_reward(prof, s, progress)
+            name = f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"
+            rewards[name] = load_or_build(prof, FitSettings(mirror=mirror, threshold=thr), progress)[0]["reward"]
             demos, _ = demonstrations.load_or_build(prof, mirror=mirror, threshold=thr)
-            sizes[f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"] = len(demonstrations.select(demos, "train"))
+            sizes[name] = len(demonstrations.select(demos, "train"))
     table = recovery(rewards, prof).drop(index=["zero reward", "tabular BC", "always keep"])
     table.insert(0, "training trajectories", pd.Series(sizes))
     return table

@@ -1,8 +1,8 @@
 """Figures of the transition-matrix audit (thesis §4.2.4): coverage, state distribution, rows of P.
 
 Every function takes arrays from :mod:`shipstudy.mdp.transitions` (``counts`` and ``P`` of shape
-``(n_states, n_actions, n_states)``) and returns a matplotlib figure; saving is
-:func:`shipstudy.demos.plots.save`'s job.
+``(n_states, n_actions, n_states)``) and returns a matplotlib figure;
+:func:`shipstudy.plotting.save_figure` saves it.
 
 The 1715 states are drawn as a 49 x 35 image: rows are (rudder, destination angle) windows,
 columns (D_CPA, max-D_CPA angle) windows, in state-index order (:mod:`shipstudy.states`).
@@ -14,10 +14,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from shipstudy import states
-from shipstudy.mdp import transitions
+from shipstudy.mdp import coverage
+from shipstudy.plotting import DPI
 
-DPI = 100
-"""Figure resolution [dots per inch], kept modest so notebooks stay small."""
 ANNOTATE_FROM = 0.02
 """Smallest probability written beside its cell in :func:`plot_rows`."""
 GRID = (states.SHAPE[0] * states.SHAPE[1], states.SHAPE[2] * states.SHAPE[3])
@@ -45,7 +44,7 @@ def _grid_axes(ax) -> None:
     ax.set_xlabel("D_CPA [m] (max-D_CPA angle inside each band)")
 
 
-def plot_coverage(counts_by_design: dict, threshold: int = transitions.RELIABLE_SAMPLES):
+def plot_coverage(counts_by_design: dict, threshold: int = coverage.RELIABLE_SAMPLES):
     """Histogram of samples per (state, action) pair for each design, the threshold marked.
 
     Args:
@@ -87,7 +86,7 @@ def plot_state_distribution(counts_by_design: dict):
     for name, counts in counts_by_design.items():
         per_state = counts.sum(axis=(1, 2)).astype(float)
         share = np.sort(per_state / per_state.sum())[::-1]
-        cov = transitions.coverage(counts)
+        cov = coverage.coverage(counts)
         ax.plot(np.arange(1, share.size + 1), share, lw=1.5,
                 label=f"{name}: KL to uniform {cov['kl_to_uniform']:.2f} nats, "
                       f"{cov['effective_states']:.0f} effective states")
@@ -104,7 +103,7 @@ def plot_marginals(counts_by_design: dict):
     """Share of samples in each window of each feature, one bar group per design."""
     fig, axes = plt.subplots(1, 4, figsize=(13, 3.2), dpi=DPI)
     names = list(counts_by_design)
-    tables = {n: transitions.feature_marginals(c) for n, c in counts_by_design.items()}
+    tables = {n: coverage.feature_marginals(c) for n, c in counts_by_design.items()}
     for ax, feature, values in zip(axes, states.FEATURE_NAMES, states.FEATURE_VALUES):
         x = np.arange(len(values))
         width = 0.8 / len(names)

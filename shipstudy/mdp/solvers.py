@@ -214,7 +214,8 @@ def _policy_internal(policy, op: TransitionOperator) -> torch.Tensor:
     if p.shape == (op.n_states,) and np.issubdtype(p.dtype, np.integer):
         p = np.eye(op.n_actions)[p]
     if p.shape[-2:] != (op.n_states, op.n_actions) or p.ndim not in (2, 3):
-        raise ValueError(f"policy shape {p.shape} is not (n_states,), (n_states, n_actions) or (T, n_states, n_actions)")
+        raise ValueError(f"policy shape {p.shape} is not (n_states,), (n_states, n_actions) "
+                         "or (T, n_states, n_actions)")
     return torch.as_tensor(p, dtype=op.dtype).transpose(-1, -2)
 
 

@@ -1,10 +1,11 @@
-"""The transition matrix ``P[s, a, s']`` from random one-second simulator steps, and how reliable it is.
+"""The transition matrix ``P[s, a, s']`` estimated from random one-second simulator steps.
 
 Thesis §4.2.4. The thesis estimated the probability of moving from state ``s`` to state ``s'``
 under action ``a`` by counting tens of millions of random one-second steps of the simulator,
 and noted that rarely visited states get unreliable probabilities. This module does the same
-sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`), keeps a slow per-sample
-reference built from the foundation's :class:`~shipstudy.sim.world.World`, and audits coverage.
+sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`) and keeps a slow
+per-sample reference built from the foundation's :class:`~shipstudy.sim.world.World`; how well the
+samples cover the states is audited in :mod:`shipstudy.mdp.coverage`.
 
 **Sampling design** (one sample = one situation, one action, one step):
 
@@ -33,10 +34,11 @@ window changes in most samples.
 counts therefore do not depend on the chunk size or the number of threads, and the samples of a
 smaller budget are the first ones of a larger budget.
 
-**Coverage** (the thesis's third difficulty): :func:`coverage` and :func:`state_table` count
-samples per state and per pair against :data:`RELIABLE_SAMPLES`; :data:`DESIGNS` holds the plain
-design and a stratified one that raises the coverage of rare states without biasing ``P``
-(see :class:`SamplingDesign`).
+**Designs**: :data:`DESIGNS` holds the plain design and a stratified one that raises the coverage
+of rare states without biasing ``P`` (see :class:`SamplingDesign`).
+
+**The stage** (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build` returns
+``({"P": P, "counts": counts}, record)``; :func:`load_P` is its short form for ``P`` alone.
 """
 
 from __future__ import annotations
@@ -44,31 +46,26 @@ from __future__ import annotations
 import os
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict
 
 import numpy as np
-import pandas as pd
 
 from shipstudy import artifacts, config, states
-from shipstudy.errors import InputError
-from shipstudy.geo import bearing, wrap_heading
+from shipstudy.mdp.sampling import (
+    BLOCK_SIZE,
+    HALF_WIDTH,
+    MIN_DEST_DISTANCE,
+    N_SHIPS,
+    SEED_STREAM,
+    SamplingDesign,
+    Situations,
+    as_design,
+    block_situations,
+)
 from shipstudy.sim import dynamics, scenario, world as W
 
-HALF_WIDTH = 5000.0
-"""Half the side of the sampling square [m]; the own ship sits at its centre."""
-N_SHIPS = 3
-"""Other ships in each sampled situation."""
-MIN_DEST_DISTANCE = 2000.0
-"""Smallest distance from the own ship to its destination [m] (as ``scenario.random_encounter``)."""
-BLOCK_SIZE = 16_384
-"""Samples per random-number block; a block's numbers depend only on (seed, block index)."""
 CHUNK_SIZE = 1 << 19
 """Default samples per batched kernel call (bounds memory: about 100 B per sample)."""
-SEED_STREAM = 4
-"""This stage's key in the seeds derived from the study's seed (``SeedSequence`` spawn key)."""
-RELIABLE_SAMPLES = 30
-"""Samples a pair ``(s, a)`` needs for its row to count as reliable. With ``n`` samples each
-probability of the row has a standard error of at most ``0.5 / sqrt(n)``: 0.09 at 30."""
 PILOT_STREAM = 1004
 """Spawn key of the pilot run that sets the thinning of the stratified design (see
 :func:`acceptance_table`), kept apart from the samples that are counted."""
@@ -76,180 +73,6 @@ SAMPLER_VERSION = 1
 """Bumped whenever the sampling changes, so that stored matrices are rebuilt."""
 UNSAMPLED_RULE = "rudder-shift"
 """Name of the rule for never-sampled pairs (recorded with the artifact)."""
-
-
-@dataclass(frozen=True)
-class SamplingDesign:
-    """How the starting situations are drawn. The default is the thesis's plain design.
-
-    A different starting distribution changes ``P[s, a, :]`` only through the distribution of
-    the situations *within* the windows of ``s``: ``P`` is the average of the one-step outcome
-    over that within-state distribution. Any reweighting that depends on the state ``s`` alone
-    leaves the within-state distribution, and so ``P``, unchanged. Both knobs below are of that
-    kind, so the stratified design estimates the same ``P`` as the plain one, with more samples
-    where the plain one has few (:func:`row_differences` checks it). Placing ships on purpose
-    (say, on collision courses) would not be: it changes which encounters fill a D_CPA window.
-    """
-
-    name: str = "plain"
-    """Name of the design, used in artifact names."""
-    stratify_destination: bool = False
-    """Draw the destination-angle window uniformly (7 windows), then the angle uniformly inside
-    it, and set the heading from it; the plain heading is uniform, which gives the angle a
-    uniform distribution too, but puts 36 % of samples in each of the two outer windows and
-    3 % in the centre one. The within-window distribution is uniform either way."""
-    keep_rate: float = 1.0
-    """State-based thinning: a sample in state ``s`` is kept with probability
-    ``min(1, tau / p(s))``, ``p`` the state distribution of a pilot run, ``tau`` set so that
-    this share of samples is kept; the frequent states are thinned, the rare ones all kept.
-    1 = no thinning. The budget counts kept samples; the candidates cost about half a sample."""
-    pilot_samples: int = 200_000
-    """Samples of the pilot run that estimates ``p`` for the thinning."""
-
-
-DESIGNS = {
-    "plain": SamplingDesign(),
-    "stratified": SamplingDesign("stratified", stratify_destination=True, keep_rate=0.25),
-}
-"""The designs compared by the audit: the thesis's, and one stratified towards rare states."""
-
-
-def _design(design: str | SamplingDesign) -> SamplingDesign:
-    if isinstance(design, SamplingDesign):
-        return design
-    try:
-        return DESIGNS[design]
-    except KeyError:
-        raise InputError(f"unknown sampling design {design!r}: choose one of {sorted(DESIGNS)}") from None
-
-
-# ---------------------------------------------------------------------------------------------
-# Situations
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass
-class Situations:
-    """``n`` sampled situations and actions. The own ship is at the origin at 9.26 m/s; the other
-    ships at 6.0 m/s steer at the own ship's destination."""
-
-    heading: np.ndarray
-    """Own headings ``(n,)`` [deg clockwise from north]."""
-    yaw_rate: np.ndarray
-    """Own yaw rates ``(n,)`` [deg/s, positive turning to starboard]."""
-    rudder_index: np.ndarray
-    """Own rudder windows ``(n,)`` int in 0..6 (values :data:`shipstudy.states.RUDDER_VALUES`)."""
-    action: np.ndarray
-    """Actions ``(n,)`` int: 0 port, 1 keep, 2 starboard."""
-    destination: np.ndarray
-    """Own destinations ``(n, 2)`` [m]."""
-    others_pos: np.ndarray
-    """Other ships' positions ``(n, N_SHIPS, 2)`` [m]."""
-    u: np.ndarray
-    """Uniform draws in [0, 1) ``(n,)`` for the state-based thinning (unused without)."""
-
-    def __len__(self) -> int:
-        return self.heading.shape[0]
-
-    def take(self, index) -> "Situations":
-        """The situations at ``index`` (int array or slice)."""
-        return Situations(**{f.name: getattr(self, f.name)[index] for f in fields(self)})
-
-    @staticmethod
-    def concatenate(parts: list["Situations"]) -> "Situations":
-        return Situations(**{f.name: np.concatenate([getattr(p, f.name) for p in parts])
-                             for f in fields(Situations)})
-
-    def to_world(self) -> W.World:
-        """The situations as a foundation :class:`~shipstudy.sim.world.World` of ``n`` situations."""
-        n = len(self)
-        delta = self.destination[:, None, :] - self.others_pos
-        return W.make_world(
-            np.zeros((n, 2)), self.heading, dynamics.OWN_SPEED, self.destination,
-            others_pos=self.others_pos, others_heading=bearing(delta[..., 0], delta[..., 1]),
-            others_speed=dynamics.OTHER_SPEED,
-            others_dest=np.broadcast_to(self.destination[:, None, :], self.others_pos.shape),
-            own_rudder=states.RUDDER_VALUES[self.rudder_index], own_yaw_rate=self.yaw_rate)
-
-    def next_rudder(self) -> np.ndarray:
-        """Rudder angle ``(n,)`` [deg] held over the step: the window the action moves to."""
-        return states.RUDDER_VALUES[states.next_rudder_index(self.rudder_index, self.action)]
-
-
-def make_situations(heading, yaw_rate, rudder_index, action, destination, others_pos,
-                    u=None) -> Situations:
-    """Situations from plain values (scalars or lists for one situation, arrays for several).
-
-    Args: as the fields of :class:`Situations`; ``u`` defaults to 0 (kept by any thinning).
-    """
-    heading = np.atleast_1d(np.asarray(heading, float))
-    n = heading.shape[0]
-    return Situations(heading, np.broadcast_to(np.asarray(yaw_rate, float), (n,)).copy(),
-                      np.broadcast_to(np.asarray(rudder_index, int), (n,)).copy(),
-                      np.broadcast_to(np.asarray(action, int), (n,)).copy(),
-                      np.asarray(destination, float).reshape(n, 2),
-                      np.asarray(others_pos, float).reshape(n, N_SHIPS, 2),
-                      np.zeros(n) if u is None else np.broadcast_to(np.asarray(u, float), (n,)).copy())
-
-
-def _draw_destinations(rng: np.random.Generator, n: int) -> np.ndarray:
-    """Destinations ``(n, 2)`` uniform in the square, at least MIN_DEST_DISTANCE away (rejection)."""
-    dest = rng.uniform(-HALF_WIDTH, HALF_WIDTH, (n, 2))
-    redo = np.flatnonzero(np.hypot(dest[:, 0], dest[:, 1]) < MIN_DEST_DISTANCE)
-    while redo.size:
-        dest[redo] = rng.uniform(-HALF_WIDTH, HALF_WIDTH, (redo.size, 2))
-        redo = redo[np.hypot(dest[redo, 0], dest[redo, 1]) < MIN_DEST_DISTANCE]
-    return dest
-
-
-def _stratified_headings(rng: np.random.Generator, destination: np.ndarray) -> np.ndarray:
-    """Headings ``(n,)`` whose destination angle has a uniformly drawn window, uniform inside it."""
-    values = states.DEST_ANGLE_VALUES
-    centre = len(values) // 2
-    half = values[centre:]
-    bounds = np.concatenate([[0.0], (half[1:] + half[:-1]) / 2.0, [180.0]])  # of |angle|
-    window = rng.integers(0, len(values), destination.shape[0])
-    k = np.abs(window - centre)
-    magnitude = rng.uniform(bounds[k], bounds[k + 1])
-    angle = np.where(window == centre, rng.uniform(-bounds[1], bounds[1], window.size),
-                     np.sign(window - centre) * magnitude)
-    return wrap_heading(bearing(destination[:, 0], destination[:, 1]) - angle)
-
-
-def draw_situations(rng: np.random.Generator, n: int,
-                    design: str | SamplingDesign = "plain") -> Situations:
-    """``n`` random situations and actions of a sampling design, drawn in a fixed order from ``rng``."""
-    design = _design(design)
-    destination = _draw_destinations(rng, n)
-    heading = (_stratified_headings(rng, destination) if design.stratify_destination
-               else rng.uniform(0.0, 360.0, n))
-    rudder_index = rng.integers(0, len(states.RUDDER_VALUES), n)
-    yaw_rate = dynamics.NOMOTO_K * states.RUDDER_VALUES[rudder_index] * rng.uniform(0.0, 1.0, n)
-    action = rng.integers(0, states.N_ACTIONS, n)
-    others_pos = rng.uniform(-HALF_WIDTH, HALF_WIDTH, (n, N_SHIPS, 2))
-    return Situations(heading, yaw_rate, rudder_index, action, destination, others_pos,
-                      rng.uniform(0.0, 1.0, n))
-
-
-def block_rng(seed: int, block: int, stream: int = SEED_STREAM) -> np.random.Generator:
-    """The random generator of sample block ``block``: depends only on ``(seed, stream, block)``."""
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream, block)))
-
-
-def block_situations(seed: int, block: int, design: str | SamplingDesign = "plain",
-                     stream: int = SEED_STREAM) -> Situations:
-    """The :data:`BLOCK_SIZE` situations of one block."""
-    return draw_situations(block_rng(seed, block, stream), BLOCK_SIZE, design)
-
-
-def sample_situations(n_samples: int, seed: int, design: str | SamplingDesign = "plain",
-                      first: int = 0) -> Situations:
-    """Samples ``first .. first + n_samples - 1`` of a seed's sequence, whatever blocks they span."""
-    b0, b1 = first // BLOCK_SIZE, -(-(first + n_samples) // BLOCK_SIZE)
-    sits = Situations.concatenate([block_situations(seed, b, design) for b in range(b0, b1)])
-    start = first - b0 * BLOCK_SIZE
-    return sits.take(slice(start, start + n_samples))
-
 
 # ---------------------------------------------------------------------------------------------
 # One step: fast kernel and per-sample reference
@@ -347,7 +170,7 @@ def acceptance_table(design: str | SamplingDesign, seed: int) -> np.ndarray:
     estimates the state distribution ``p``; ``accept = min(1, tau / p)`` with ``tau`` chosen so
     that the pilot would keep ``keep_rate`` of its samples; states the pilot never saw are kept.
     """
-    design = _design(design)
+    design = as_design(design)
     if design.keep_rate >= 1.0:
         return np.ones(states.N_STATES)
     pilot = SamplingDesign(design.name + "-pilot", design.stratify_destination)
@@ -391,6 +214,22 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
     return flat.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES), block * BLOCK_SIZE
 
 
+def count_with_candidates(n_samples: int, seed: int, design: str | SamplingDesign = "plain",
+                          chunk_size: int = CHUNK_SIZE, n_workers: int | None = None,
+                          progress: bool = True) -> tuple[np.ndarray, int]:
+    """:func:`count_transitions` and the number of candidate samples drawn for it.
+
+    Returns:
+        ``(counts, candidates)``: counts as :func:`count_transitions`; candidates whole blocks,
+        more than ``n_samples`` under a thinning design (the pilot run not included).
+    """
+    if not 0 <= n_samples < 2**31:
+        raise ValueError(f"n_samples must be in [0, 2**31), got {n_samples}")
+    design = as_design(design)
+    accept = acceptance_table(design, seed) if design.keep_rate < 1.0 else None
+    return _count(n_samples, seed, design, chunk_size, n_workers, progress, accept=accept)
+
+
 def count_transitions(n_samples: int, seed: int, design: str | SamplingDesign = "plain",
                       chunk_size: int = CHUNK_SIZE, n_workers: int | None = None,
                       progress: bool = True) -> np.ndarray:
@@ -408,11 +247,7 @@ def count_transitions(n_samples: int, seed: int, design: str | SamplingDesign = 
     Returns:
         ``counts`` ``(n_states, n_actions, n_states)`` int32.
     """
-    if not 0 <= n_samples < 2**31:
-        raise ValueError(f"n_samples must be in [0, 2**31), got {n_samples}")
-    design = _design(design)
-    accept = acceptance_table(design, seed) if design.keep_rate < 1.0 else None
-    return _count(n_samples, seed, design, chunk_size, n_workers, progress, accept=accept)[0]
+    return count_with_candidates(n_samples, seed, design, chunk_size, n_workers, progress)[0]
 
 
 def fallback_next_state() -> np.ndarray:
@@ -475,7 +310,7 @@ def artifact_params(n_samples: int, seed: int, design: str | SamplingDesign = "p
     """Everything that determines the counts (recorded beside the artifact)."""
     return {
         "stage": "transitions", "sampler_version": SAMPLER_VERSION, "n_samples": int(n_samples),
-        "seed": int(seed), "design": asdict(_design(design)), "block_size": BLOCK_SIZE,
+        "seed": int(seed), "design": asdict(as_design(design)), "block_size": BLOCK_SIZE,
         "seed_stream": SEED_STREAM, "half_width_m": HALF_WIDTH, "n_ships": N_SHIPS,
         "min_dest_distance_m": MIN_DEST_DISTANCE, "own_speed_mps": dynamics.OWN_SPEED,
         "other_speed_mps": dynamics.OTHER_SPEED, "pilot_stream": PILOT_STREAM,
@@ -485,11 +320,28 @@ def artifact_params(n_samples: int, seed: int, design: str | SamplingDesign = "p
 
 def artifact_path(prof: config.Profile | None = None, design: str | SamplingDesign = "plain"):
     """Where the counts of a profile and design are stored (``data/interim/PROFILE/...``)."""
-    return config.interim_path(f"transitions-{_design(design).name}.npz", prof)
+    return config.interim_path(f"transitions-{as_design(design).name}.npz", prof)
+
+
+def _build(n_samples: int, seed: int, design: SamplingDesign, verbose: bool) -> tuple[dict, dict]:
+    """The stored arrays (the nonzero counts, sparse) and the build's meta."""
+    import numba
+
+    t0 = time.perf_counter()
+    counts, candidates = count_with_candidates(n_samples, seed, design, progress=verbose)
+    seconds = time.perf_counter() - t0
+    flat = counts.reshape(-1)
+    index = np.flatnonzero(flat).astype(np.int32)
+    meta = {"seconds": seconds, "samples_per_second": n_samples / max(seconds, 1e-9),
+            "candidates": candidates, "threads": numba.get_num_threads(),
+            "load_average_1min": os.getloadavg()[0],
+            "n_unsampled_pairs": int(len(unsampled_pairs(counts))), "n_nonzero": int(index.size)}
+    return {"count_index": index, "count_value": flat[index]}, meta
 
 
 def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
-                  n_samples: int | None = None, verbose: bool = True):
+                  n_samples: int | None = None,
+                  verbose: bool = True) -> tuple[dict[str, np.ndarray], dict]:
     """The profile's transition matrix, estimated once and stored with its counts and parameters.
 
     Args:
@@ -497,251 +349,26 @@ def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesi
             (full: 20 million, quick: 1 million) and ``seed`` are used.
         design: sampling design (default the thesis's plain one).
         n_samples: overrides the profile's budget.
-        verbose: say when it builds.
+        verbose: say when it builds, with a progress bar.
 
     Returns:
-        ``(P, counts, record)``: ``P`` float64 and ``counts`` int32 of shape
-        ``(n_states, n_actions, n_states)``; ``record`` has ``params`` and ``meta`` (seconds,
-        samples per second, never-sampled pairs).
+        ``(arrays, record)``: ``arrays["P"]`` float64 and ``arrays["counts"]`` int32, both
+        ``(n_states, n_actions, n_states)``; ``record`` has ``params`` (:func:`artifact_params`
+        and the code, :mod:`shipstudy.artifacts`) and ``meta`` (seconds, samples per second,
+        candidates, never-sampled pairs).
     """
     prof = prof or config.profile()
     n = prof.n_transition_samples if n_samples is None else int(n_samples)
-
-    def build():
-        import numba
-
-        t0 = time.perf_counter()
-        d = _design(design)
-        accept = acceptance_table(d, prof.seed) if d.keep_rate < 1.0 else None
-        counts, candidates = _count(n, prof.seed, d, progress=verbose, accept=accept)
-        seconds = time.perf_counter() - t0
-        flat = counts.reshape(-1)
-        index = np.flatnonzero(flat).astype(np.int32)
-        meta = {"seconds": seconds, "samples_per_second": n / max(seconds, 1e-9),
-                "candidates": candidates, "threads": numba.get_num_threads(),
-                "load_average_1min": os.getloadavg()[0],
-                "n_unsampled_pairs": int(len(unsampled_pairs(counts))), "n_nonzero": int(index.size)}
-        return {"count_index": index, "count_value": flat[index]}, meta
-
-    arrays, record = artifacts.load_or_build(artifact_path(prof, design),
-                                             artifact_params(n, prof.seed, design), build, verbose)
+    d = as_design(design)
+    stored, record = artifacts.load_or_build(artifact_path(prof, d), artifact_params(n, prof.seed, d),
+                                             lambda: _build(n, prof.seed, d, verbose), verbose)
     counts = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
-    counts[arrays["count_index"]] = arrays["count_value"]
+    counts[stored["count_index"]] = stored["count_value"]
     counts = counts.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES)
-    return transition_matrix(counts), counts, record
+    return {"P": transition_matrix(counts), "counts": counts}, record
 
 
-# ---------------------------------------------------------------------------------------------
-# Coverage audit
-# ---------------------------------------------------------------------------------------------
-
-
-def expected_row_error(counts: np.ndarray) -> np.ndarray:
-    """Expected total-variation error of each estimated row, ``(n_states, n_actions)``.
-
-    From the normal approximation of the multinomial: ``E|p_hat - p| ~ sqrt(2 p (1 - p) / (pi n))``
-    per entry, summed over ``s'`` and halved, with the estimate in place of ``p``. NaN for pairs
-    never sampled. It is an optimistic figure for small ``n`` (unseen next states count zero).
-    """
-    counts = np.asarray(counts, float)
-    n = counts.sum(axis=2)
-    p = counts / np.maximum(n, 1)[..., None]
-    err = 0.5 * np.sqrt(2.0 * p * (1.0 - p) / (np.pi * np.maximum(n, 1)[..., None])).sum(axis=2)
-    return np.where(n > 0, err, np.nan)
-
-
-def state_table(counts: np.ndarray, threshold: int = RELIABLE_SAMPLES) -> pd.DataFrame:
-    """One row per state: its window values, samples per action, and whether its rows are reliable.
-
-    Returns:
-        DataFrame indexed by state with columns rudder, dest_angle, dcpa, max_dcpa_angle,
-        samples, share, samples_port / samples_keep / samples_starboard, min_pair_samples,
-        reliable (every action has at least ``threshold`` samples), worst_row_error
-        (:func:`expected_row_error`, largest over the actions; inf if one was never sampled).
-    """
-    pair = np.asarray(counts).sum(axis=2)
-    table = pd.DataFrame(states.decode_many(np.arange(states.N_STATES)), columns=states.FEATURE_NAMES)
-    table.index.name = "state"
-    table["samples"] = pair.sum(axis=1)
-    table["share"] = table["samples"] / max(int(pair.sum()), 1)
-    for a, name in enumerate(states.ACTION_NAMES):
-        table[f"samples_{name}"] = pair[:, a]
-    table["min_pair_samples"] = pair.min(axis=1)
-    table["reliable"] = table["min_pair_samples"] >= threshold
-    table["worst_row_error"] = np.where(pair > 0, expected_row_error(counts), np.inf).max(axis=1)
-    return table
-
-
-def rarest_states(counts: np.ndarray, k: int = 10, visited_only: bool = True) -> pd.DataFrame:
-    """The ``k`` states with the fewest samples (by default among those sampled at least once)."""
-    table = state_table(counts)
-    if visited_only:
-        table = table[table["samples"] > 0]
-    return table.sort_values(["samples", "min_pair_samples"], kind="stable").head(k)
-
-
-def coverage(counts: np.ndarray, threshold: int = RELIABLE_SAMPLES) -> dict:
-    """Summary numbers of how well the samples cover the states and pairs.
-
-    Returns:
-        dict: samples, states_visited, states_below (states with fewer than ``threshold``
-        samples), pairs_unsampled, pairs_below (pairs with fewer than ``threshold``),
-        kl_to_uniform (KL divergence of the state distribution from uniform, nats),
-        effective_states (``exp`` of its entropy), min_pair_samples, median_pair_samples,
-        worst_row_error (largest :func:`expected_row_error` of a sampled pair).
-    """
-    pair = np.asarray(counts).sum(axis=2)
-    per_state = pair.sum(axis=1)
-    total = max(int(per_state.sum()), 1)
-    q = per_state[per_state > 0] / total
-    entropy = float(-(q * np.log(q)).sum())
-    return {
-        "samples": int(per_state.sum()),
-        "states_visited": int((per_state > 0).sum()),
-        "states_below": int((per_state < threshold).sum()),
-        "pairs_unsampled": int((pair == 0).sum()),
-        "pairs_below": int((pair < threshold).sum()),
-        "kl_to_uniform": float(np.log(states.N_STATES) - entropy),
-        "effective_states": float(np.exp(entropy)),
-        "min_pair_samples": int(pair.min()),
-        "median_pair_samples": float(np.median(pair)),
-        "worst_row_error": float(np.nanmax(expected_row_error(counts), initial=0.0)),
-    }
-
-
-def pairs_below(counts_by_design: dict, thresholds=(30, 100, 300, 1000)) -> pd.DataFrame:
-    """Number of (state, action) pairs with fewer samples than each threshold, one row per design."""
-    return pd.DataFrame({name: {f"< {t}": int((counts.sum(axis=2) < t).sum()) for t in thresholds}
-                         for name, counts in counts_by_design.items()}).T
-
-
-def describe_transitions(sits: Situations) -> pd.DataFrame:
-    """Features, windows and states before and after the step of a few situations, one row each."""
-    s, s_next, feats = transition_states(sits, with_features=True)
-    table = {}
-    for when, k in (("before", 0), ("after", 1)):
-        for j, name in enumerate(states.FEATURE_NAMES):
-            table[f"{name} {when}"] = feats[:, k, j]
-    table["action"] = [states.ACTION_NAMES[a] for a in sits.action]
-    table["s"], table["s_next"] = s, s_next
-    table["state before"] = [tuple(float(v) for v in states.decode(i)) for i in s]
-    table["state after"] = [tuple(float(v) for v in states.decode(i)) for i in s_next]
-    return pd.DataFrame(table)
-
-
-def row_table(P: np.ndarray, counts: np.ndarray, state: int, action: int, k: int = 5) -> pd.DataFrame:
-    """The ``k`` most likely next states of ``P[state, action, :]`` with their window values and counts."""
-    order = np.argsort(-P[state, action], kind="stable")[:k]
-    order = order[P[state, action, order] > 0]
-    table = pd.DataFrame(states.decode_many(order), columns=states.FEATURE_NAMES, index=order)
-    table.index.name = "next state"
-    table["probability"] = P[state, action, order]
-    table["samples"] = counts[state, action, order]
-    return table
-
-
-def coverage_table(counts_by_design: dict, records: dict | None = None,
-                   threshold: int = RELIABLE_SAMPLES) -> pd.DataFrame:
-    """The :func:`coverage` numbers of several estimates side by side, one row per design.
-
-    Args:
-        counts_by_design: design name -> counts.
-        records: optional design name -> artifact record (adds the build's seconds and candidates).
-    """
-    rows = []
-    for name, counts in counts_by_design.items():
-        meta = (records or {}).get(name, {}).get("meta", {})
-        rows.append({"design": name, **coverage(counts, threshold),
-                     **{k: meta[k] for k in ("candidates", "seconds") if k in meta}})
-    return pd.DataFrame(rows).set_index("design")
-
-
-def feature_marginals(counts: np.ndarray) -> pd.DataFrame:
-    """Share of samples in each window of each feature (long form: feature, value, share)."""
-    per_state = np.asarray(counts).sum(axis=(1, 2)).reshape(states.SHAPE)
-    total = max(per_state.sum(), 1)
-    rows = []
-    for k, (name, values) in enumerate(zip(states.FEATURE_NAMES, states.FEATURE_VALUES)):
-        axes = tuple(j for j in range(4) if j != k)
-        for v, share in zip(values, per_state.sum(axis=axes) / total):
-            rows.append({"feature": name, "value": v, "share": share})
-    return pd.DataFrame(rows)
-
-
-def row_differences(counts_a: np.ndarray, counts_b: np.ndarray,
-                    min_samples: int = 1000) -> pd.DataFrame:
-    """How far two estimates' rows are apart, on pairs well sampled in both.
-
-    For every pair with at least ``min_samples`` samples in both, the total-variation distance
-    between the two rows, and the distance sampling noise alone would give (the two
-    :func:`expected_row_error` figures, combined in quadrature).
-
-    Returns:
-        DataFrame indexed by (state, action) with n_a, n_b, tv, noise.
-    """
-    na, nb = np.asarray(counts_a).sum(axis=2), np.asarray(counts_b).sum(axis=2)
-    s, a = np.nonzero((na >= min_samples) & (nb >= min_samples))
-    pa = counts_a[s, a] / na[s, a][:, None]
-    pb = counts_b[s, a] / nb[s, a][:, None]
-    noise = np.hypot(expected_row_error(counts_a)[s, a], expected_row_error(counts_b)[s, a])
-    return pd.DataFrame({"state": s, "action": a, "n_a": na[s, a], "n_b": nb[s, a],
-                         "tv": 0.5 * np.abs(pa - pb).sum(axis=1), "noise": noise}
-                        ).set_index(["state", "action"])
-
-
-def compare_designs(n_samples: int, seed: int, designs=("plain", "stratified"),
-                    threshold: int = RELIABLE_SAMPLES, progress: bool = True):
-    """Coverage of several sampling designs at the same budget.
-
-    Returns:
-        ``(table, counts)``: a DataFrame with one row per design (the :func:`coverage` numbers,
-        the candidates drawn and the seconds it took, pilot included) and a dict design name ->
-        counts.
-    """
-    rows, all_counts = [], {}
-    for design in designs:
-        d = _design(design)
-        t0 = time.perf_counter()
-        accept = acceptance_table(d, seed) if d.keep_rate < 1.0 else None
-        all_counts[d.name], candidates = _count(n_samples, seed, d, progress=progress,
-                                                accept=accept)
-        rows.append({"design": d.name, **coverage(all_counts[d.name], threshold),
-                     "candidates": candidates, "seconds": time.perf_counter() - t0})
-    return pd.DataFrame(rows).set_index("design"), all_counts
-
-
-def homogeneity_test(counts_a: np.ndarray, counts_b: np.ndarray, min_samples: int = 100,
-                     min_expected: float = 5.0) -> dict:
-    """Chi-square test that two estimates have the same rows ``P[s, a, :]`` (e.g. two designs).
-
-    For every pair with at least ``min_samples`` samples in both, the 2 x k contingency table of
-    next states (next states with an expected count below ``min_expected`` in either estimate
-    pooled into one column, dropped if still below); the statistics and degrees of freedom are
-    summed over the pairs. The p-value uses the Wilson-Hilferty normal approximation of the
-    chi-square distribution (good for the hundreds of degrees of freedom here).
-
-    Returns:
-        dict: pairs (tested), chi2, dof, z (standard normal score), p_value.
-    """
-    import math
-
-    na, nb = counts_a.sum(axis=2), counts_b.sum(axis=2)
-    chi2, dof, pairs = 0.0, 0, 0
-    for s, a in zip(*np.nonzero((na >= min_samples) & (nb >= min_samples))):
-        table = np.stack([counts_a[s, a], counts_b[s, a]]).astype(float)
-        table = table[:, table.sum(axis=0) > 0]
-        expected = table.sum(axis=1, keepdims=True) * table.sum(axis=0) / table.sum()
-        small = expected.min(axis=0) < min_expected
-        table = np.column_stack([table[:, ~small], table[:, small].sum(axis=1)])
-        expected = table.sum(axis=1, keepdims=True) * table.sum(axis=0) / table.sum()
-        table, expected = table[:, expected.min(axis=0) >= min_expected], \
-            expected[:, expected.min(axis=0) >= min_expected]
-        if table.shape[1] < 2:
-            continue
-        chi2 += float(((table - expected) ** 2 / expected).sum())
-        dof += table.shape[1] - 1
-        pairs += 1
-    if dof == 0:
-        return {"pairs": pairs, "chi2": 0.0, "dof": 0, "z": 0.0, "p_value": 1.0}
-    z = ((chi2 / dof) ** (1 / 3) - (1 - 2 / (9 * dof))) / math.sqrt(2 / (9 * dof))
-    return {"pairs": pairs, "chi2": chi2, "dof": dof, "z": z, "p_value": 0.5 * math.erfc(z / math.sqrt(2))}
+def load_P(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
+           n_samples: int | None = None, verbose: bool = True) -> np.ndarray:
+    """``P[s, a, s']`` ``(n_states, n_actions, n_states)`` of :func:`load_or_build`, alone."""
+    return load_or_build(prof, design, n_samples, verbose)[0]["P"]

@@ -12,8 +12,8 @@ of :mod:`shipstudy.school.groundtruth`:
 * :mod:`~shipstudy.school.perception`: the features of predicted situations, compiled;
 * :mod:`~shipstudy.school.teachers`: the two teachers' grades;
 * :mod:`~shipstudy.school.writer`: the CSV files;
-* :mod:`~shipstudy.school.generator`: all of it together, :func:`generate` and
-  :func:`ensure_dataset`.
+* :mod:`~shipstudy.school.generator`: all of it together, :func:`generate`, and the stage
+  :func:`load_or_build` (``ensure_dataset`` for the folder alone).
 
 Command line: ``python -m shipstudy generate-data --out DIR [--runs 135] [--seed 0]``.
 """
@@ -25,12 +25,19 @@ import time
 
 from shipstudy import config
 from shipstudy.errors import InputError
-from shipstudy.school.generator import (GENERATOR_VERSION, MANIFEST, ensure_dataset, generate,
-                                        summary_text)
+from shipstudy.school.generator import (
+    GENERATOR_VERSION,
+    MANIFEST,
+    ensure_dataset,
+    generate,
+    load_or_build,
+    summary_text,
+)
 from shipstudy.school.students import Skill, StudentController, best_student_skill, sample_skill
 
 __all__ = ["GENERATOR_VERSION", "MANIFEST", "Skill", "StudentController", "add_arguments",
-           "best_student_skill", "ensure_dataset", "generate", "run", "sample_skill", "summary_text"]
+           "best_student_skill", "ensure_dataset", "generate", "load_or_build", "run", "sample_skill",
+           "summary_text"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

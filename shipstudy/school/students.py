@@ -33,9 +33,9 @@ import numpy as np
 
 from shipstudy import geo
 from shipstudy.school import groundtruth
-from shipstudy.sim import dynamics, world as W
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
+from shipstudy.sim import dynamics, world as W
 
 CANDIDATES_DEG = np.array([-25.0, -15.0, -8.0, -3.0, 0.0, 3.0, 8.0, 15.0, 25.0])
 """Candidate rudder commands [deg, positive to starboard]."""

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from shipstudy.sim import dynamics
 from shipstudy.school.route import Route
+from shipstudy.sim import dynamics
 
 START_ALONG_M = (600.0, 900.0)
 """Range of the own ship's start along the route [m] (inside the west cut)."""

@@ -241,7 +241,7 @@ def map_text(section: ChannelSection, chart: Path | str = DEFAULT_CHART,
         "name: eurogeul",
         "source: >-",
         f"  Chart '{Path(chart).name}' (Dutch North Sea shipping areas 2021), feature '{FEATURE}'",
-        f"  (the Eurogeul deep-water route into Rotterdam), its eastern polygon of",
+        "  (the Eurogeul deep-water route into Rotterdam), its eastern polygon of",
         f"  {section.n_source_vertices} vertices cut between two cross lines perpendicular to the route",
         f"  and simplified by Douglas-Peucker with a tolerance of {tolerance:g} m. "
         f"Chart origin: {ORIGIN}.",

@@ -12,7 +12,6 @@ A map file ``shipstudy/maps/NAME.yaml`` holds::
 from __future__ import annotations
 
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 import yaml

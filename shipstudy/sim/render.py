@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import os
 
-import numpy as np
 import matplotlib
+import numpy as np
 
 if "MPLBACKEND" not in os.environ:  # headless by default; keep an explicit choice (Jupyter's inline)
     matplotlib.use("Agg", force=False)

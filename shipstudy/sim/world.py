@@ -8,7 +8,7 @@ world with ``B = 1``; the transition sampling and the school step large batches.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 

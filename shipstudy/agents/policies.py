@@ -1,0 +1,156 @@
+"""The study's agents as policies: what each one does at the helm, given its trained parts (thesis §4.1.2, §4.2.3).
+
+Every agent has ``name``, ``discrete``, ``reset(env)`` and ``act(observation, env) -> action``,
+the contract of :mod:`shipstudy.sim.episode` (which plays them): ``discrete`` agents return a
+Discrete(3) rudder-window action (port, keep, starboard), the others a rudder angle [deg,
+positive to starboard]. The trained parts (networks, tables) come from
+:mod:`shipstudy.agents.registry`, which builds each agent by name.
+
+==================  =================================================================  ===============
+class               what it is                                                          acts by
+==================  =================================================================  ===============
+:class:`Autopilot`  P-D heading autopilot towards the destination                      rudder [deg]
+:class:`QAgent`     a trained Q-network, greedy every ``decision_interval`` seconds    3 actions
+:class:`TabularAgent`  a policy over the 1715 discrete states                          3 actions
+:class:`BCAgent`    behavioural cloning: draws from a classifier's action probabilities  3 actions
+:class:`PenttinenAgent`  the earlier baseline: its Q-network in risk, autopilot otherwise  rudder [deg]
+:class:`ExpertAgent`  the school's best student model at the helm                      rudder [deg]
+==================  =================================================================  ===============
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from shipstudy import states
+from shipstudy.agents import penttinen
+from shipstudy.agents.dqn import QNetwork
+from shipstudy.sim.episode import episode_rng
+
+
+class Agent:
+    """Base class: ``act`` returns a Discrete(3) action (``discrete``) or a rudder angle [deg]."""
+
+    name: str = "agent"
+    discrete: bool = True
+
+    def reset(self, env) -> None:
+        """Called at the start of every episode (after ``env.reset``)."""
+
+    def act(self, observation: np.ndarray, env=None) -> int | float:
+        """The action for an observation ``(4,)`` (``env``: the environment, for agents that look)."""
+        raise NotImplementedError
+
+
+class Autopilot(Agent):
+    """Heading autopilot towards the destination: P-D on the heading error
+    (:func:`shipstudy.agents.penttinen.autopilot_rudder`).
+
+    Reads the yaw rate from ``env.unwrapped.world`` (taken as 0 without an env).
+    """
+
+    name, discrete = "autopilot", False
+
+    def __init__(self, kp: float = penttinen.AUTOPILOT_KP, kd: float = penttinen.AUTOPILOT_KD,
+                 limit: float = penttinen.AUTOPILOT_LIMIT):
+        self.kp, self.kd, self.limit = kp, kd, limit
+
+    def act(self, observation, env=None) -> float:
+        yaw_rate = 0.0 if env is None else float(env.unwrapped.world.own_yaw_rate[0])
+        return float(penttinen.autopilot_rudder(observation[1], yaw_rate, self.kp, self.kd, self.limit))
+
+
+class QAgent(Agent):
+    """A trained Q-network acting greedily every ``decision_interval`` steps, keeping the rudder between."""
+
+    def __init__(self, q_network: QNetwork, decision_interval: int = 1, name: str = "irl-dqn"):
+        self.q_network, self.decision_interval, self.name = q_network, int(decision_interval), name
+        self.t = 0
+
+    def reset(self, env) -> None:
+        self.t = 0
+
+    def act(self, observation, env=None) -> int:
+        decide = self.t % self.decision_interval == 0
+        self.t += 1
+        return int(self.q_network.greedy(np.asarray(observation)[None])[0]) if decide else states.KEEP
+
+
+class TabularAgent(Agent):
+    """A policy ``(N_STATES,)`` over the 1715 states, acting on the state the observation falls in."""
+
+    def __init__(self, policy: np.ndarray, name: str):
+        self.policy, self.name = np.asarray(policy, int), name
+
+    def act(self, observation, env=None) -> int:
+        return int(self.policy[int(states.encode_observation(observation))])
+
+
+class BCAgent(Agent):
+    """Behavioural cloning: actions drawn from the classifier's expert-action probabilities.
+
+    The experts keep the rudder in more than 99 % of their seconds, so the single most likely
+    action is "keep" almost everywhere and a greedy clone would never steer; drawn from the
+    cloned probabilities, rudder changes come as often as the experts' (``greedy=True`` for argmax).
+    Each episode draws from :func:`shipstudy.sim.episode.episode_rng` (the environment's seed).
+    """
+
+    name = "bc"
+
+    def __init__(self, classifier: QNetwork, seed: int = 0, greedy: bool = False):
+        self.classifier, self.greedy = classifier, greedy
+        self.rng = np.random.default_rng(seed)
+
+    def reset(self, env) -> None:
+        self.rng = episode_rng(env)
+
+    def probabilities(self, observation) -> np.ndarray:
+        """Cloned action probabilities ``(3,)`` of one observation (softmax of the logits)."""
+        logits = self.classifier.q_values(np.asarray(observation)[None])[0].astype(float)
+        p = np.exp(logits - logits.max())
+        return p / p.sum()
+
+    def act(self, observation, env=None) -> int:
+        p = self.probabilities(observation)
+        return int(p.argmax()) if self.greedy else int(self.rng.choice(len(p), p=p))
+
+
+class PenttinenAgent(Agent):
+    """The earlier baseline: its Q-network's rudder angle in risk situations, the autopilot otherwise."""
+
+    name, discrete = "penttinen", False
+
+    def __init__(self, q_network: QNetwork):
+        self.q_network = q_network
+
+    def act(self, observation, env=None) -> float:
+        if env is None:
+            raise ValueError("the penttinen agent reads the other ships from env.unwrapped.world: pass env")
+        world = env.unwrapped.world
+        control = penttinen.risk(world)
+        action = self.q_network.greedy(penttinen.closest_ship_state(world)) if control[0] else np.zeros(1, int)
+        return float(penttinen.choose_rudder(world, control, action)[0])
+
+
+class ExpertAgent(Agent):
+    """The school's best student model at the helm (:class:`shipstudy.school.StudentController`).
+
+    Each episode's student draws from :func:`shipstudy.sim.episode.episode_rng`.
+    """
+
+    name, discrete = "expert", False
+
+    def __init__(self, seed: int = 0):
+        self.rng = np.random.default_rng(seed)
+        self.controller = None
+
+    def reset(self, env) -> None:
+        from shipstudy import school
+
+        self.rng = episode_rng(env)
+        self.controller = school.StudentController(school.best_student_skill(), self.rng)
+
+    def act(self, observation, env=None) -> float:
+        if self.controller is None:
+            self.reset(env)
+        return self.controller.control(env)

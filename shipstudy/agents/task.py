@@ -1,0 +1,284 @@
+"""The ship DQNs' task: training situations, reward, decisions, validation and held-out scores (thesis §4.2.2-§4.2.3).
+
+Episodes are random open-water encounters (:func:`shipstudy.agents.vecenv.encounter`: destination
+2-5 km away, 0-3 converging ships) and channel situations from the school's training runs
+(:class:`shipstudy.agents.vecenv.ChannelSituations`, in the Eurogeul). The reward is the learned
+reward of the discrete state the continuous observation falls in, plus the out-of-channel penalty
+(§4.2.2), nothing else. MaxEnt IRL learns a reward only up to an additive constant and a positive
+scale; the DQN sees it scaled to ``[-1, 0]`` over the 1715 states (:func:`dqn_reward`). Collision
+and channel exit are absorbing: the ship stays, as it were, in the worst state for ever (value
+``-1 / (1 - gamma)``), so that no ending is better than any state, whatever the constant. Arrival
+and the step limit end an episode without being absorbing (bootstrapped), as the tabular MDP the
+reward was learned on has no terminal state. The agent decides every ``decision_interval``
+seconds (:class:`shipstudy.agents.vecenv.DecisionInterval`).
+
+A training keeps the network that validates best on :data:`VALIDATION_SEED`'s episodes (drawn
+like the training ones) and is then scored on fresh encounters from :data:`EVAL_SEED`
+(:func:`evaluate_encounters`). The earlier baseline (:mod:`shipstudy.agents.penttinen`) trains
+on the same situations with its own reward and one decision per second (:func:`train_penttinen`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
+
+from shipstudy import config, states
+from shipstudy.agents import dqn, penttinen, vecenv
+
+SEED_STREAM = 6
+"""Stream number mixed with the profile seed for the agents' training."""
+DQN_N_STEP = 3
+"""Decisions of real reward per TD target of the ship DQNs."""
+VALIDATION_SEED = 2_024_002
+"""Seed of the validation episodes: drawn like the training episodes, from other generators, and
+apart from the held-out encounters the results are reported on (:data:`EVAL_SEED`)."""
+EVAL_SEED = 2_024_001
+"""Seed of the held-out evaluation encounters (training draws from other generators)."""
+
+
+@dataclass(frozen=True)
+class ShipTask:
+    """What the ship DQNs are trained on (see the module docstring)."""
+
+    decision_interval: int = 5
+    """Seconds per decision of the agent (the rudder moves at most one window per decision)."""
+    gamma: float = 0.995
+    """Discount per second (per decision: ``gamma ** decision_interval``): a horizon of about 200 s,
+    the time of a turn and a crossing."""
+    channel_penalty: float = -1.0
+    """Reward on leaving the channel, in units of the scaled reward's range (thesis §4.2.2)."""
+    channel_share: float = 0.3
+    """Share of training episodes that are channel situations (when the school's runs exist)."""
+    max_vessels: int = 3
+    """Most other ships of a random encounter."""
+    n_envs: int = 32
+    """Environments stepped as one batch."""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def ship_task(prof: config.Profile) -> ShipTask:
+    """The task of the ship DQNs under a profile (its share of channel situations from the profile)."""
+    return ShipTask(channel_share=float(prof.channel_share))
+
+
+def training_seed(prof: config.Profile) -> int:
+    """The agents' base training seed, derived from the profile's seed and :data:`SEED_STREAM`."""
+    return int(np.random.SeedSequence([prof.seed, SEED_STREAM]).generate_state(1)[0])
+
+
+# --- the environment: reward per state, situations ----------------------------------------------
+
+def dqn_reward(table: np.ndarray) -> np.ndarray:
+    """A reward per state scaled to ``[-1, 0]``: ``(r - max r) / (max r - min r)``, shape ``(N_STATES,)``."""
+    table = np.asarray(table, float)
+    span = table.max() - table.min()
+    if table.shape != (states.N_STATES,) or not np.isfinite(table).all() or span <= 0:
+        raise ValueError(f"a reward needs {states.N_STATES} finite values, not all equal")
+    return (table - table.max()) / span
+
+
+def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = None,
+             n_slots: int | None = None) -> vecenv.DecisionInterval:
+    """The batched training (or evaluation) environment of a ship DQN on a reward per state ``(N_STATES,)``."""
+    base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler,
+                             vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
+                             n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels))
+    return vecenv.DecisionInterval(base, task.decision_interval, task.gamma)
+
+
+def channel_source(prof: config.Profile) -> dict | None:
+    """Which runs the channel situations come from: the kept runs of the training split.
+
+    Returns:
+        ``{"dataset": fingerprint, "runs": [run ids], "map": "eurogeul"}``, or None when the school's
+        data cannot be made here (the DQNs then train on open-water encounters alone).
+    """
+    try:
+        from shipstudy.demos import demonstrations
+    except ImportError:
+        return None
+    demos, record = demonstrations.load_or_build(prof)
+    held = np.asarray(demos["held_out"], bool)
+    runs = sorted(np.asarray(demos["run_ids"])[~held].tolist())
+    return {"dataset": record["params"]["dataset"], "runs": runs, "map": "eurogeul"} if runs else None
+
+
+def channel_situations(prof: config.Profile, source: dict, progress: bool = True) -> vecenv.ChannelSituations:
+    """The channel situations of :func:`channel_source`'s runs (reads the school's logs)."""
+    from shipstudy import school
+    from shipstudy.demos import logs
+    from shipstudy.sim import maps
+
+    dataset = logs.load_dataset(school.ensure_dataset(prof, progress=progress),
+                                trajectory_length=prof.trajectory_length, progress=progress)
+    runs = [r for r in dataset.runs if r.run_id in set(source["runs"])]
+    return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source)
+
+
+def situations_parameters(prof: config.Profile, task: ShipTask) -> dict:
+    """What the training episodes are drawn from, for an artifact's parameters."""
+    source = channel_source(prof) if task.channel_share > 0 else None
+    channel = None if source is None else vecenv.ChannelSituations([], None, description=source).parameters()
+    return {"encounters": vecenv.encounter_parameters(), "max_vessels": task.max_vessels,
+            "channel_share": task.channel_share if source else 0.0, "channel": channel}
+
+
+def training_sampler(prof: config.Profile, task: ShipTask, situations: dict, progress: bool = True):
+    """The mixture of random encounters and channel situations that :func:`situations_parameters` describes.
+
+    Returns:
+        ``(sampler, n_slots)``: the scenario sampler and the most other ships it gives.
+    """
+    encounters = vecenv.encounter_sampler(None, task.max_vessels)
+    if situations["channel"] is None:
+        return encounters, task.max_vessels
+    channel = channel_situations(prof, situations["channel"], progress)
+    share = situations["channel_share"]
+    return (vecenv.mixture_sampler([(1.0 - share, encounters), (share, channel)]),
+            max(task.max_vessels, channel.max_vessels))
+
+
+# --- hyper-parameters ------------------------------------------------------------------------
+
+def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, seed: int | None = None,
+               **overrides) -> dqn.DQNConfig:
+    """The DQN hyper-parameters of a ship agent for a budget of ``steps`` simulator seconds.
+
+    Args:
+        prof: the profile (budget ``prof.dqn_steps`` and seed when not given).
+        task: the task (decisions per second, discount).
+        steps: simulator steps of training, all environments together (default ``prof.dqn_steps``).
+        seed: default: derived from the profile's seed.
+        overrides: other :class:`~shipstudy.agents.dqn.DQNConfig` fields.
+    """
+    seconds = prof.dqn_steps if steps is None else int(steps)
+    decisions = max(task.n_envs, seconds // task.decision_interval)
+    base = dqn.DQNConfig(
+        total_steps=decisions, n_envs=task.n_envs, seed=training_seed(prof) if seed is None else int(seed),
+        gamma=task.gamma ** task.decision_interval, n_step=DQN_N_STEP,
+        terminal_value=-1.0 / (1.0 - task.gamma), learning_starts=min(2_000, decisions // 10),
+        buffer_size=200_000, batch_size=256, train_frequency=2, target_update_interval=500,
+        temperature_start=1.0, temperature_end=0.01,
+        validation_interval=max(1, decisions // prof.dqn_validations))
+    return replace(base, **overrides)
+
+
+def penttinen_task(prof: config.Profile) -> ShipTask:
+    """The earlier baseline's task: the ship task with one decision per second."""
+    return replace(ship_task(prof), decision_interval=1)
+
+
+def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None) -> dqn.DQNConfig:
+    """The earlier baseline's DQN hyper-parameters: one decision per second, 15 actions."""
+    total = max(task.n_envs, prof.dqn_steps if steps is None else int(steps))
+    return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs,
+                         seed=training_seed(prof) + 1 if seed is None else int(seed),
+                         gamma=task.gamma, n_step=DQN_N_STEP, learning_starts=min(2_000, total // 10),
+                         train_frequency=10, target_update_interval=1_000, temperature_start=1.0,
+                         temperature_end=0.01,
+                         validation_interval=max(1, total // prof.dqn_validations))
+
+
+def selection_parameters(prof: config.Profile) -> dict:
+    """How a DQN's kept network is chosen and scored (validation and held-out episodes)."""
+    return {"validation_episodes": prof.dqn_validation_episodes,
+            "validation_seed": VALIDATION_SEED, "validations": prof.dqn_validations,
+            "evaluation_seed": EVAL_SEED,
+            "evaluation_episodes": prof.dqn_eval_episodes}
+
+
+# --- validation and held-out scores -------------------------------------------------------------
+
+def validator(make_env, prof: config.Profile):
+    """``validate(q_network) -> success rate`` on the profile's validation episodes
+    (:func:`shipstudy.agents.dqn.train`).
+
+    Args:
+        make_env: ``n_envs -> batched environment`` drawing episodes as in training.
+    """
+    env = make_env(prof.dqn_validation_episodes)
+    return lambda net: float(dqn.evaluate(net.greedy, env, VALIDATION_SEED)["success"].mean())
+
+
+def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, n_vessels: int,
+                        episodes: int = 100, seed: int = EVAL_SEED) -> dict[str, float]:
+    """Success, collision and truncation rates of a greedy DQN policy on fresh random encounters.
+
+    Args:
+        agent_policy: ``obs (B, d) -> actions (B,)`` (e.g. ``QNetwork.greedy``).
+        table: the reward per state ``(N_STATES,)`` of a ship DQN (its returns only), or None for
+            the earlier baseline (:class:`shipstudy.agents.penttinen.PenttinenVecEnv`, autopilot outside risk).
+        n_vessels: other ships per encounter (0: open water).
+        episodes: number of episodes, played as one batch.
+        seed: seeds the encounters; not a training seed. The same seed gives every agent the
+            same encounters.
+
+    Returns:
+        ``{"success", "collision", "truncated", "mean_length_s"}``.
+    """
+    sampler, slots = vecenv.encounter_sampler(n_vessels, max(n_vessels, 1)), max(n_vessels, 1)
+    if table is None:
+        env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(episodes, sampler, n_slots=slots))
+    else:
+        env = ship_env(table, sampler, task, n_envs=episodes, n_slots=slots)
+    out = dqn.evaluate(agent_policy, env, seed)
+    return {"success": float(out["success"].mean()), "collision": float(out["collided"].mean()),
+            "truncated": float(out["truncated"].mean()), "mean_length_s": float(out["length"].mean())}
+
+
+def held_out_scores(policy, table, task: ShipTask, prof: config.Profile) -> dict:
+    """Held-out rates in open water and with one converging ship, for an artifact's meta."""
+    episodes = prof.dqn_eval_episodes
+    return {f"{n}-ships": evaluate_encounters(policy, table, task, n, episodes) for n in (0, 1)}
+
+
+# --- training ------------------------------------------------------------------------------------
+
+def _config(params: dict) -> dqn.DQNConfig:
+    return dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
+
+
+def _meta(result: dqn.TrainResult, simulator_steps: int, table, task: ShipTask, prof: config.Profile) -> dict:
+    """Timing and held-out scores of a training (and of its last network, when validation kept an earlier one)."""
+    meta = {"seconds": result.seconds, "steps_per_second": simulator_steps / result.seconds,
+            "evaluation": held_out_scores(result.q_network.greedy, table, task, prof)}
+    if result.last_network is not None:
+        meta["evaluation_last_network"] = held_out_scores(result.last_network.greedy, table, task, prof)
+    return meta
+
+
+def train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Profile,
+                   progress: bool) -> tuple[dict, dict]:
+    """Train a ship DQN on a reward per state ``(N_STATES,)``.
+
+    Args:
+        params: the artifact's parameters (``task``, ``dqn``, ``situations``).
+
+    Returns:
+        ``(arrays, meta)``: checkpoint and curves (:func:`shipstudy.agents.dqn.to_arrays`), timing and held-out scores.
+    """
+    task = ShipTask(**params["task"])
+    cfg = _config(params)
+    sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
+    env = ship_env(table, sampler, task, n_slots=n_slots)
+    validate = validator(lambda n: ship_env(table, sampler, task, n_envs=n, n_slots=n_slots), prof)
+    result = dqn.train(env, cfg, progress=progress, description=name, validate=validate)
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, table, task, prof)
+
+
+def train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
+    """Train the earlier baseline's DQN (:mod:`shipstudy.agents.penttinen`).
+
+    Returns ``(arrays, meta)`` as :func:`train_ship_dqn`.
+    """
+    task = ShipTask(**params["task"])
+    cfg = _config(params)
+    sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
+    make = lambda n: penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(n, sampler, n_slots=n_slots))  # noqa: E731
+    result = dqn.train(make(task.n_envs), cfg, progress=progress, description="penttinen",
+                       validate=validator(make, prof))
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps, None, task, prof)

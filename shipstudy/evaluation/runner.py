@@ -1,0 +1,140 @@
+"""Agents sailed on the seeded variants of scenario families, and measured (thesis §5.3, §5.4).
+
+:func:`evaluate` sails one agent on variants ``0 .. n-1`` of one family
+(:mod:`shipstudy.evaluation.families`), each in a fresh environment seeded by :func:`env_seed`
+(:func:`shipstudy.sim.episode.run_episode`), and keeps every episode's record
+(:func:`shipstudy.evaluation.metrics.episode_record`) with their aggregates
+(:func:`shipstudy.evaluation.stats.aggregate`). :func:`evaluate_all` does it for every agent and
+family, in worker processes if asked; the results do not depend on how many.
+
+Agents given by name come from :mod:`shipstudy.agents.registry` (imported only when needed, by
+:func:`load_agent`, so that an evaluation of agent objects never loads torch); any object with
+``name``, ``discrete``, ``reset(env)`` and ``act(observation, env)`` will do.
+"""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from shipstudy import config
+from shipstudy.errors import InputError
+from shipstudy.evaluation import families
+from shipstudy.evaluation.metrics import episode_record
+from shipstudy.evaluation.stats import aggregate
+from shipstudy.sim.episode import Episode, run_episode
+
+
+def load_agent(name: str, prof: config.Profile | None = None, train_if_missing: bool = True):
+    """The agent called ``name`` from :mod:`shipstudy.agents.registry`, trained or loaded on demand.
+
+    Raises:
+        InputError: unknown name, or (with ``train_if_missing=False``) no up-to-date artifact of
+            the agent.
+    """
+    from shipstudy.agents import registry
+
+    return registry.load(name, prof, train_if_missing=train_if_missing)
+
+
+def env_seed(seed: int, index: int, family: str) -> int:
+    """The environment seed of episode ``index`` of ``family`` under the evaluation ``seed``."""
+    return int(np.random.SeedSequence([int(seed), int(index), zlib.crc32(family.encode())])
+               .generate_state(1)[0])
+
+
+def sail_variant(agent, family, index: int, seed: int) -> Episode:
+    """Variant ``index`` of ``family`` (a :class:`~shipstudy.evaluation.families.Family` or name) under
+    ``seed``, sailed by ``agent`` in an environment seeded by :func:`env_seed`."""
+    family = families.load(family)
+    return run_episode(agent, family.variant(index, seed), env_seed(seed, index, family.name))
+
+
+def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = None,
+             prof: config.Profile | None = None, progress: bool = True) -> dict:
+    """Run ``agent`` on variants ``0 .. episodes-1`` of a family (or a scenario file) and measure them.
+
+    Args:
+        agent: an agent (see the module docstring).
+        scenario: a family name, a family or scenario YAML path, or a :class:`families.Family`.
+        episodes: how many; default the profile's ``eval_episodes`` times the family's
+            ``episode_fraction``.
+        seed: draws the variants and seeds the environment and the bootstrap; default the
+            profile's seed.
+
+    Returns:
+        ``{"agent", "family", "source", "seed", "vessels", "episodes": [record, ...],
+        "aggregates": {...}}`` (``vessels``: ships other than own in the family's base scenario;
+        records: :func:`~shipstudy.evaluation.metrics.episode_record`; aggregates:
+        :func:`~shipstudy.evaluation.stats.aggregate`).
+    """
+    prof = prof or config.profile()
+    family = families.load(scenario)
+    n = family.n_episodes(prof.eval_episodes) if episodes is None else int(episodes)
+    if n < 1:
+        raise InputError(f"--episodes must be at least 1, got {n}")
+    seed = prof.seed if seed is None else int(seed)
+    records = []
+    for i in tqdm(range(n), desc=f"{agent.name} on {family.name}", disable=not progress, leave=False):
+        records.append(episode_record(sail_variant(agent, family, i, seed), i))
+    return {"agent": agent.name, "family": family.name, "source": family.source, "seed": seed,
+            "vessels": len(family.base.vessels), "episodes": records,
+            "aggregates": aggregate(records, seed)}
+
+
+def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
+                 seed: int | None = None, prof: config.Profile | None = None,
+                 progress: bool = True, workers: int = 1) -> list[dict]:
+    """:func:`evaluate` every agent on every family (default: all shipped families).
+
+    An agent given by name is loaded afresh for each family, so that a family's numbers do not
+    depend on which families came before (the shipped agents that draw, bc and expert, take their
+    stream from each episode's environment seed, but an agent object passed in may carry state
+    from episode to episode). Missing agents are trained first, here, once (``workers`` at a
+    time); the loads for the families then only read artifacts (an artifact gone stale in the
+    meantime is an error, not a silent retraining).
+
+    Args:
+        agent_names: agent names (see :func:`load_agent`) or agent objects.
+        workers: with more than one, the (agent, family) evaluations of agents given by name run
+            in that many worker processes; the results are the same as with one.
+
+    Returns:
+        One result per (agent, family), agents outer, in the order given.
+    """
+    prof = prof or config.profile()
+    family_list = [families.load(f) for f in (family_names or families.names())]
+    named = [a for a in agent_names if isinstance(a, str)]
+    if workers > 1 and len(named) > 1:  # train what is missing, in parallel, before any evaluation
+        from shipstudy.agents import registry
+
+        registry.build_all(named, prof, workers=workers, progress=progress)
+    for a in named:  # (and check every name) here, once, before any worker starts
+        load_agent(a, prof)
+    jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
+    bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
+    if workers <= 1 or not all(isinstance(a, str) for a in agent_names):
+        out = []
+        for job in jobs:
+            out.append(_evaluate_job(*job))
+            bar.update()
+    else:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = [pool.submit(_evaluate_job, *job) for job in jobs]
+            for f in futures:
+                f.add_done_callback(lambda _: bar.update())
+            out = [f.result() for f in futures]
+    bar.close()
+    return out
+
+
+def _evaluate_job(agent, family, episodes, seed, prof) -> dict:
+    """One (agent, family) evaluation; an agent given by name is loaded for it from its artifact."""
+    if isinstance(agent, str):
+        agent = load_agent(agent, prof, train_if_missing=False)
+    return evaluate(agent, family, episodes, seed, prof, progress=False)
