@@ -1,7 +1,7 @@
 """Benchmark: training the agents one by one against two at a time in worker processes, in one run.
 
-Prints the wall time of :func:`shipstudy.agents.registry.build_all` for two DQNs (``gt-dqn`` and
-``penttinen``: ground-truth reward and open water only, so nothing upstream is needed) with
+Prints the wall time of :func:`shipstudy.agents.registry.build_all` for two DQNs (``gt-dqn`` and the
+earlier agent ``penttinen``: ground-truth reward and open water only, so nothing upstream is needed) with
 ``workers=1`` and ``workers=2``, each into an empty data folder, medians of a few repeats, and the
 ratio. The artifacts of the two ways are checked equal. On two cores the ideal ratio is 2 (each
 DQN trains on one thread); process start-up and the import of torch in each worker cost the rest.

@@ -65,17 +65,10 @@ _SIN_TRACE, _COS_TRACE = np.sin(np.radians(TRACE_ANGLES)), np.cos(np.radians(TRA
 """Sine and cosine of the trace angles, to rotate the own velocity onto each trace heading."""
 
 
-def _window_edges(values: np.ndarray, symmetric: bool) -> np.ndarray:
-    """Window edges as ``states`` draws them: midpoints, on the non-negative half when symmetric."""
-    if symmetric:
-        values = values[len(values) // 2:]
-    return (values[1:] + values[:-1]) / 2.0
-
-
 _SHAPE = states.SHAPE
 _SYMMETRIC = states._SYMMETRIC
 _EDGES_RUDDER, _EDGES_DEST, _EDGES_DCPA, _EDGES_MAX = (
-    _window_edges(v, s) for v, s in zip(states.FEATURE_VALUES, _SYMMETRIC))
+    states.window_edges(v, s) for v, s in zip(states.FEATURE_VALUES, _SYMMETRIC))
 
 
 # --- one situation ---------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""Figures of the state grid (thesis §3.3, figs. 3.5-3.7 and 5.1-5.3): the windows, and states counted in them.
+"""Figures of the state grid (thesis §3.3, §5.1: figs. 3.5, 3.7 and 5.1-5.3): the windows, and states counted in them.
 
 The 1715 states (:mod:`shipstudy.states`) are the windows of four features: rudder angle,
 destination angle, D_CPA and max-D_CPA angle. :func:`window_edges` gives where each window ends
@@ -29,7 +29,7 @@ def window_edges(feature: str) -> np.ndarray:
     """Edges of a feature's windows, outer ends included: ``(n_windows + 1,)`` [deg or m]."""
     values = states.FEATURE_VALUES[states.FEATURE_NAMES.index(feature)]
     lo, hi = FEATURE_RANGES[feature]
-    return np.concatenate([[lo], (values[1:] + values[:-1]) / 2.0, [hi]])
+    return np.concatenate([[lo], states.window_edges(values), [hi]])
 
 
 def plot_windows(feature: str, ax=None):

@@ -7,19 +7,22 @@ feature                      window values                           count
 ===========================  ======================================  =====
 rudder angle [deg]           -27, -15, -6, 0, 6, 15, 27              7
 destination angle [deg]      -67, -32, -12, 0, 12, 32, 67            7
-D_CPA [m]                    150, 750, 1350, 1950, 2550, 3150, 3750  7
+D_CPA [m]                    150, 500, 950, 1500, 2150, 2900, 3750   7
 max-D_CPA angle [deg]        -15, -6, 0, 6, 15                       5
 ===========================  ======================================  =====
 
-Windows are bounded by the midpoints between neighbouring values; the outer windows are open
-to the ends of the range. Angles are positive to starboard (see :mod:`shipstudy.geo`). The
-angle features are binned symmetrically (the bin of ``-x`` is the mirror of the bin of ``x``),
-so that mirroring a situation mirrors its state exactly.
+The values are the thesis's (§3.3.1-3.3.3, Table 3.1); the D_CPA windows are finer where danger
+is (150, 500, 950 m ...). The thesis gives the window values, not their edges: here windows are
+bounded by the midpoints between neighbouring values (:func:`window_edges`; D_CPA: 325, 725, 1225,
+1825, 2525 and 3325 m), and the outer windows are open to the ends of the range. Angles are
+positive to starboard (see :mod:`shipstudy.geo`). The angle features are binned symmetrically
+(the bin of ``-x`` is the mirror of the bin of ``x``), so that mirroring a situation mirrors its
+state exactly.
 
 The state index is row-major over (rudder, destination angle, D_CPA, max-D_CPA angle):
 ``index = ((i_rudder * 7 + i_dest) * 7 + i_dcpa) * 5 + i_maxdcpa``.
 
-Actions (thesis §4.2.1): 0 = rudder one window to port, 1 = keep, 2 = one window to starboard.
+Actions (thesis §3.3.1, Table 3.2): 0 = rudder one window to port, 1 = keep, 2 = one window to starboard.
 """
 
 from __future__ import annotations
@@ -30,8 +33,8 @@ RUDDER_VALUES = np.array([-27.0, -15.0, -6.0, 0.0, 6.0, 15.0, 27.0])
 """Rudder window values [deg], positive to starboard."""
 DEST_ANGLE_VALUES = np.array([-67.0, -32.0, -12.0, 0.0, 12.0, 32.0, 67.0])
 """Destination-angle window values [deg], positive to starboard."""
-DCPA_VALUES = np.array([150.0, 750.0, 1350.0, 1950.0, 2550.0, 3150.0, 3750.0])
-"""D_CPA window values [m], over the range 0-4200 m."""
+DCPA_VALUES = np.array([150.0, 500.0, 950.0, 1500.0, 2150.0, 2900.0, 3750.0])
+"""D_CPA window values [m], over the range 0-4200 m: the thesis's (§3.3.3), finer where danger is."""
 MAX_DCPA_ANGLE_VALUES = np.array([-15.0, -6.0, 0.0, 6.0, 15.0])
 """Max-D_CPA-angle window values [deg], positive to starboard."""
 
@@ -47,18 +50,33 @@ ACTION_NAMES = ("port", "keep", "starboard")
 _SYMMETRIC = (True, True, False, True)
 
 
+def window_edges(values: np.ndarray, symmetric: bool = False) -> np.ndarray:
+    """The inner window edges of a feature: the midpoints between neighbouring window values.
+
+    Args:
+        values: the window values ``(n,)``, increasing.
+        symmetric: give the edges of the non-negative half only (``(n // 2,)``), as the
+            symmetric angle features are binned on ``|x|`` and reflected.
+
+    Returns:
+        ``(n - 1,)`` edges, or ``(n // 2,)`` when ``symmetric``.
+    """
+    values = np.asarray(values, float)
+    if symmetric:
+        values = values[len(values) // 2:]
+    return (values[1:] + values[:-1]) / 2.0
+
+
 def _window_index(values: np.ndarray, x: np.ndarray, symmetric: bool) -> np.ndarray:
     """Index of the window holding each ``x``; windows bounded by midpoints of ``values``."""
     x = np.asarray(x, dtype=float)
     if np.isnan(x).any():
         raise ValueError("cannot encode NaN into a state window")
+    edges = window_edges(values, symmetric)
     if not symmetric:
-        edges = (values[1:] + values[:-1]) / 2.0
         return np.searchsorted(edges, x, side="right")
     # Symmetric: window of |x| on the non-negative half, then reflected, so bin(-x) = mirror(bin(x)).
     centre = len(values) // 2
-    half = values[centre:]
-    edges = (half[1:] + half[:-1]) / 2.0
     k = np.searchsorted(edges, np.abs(x), side="left")  # |x| on an edge stays in the inner window
     return np.where(x < 0, centre - k, centre + k)
 

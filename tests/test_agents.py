@@ -1,5 +1,7 @@
 """Batched environments against the gym environment, the baseline's parts by hand, agents by name."""
 
+import json
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -10,7 +12,7 @@ from shipstudy import artifacts, config, states
 from shipstudy.agents import bc, dqn, penttinen, policies, registry, task, vecenv
 from shipstudy.errors import InputError
 from shipstudy.school import groundtruth
-from shipstudy.sim import episode, world as W
+from shipstudy.sim import episode, scenario, world as W
 from shipstudy.sim.rewards import StateReward
 
 LANE = [[-600, -300], [600, -300], [600, 9000], [-600, 9000]]
@@ -225,12 +227,15 @@ def test_penttinen_reward_terms_by_hand():
     np.testing.assert_allclose(parts["cleared"], [penttinen.CLEARED_BONUS, 0.0])
 
 
-def test_penttinen_env_learns_only_in_risk():
-    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(8, vecenv.encounter_sampler(1), n_slots=1))
+@pytest.mark.parametrize("rules", [penttinen.THESIS, penttinen.CPA], ids=["thesis", "cpa"])
+def test_penttinen_env_learns_only_in_control(rules):
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(8, vecenv.encounter_sampler(1), n_slots=1), rules)
     obs = env.reset(seed=0)
+    assert obs.shape == (8, rules.observation_size) == (8, len(rules.state))
     seen_control = seen_auto = 0
     for _ in range(300):
         control = env.in_control.copy()
+        np.testing.assert_array_equal(control, penttinen.in_control(env.env.world, rules))
         obs, r, term, trunc, info = env.step(np.full(8, 7))  # rudder 0 when in control
         np.testing.assert_array_equal(info["learn"], control)
         assert not (term & ~control).any()
@@ -239,18 +244,104 @@ def test_penttinen_env_learns_only_in_risk():
     assert seen_control > 0 and seen_auto > 0
 
 
+# A ship coming the other way 300 m to starboard of the own ship's track, 6 km ahead; the own
+# ship sails straight north at 9.26 m/s (rudder 0, both under the autopilot and for action 7),
+# the other south at 6 m/s: at second t the distance is hypot(300, 6000 - 15.26 t).
+OFFSET, AHEAD, CLOSING = 300.0, 6000.0, 9.26 + 6.0
+
+
+def head_on_from_6_km():
+    return scenario.parse({"agent": {"position": [0, 0], "heading": 0, "speed": 9.26, "destination": [0, 9000]},
+                           "vessels": [{"position": [OFFSET, AHEAD], "heading": 180, "speed": 6.0}],
+                           "max_steps": 800})
+
+
+def test_thesis_rules_are_in_control_exactly_while_a_ship_is_within_2_nm():
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(1, lambda rng: head_on_from_6_km(), n_slots=1),
+                                    penttinen.THESIS)
+    obs = env.reset(seed=0)
+    learn, ended, seen = [], [], [obs[0]]
+    for _ in range(700):
+        obs, _, term, trunc, info = env.step(np.array([7]))  # rudder 0 when in control
+        learn.append(bool(info["learn"][0]))
+        ended.append(bool(term[0]))
+        seen.append(obs[0])
+    t = np.arange(701)
+    along = AHEAD - CLOSING * t  # north offset of the other ship [m], second by second
+    distance = np.hypot(OFFSET, along)
+    # 2 nm = 3704 m: reached when 6000 - 15.26 t <= sqrt(3704^2 - 300^2) = 3691.83 m, t >= 151.26 s,
+    # left when 15.26 t - 6000 > 3691.83 m, t > 635.1 s: the network steers seconds 152 to 635
+    assert np.sqrt(3704.0 ** 2 - OFFSET ** 2) == pytest.approx(3691.83, abs=0.01)
+    expected = np.zeros(700, bool)
+    expected[152:636] = True
+    np.testing.assert_array_equal(expected, distance[:700] <= penttinen.CONTROL_DISTANCE_M)
+    np.testing.assert_array_equal(learn, expected)
+    assert np.flatnonzero(ended).tolist() == [635]  # the hand-back ends the agent's episode
+    # the observation: (distance, relative bearing), 2 numbers, by hand
+    seen = np.array(seen)
+    assert seen.shape == (701, 2)
+    np.testing.assert_allclose(seen[:, 0], distance, rtol=1e-6)
+    np.testing.assert_allclose(seen[:, 1], np.degrees(np.arctan2(OFFSET, along)), atol=1e-4)
+
+
+def test_cpa_rules_take_over_at_once_on_the_same_ship_and_see_its_course():
+    """CPA 300 m < 1000 m from the start, 6000 / 15.26 = 393.2 s ahead (< 900 s): in control from
+    second 0 until the closest approach is past (second 393 the last)."""
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(1, lambda rng: head_on_from_6_km(), n_slots=1),
+                                    penttinen.CPA)
+    obs = env.reset(seed=0)
+    np.testing.assert_allclose(obs[0], [np.hypot(OFFSET, AHEAD), np.degrees(np.arctan2(OFFSET, AHEAD)), 180.0],
+                               rtol=1e-6)
+    learn = [bool(env.step(np.array([7]))[4]["learn"][0]) for _ in range(700)]
+    assert np.flatnonzero(learn).tolist() == list(range(394))
+
+
+@pytest.mark.parametrize("rules", [penttinen.THESIS, penttinen.CPA], ids=["thesis", "cpa"])
+def test_penttinen_agent_in_the_gym_env_sails_as_the_batched_env(rules):
+    torch.manual_seed(0)
+    net = dqn.QNetwork(rules.observation_size, len(penttinen.RUDDER_ACTIONS), (16,), rules.obs_low, rules.obs_high)
+    sc = vecenv.encounter(np.random.default_rng(4), n_vessels=1)
+    out = dqn.evaluate(net.greedy, task.penttinen_env_maker(rules)(1, lambda rng: sc, 1), seed=0)
+    env = gym_env()
+    ep = episode.run_episode(policies.PenttinenAgent(net, rules), sc, env=env)
+    assert ep.steps == out["length"][0] and ep.reached == out["arrived"][0] and ep.collided == out["collided"][0]
+    assert out["length"][0] > 100
+    with pytest.raises(ValueError, match="does not fit"):
+        policies.PenttinenAgent(net, penttinen.CPA if rules is penttinen.THESIS else penttinen.THESIS)
+
+
+def test_penttinen_rules_reject_bad_fields_and_round_trip():
+    with pytest.raises(ValueError, match="trigger"):
+        penttinen.PenttinenRules(trigger="radar")
+    with pytest.raises(ValueError, match="state"):
+        penttinen.PenttinenRules(state=("distance", "speed"))
+    for rules in (penttinen.THESIS, penttinen.CPA):
+        assert penttinen.PenttinenRules.from_dict(json.loads(json.dumps(rules.to_dict()))) == rules
+
+
 # ---------------------------------------------------------------------------------------------
 # Agents by name: smoke-trained, saved, reloaded
 # ---------------------------------------------------------------------------------------------
 
 
+STAND_IN_REWARDS = {None: np.random.default_rng(0).normal(size=states.N_STATES),
+                    "thesis": np.random.default_rng(1).normal(size=states.N_STATES)}
+"""Stand-ins for the learned rewards: of the default fit settings (None) and of the thesis's."""
+
+
 @pytest.fixture
 def tiny(monkeypatch, tmp_path):
-    """A profile with a tiny DQN budget, artifacts in tmp_path, open-water situations only."""
+    """A profile with a tiny DQN budget, artifacts in tmp_path, open-water situations only, and
+    stand-in learned rewards (the thesis's for the fit settings ``reward.THESIS``)."""
+    from shipstudy.irl import reward
+
+    def stand_in(prof, settings=None):
+        key = None if settings is None else "thesis" if settings == reward.THESIS else repr(settings)
+        return STAND_IN_REWARDS[key], {"params": {"stand-in": str(key)}}
+
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
     monkeypatch.setattr(task, "channel_source", lambda prof: None)
-    table = np.random.default_rng(0).normal(size=states.N_STATES)
-    monkeypatch.setattr(registry, "learned_reward", lambda prof: (table, {"params": {"stand-in": True}}))
+    monkeypatch.setattr(registry, "learned_reward", stand_in)
     return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2,
                           dqn_validations=2)
 
@@ -267,7 +358,7 @@ def actions_of(agent, n: int = 40) -> list:
     return out
 
 
-@pytest.mark.parametrize("name", ["irl-dqn", "penttinen"])
+@pytest.mark.parametrize("name", ["irl-dqn", "irl-dqn-thesis", "penttinen", "penttinen-cpa"])
 def test_smoke_train_save_and_reload(tiny, name):
     arrays, record = registry.build(name, tiny, progress=False)
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
@@ -280,6 +371,25 @@ def test_smoke_train_save_and_reload(tiny, name):
     low, high = net.centre - net.half_range, net.centre + net.half_range
     x = np.random.default_rng(0).uniform(low, high, (50, net.observation_size))
     np.testing.assert_array_equal(agent.q_network.q_values(x), net.q_values(x))
+    assert agent.name == name
+
+
+def test_the_two_irl_dqns_differ_by_their_reward_only(tiny):
+    params = {name: registry._plan(name, tiny)[0] for name in ("irl-dqn", "irl-dqn-thesis")}
+    for name, key in (("irl-dqn", None), ("irl-dqn-thesis", "thesis")):
+        assert params[name]["reward"]["fingerprint"] == registry.reward_fingerprint(STAND_IN_REWARDS[key])
+        assert params[name]["reward"]["record"] == {"stand-in": str(key)}
+    same = lambda p: {k: v for k, v in p.items() if k not in ("agent", "reward")}  # noqa: E731
+    assert same(params["irl-dqn"]) == same(params["irl-dqn-thesis"])  # task, DQN settings and seed too
+
+
+@pytest.mark.parametrize("name, rules", [("penttinen", penttinen.THESIS), ("penttinen-cpa", penttinen.CPA)])
+def test_the_earlier_agents_record_their_rules(tiny, name, rules):
+    params = registry._plan(name, tiny)[0]
+    assert params["rules"] == rules.to_dict() and params["agent"] == name
+    other = registry._plan("penttinen-cpa" if name == "penttinen" else "penttinen", tiny)[0]
+    assert {k: v for k, v in params.items() if k not in ("agent", "rules")} == \
+        {k: v for k, v in other.items() if k not in ("agent", "rules")}
 
 
 def test_stale_artifact_is_retrained_or_refused(tiny):

@@ -187,4 +187,4 @@ def test_crossing_sample_meets_its_criteria(dataset_dir):
     phi = dm.run_features(run)
     i = dm.crossing_sample(run, phi)
     assert 60 <= i < run.n_samples  # the vessels of the fixture cross the own ship's course
-    assert phi[i, 2] < 1050 and phi[i, 3] != 0
+    assert phi[i, 2] < dm.DANGER_DCPA_M and phi[i, 3] != 0

@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from shipstudy import __main__ as cli, config, features, geo
+from shipstudy.errors import InputError
 from shipstudy.evaluation import colregs, families, metrics, plots, report, runner, stats
 from shipstudy.sim import episode, scenario as sim_scenario
 from shipstudy.sim.scenario import ScenarioError
@@ -271,27 +272,35 @@ def test_tables_and_reading_follow_the_numbers(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
     results = [runner.evaluate(a, f, episodes=2, seed=0, prof=QUICK, progress=False)
-               for a in (Autopilot(), KeepRudder()) for f in (path, "head-on")]
-    pooled = report.table(results, by_agent=True)
-    assert list(pooled.index) == ["test-autopilot", "keep-rudder"]
-    assert pooled.loc["keep-rudder", "collided"].startswith("50 %")  # 2 of 4 episodes
-    text = report.reading(results, agent="keep-rudder")
+               for a in (Autopilot(), KeepRudder()) for f in (path, "head-on", "open-water")]
+    pooled = report.pooled_table(results)
+    assert list(pooled.index) == [("thesis", "test-autopilot"), ("thesis", "keep-rudder"),
+                                  ("other", "test-autopilot"), ("other", "keep-rudder")]
+    assert pooled.loc[("thesis", "keep-rudder"), "collided"].startswith("50 %")  # 2 of 4 episodes
+    assert pooled.loc[("other", "keep-rudder"), "episodes"] == "2"
+    text = report.reading(results, agent="keep-rudder", rival="test-autopilot")
     control, multi, efficiency = claims(text)
-    # keep-rudder: no success in 4 episodes, and the whole score interval of 0/4 lies below the bar
+    # keep-rudder, on the thesis's situations only (the hand-written file is not one): no success
+    # in 4 episodes, and the whole score interval of 0/4 lies below the bar
+    assert control.startswith("**1. Full AI control.** On the thesis's situations (open-water, "
+                              "head-on), keep-rudder")
     assert "in 0 of 4 (0 % (0-49))" in control
     assert verdict(control) == expected_verdict(0, 4) == "not supported"
-    # both families hold one other ship: the multi-ship claim cannot be read
-    assert multi == "**2. Multi-ship situations.** Not tested: no family with two or more other ships."
-    # the other agent complies no more than keep-rudder (0 of 2 head-on encounters each)
-    assert "most COLREGs-compliant other agent is test-autopilot" in efficiency
+    # no thesis situation holds two other ships: the multi-ship claim cannot be read
+    assert "Rotterdam run" in multi and verdict(multi) == "not tested"
+    # the rival complies no more than keep-rudder (0 of 2 head-on encounters each)
+    assert "the earlier COLREGs agent test-autopilot complied in 0 % (0-66)" in efficiency
     assert verdict(efficiency) == "not tested"
-    # the autopilot reached the hand-written destination twice: 2 of 4, interval across the bar
+    # the autopilot reached the open-water destination twice: 2 of 4, interval across the bar
     control = claims(report.reading(results, agent="test-autopilot"))[0]
     assert "in 2 of 4 (50 % (15-85))" in control
     assert verdict(control) == expected_verdict(2, 4) == "not settled by 4 episodes"
-    out = report.write_results(results, QUICK, tmp_path / "results.md", agent="keep-rudder")
+    out = report.write_results(results, QUICK, tmp_path / "results.md", agents="keep-rudder",
+                               rival="test-autopilot")
     body = out.read_text()
     assert "| agent | family |" in body and "head-on" in body and text in body
+    assert "claims, on its situations: keep-rudder" in body
+    assert "claims, on its situations: test-autopilot" not in body
 
 
 def claims(text: str) -> list[str]:
@@ -315,17 +324,18 @@ def expected_verdict(k: int, n: int) -> str:
     return "not supported" if hi < report.CLAIM_BAR else f"not settled by {n} episodes"
 
 
-def test_multi_ship_claim_reads_the_families_with_two_ships_or_more():
-    sure = fake_result("sure", [1.0] * 20, [True] * 20, family="multi-ship", vessels=3)
-    lost = fake_result("lost", [math.nan] * 20, [False] * 20, family="multi-ship", vessels=3)
+def test_multi_ship_claim_reads_the_thesis_situations_with_two_ships_or_more():
+    sure = fake_result("sure", [1.0] * 20, [True] * 20, family="rotterdam", vessels=10)
+    lost = fake_result("lost", [math.nan] * 20, [False] * 20, family="rotterdam", vessels=10)
     alone = fake_result("sure", [math.nan] * 5, [False] * 5, family="open-water", vessels=0)
     multi = claims(report.reading([sure, lost, alone], agent="sure"))[1]
-    assert "On multi-ship (20 episodes), sure succeeded in 20 of 20" in multi  # open water left out
+    assert ("On the thesis's multi-vessel situation (rotterdam; 20 episodes), sure succeeded in "
+            "20 of 20") in multi  # open water left out
     assert verdict(multi) == expected_verdict(20, 20) == "supported"
     assert "For comparison: lost 0 % (0-16)." in multi
     multi = claims(report.reading([sure, lost, alone], agent="lost"))[1]
     assert verdict(multi) == expected_verdict(0, 20) == "not supported"
-    few = fake_result("few", [1.0] * 12, [True] * 12, family="multi-ship", vessels=2)
+    few = fake_result("few", [1.0] * 12, [True] * 12, family="rotterdam", vessels=2)
     assert verdict(claims(report.reading([few], agent="few"))[1]) == expected_verdict(12, 12) == \
         "not settled by 12 episodes"
 
@@ -354,15 +364,140 @@ def test_efficiency_claim_pairs_the_same_variants():
     diff = stats.paired_difference([fast, strict], "fast", "strict")
     assert diff["n"] == 2 and diff["mean"] == pytest.approx(-0.2)   # variants 0 and 1 only
     assert diff["lo"] == pytest.approx(-0.2) and diff["hi"] == pytest.approx(-0.2)
-    text = report.reading([fast, strict], agent="fast")
-    assert "most COLREGs-compliant other agent is strict" in text and "**supported** on path" in text
+    text = report.reading([fast, strict], agent="fast", rival="strict")
+    assert "the earlier COLREGs agent strict complied in 100 %" in text
+    assert "**supported** on path" in text
     slow = fake_result("slow", [1.3, 1.4, 1.5, 1.6], [False] * 4)
-    assert "**not supported**" in report.reading([slow, strict], agent="slow")
-    assert "**not tested**" in report.reading([strict, slow], agent="strict")  # nobody stricter
+    assert "**not supported**" in report.reading([slow, strict], agent="slow", rival="strict")
+    # the rival named is no stricter than the agent read
+    assert verdict(report.reading([strict, slow], agent="strict", rival="slow")) == "not tested"
+    # the rival is the one named, not the most compliant other agent (default: penttinen)
+    assert verdict(report.reading([slow, strict], agent="slow")) == "not tested"
+    assert "earlier COLREGs agent, penttinen," in report.reading([slow, strict], agent="slow")
     reckless = fake_result("reckless", [1.0, 1.0] + [nan] * 10, [False] * 12)
     safe = fake_result("safe", [1.1] * 12, [True] * 12)
-    text = report.reading([reckless, safe], agent="reckless")  # shorter, but 2 of 12 reached
+    text = report.reading([reckless, safe], agent="reckless", rival="safe")  # 2 of 12 reached
     assert "measurably lower" in text and "**not supported**" in text
+
+
+# --- the thesis's situations first -----------------------------------------------------------
+
+def figure_panel(thesis_field: str) -> tuple[str, str]:
+    """``("5.5", "b")`` from ``"§5.3, fig. 5.5 (b): overtaking"``; ``("5.6", "")`` without a panel."""
+    m = re.search(r"fig\. (5\.[56])(?: \(([a-f])\))?", thesis_field)
+    assert m, f"no thesis figure cited in {thesis_field!r}"
+    return m.group(1), m.group(2) or ""
+
+
+def test_thesis_and_added_families_agree_with_the_scenario_files():
+    shipped = {n: families.load(n).thesis for n in families.names()}
+    added = [n for n, field in shipped.items() if field.startswith(families.ADDED_MARK)]
+    assert added == list(families.ADDED_FAMILIES)
+    assert set(shipped) == set(families.THESIS_FAMILIES) | set(families.ADDED_FAMILIES)
+    # each thesis family cites its figure, and the constant lists them in the figures' order
+    panels = [figure_panel(shipped[n]) for n in families.THESIS_FAMILIES]
+    assert panels == sorted(panels) and panels[-1] == ("5.6", "")
+    assert [p for p in panels if p[0] == "5.5"] == [("5.5", "a"), ("5.5", "b"), ("5.5", "b"),
+                                                    ("5.5", "c"), ("5.5", "d")]
+    assert families.names() == [*families.THESIS_FAMILIES, *families.ADDED_FAMILIES]
+
+
+# (family, other ships, episodes) in a scrambled order; "hand-written" is no shipped family
+SPLIT = [("multi-ship", 3, 5), ("rotterdam", 10, 1), ("hand-written", 1, 6), ("crossing-port", 1, 2),
+         ("head-on", 1, 4), ("open-water", 0, 3)]
+
+
+def split_results():
+    """Two agents on :data:`SPLIT`; agent "b" reaches every third variant, agent "a" all."""
+    out = []
+    for agent, every in (("b", 3), ("a", 1)):
+        for family, vessels, n in SPLIT:
+            ratios = [1.0 if i % every == 0 else math.nan for i in range(n)]
+            out.append(fake_result(agent, ratios, [True] * n, family, vessels))
+    return out
+
+
+def test_tables_put_the_thesis_families_first():
+    results = split_results()
+    order = ["open-water", "head-on", "rotterdam", "crossing-port", "multi-ship", "hand-written"]
+    assert families.split(r["family"] for r in results) == {
+        "thesis": order[:3], "added": order[3:5], "other": order[5:]}
+    per_family = report.table(results)
+    assert list(per_family.index) == [(a, f) for a in ("b", "a") for f in order]
+    assert list(report.pivot(results).columns) == order
+    groups = [("thesis", "b"), ("thesis", "a"), ("added", "b"), ("added", "a"), ("other", "b"),
+              ("other", "a")]
+    assert list(report.colregs_table(results).index) == groups
+    assert list(report.pooled_table(results).index) == groups
+
+
+def test_pooled_split_counts_the_right_episodes(tmp_path):
+    results = split_results()
+    pooled = report.pooled_table(results)
+    # thesis: open water 3 + head-on 4 + rotterdam 1; additions: crossing from port 2 + multi-ship 5
+    assert pooled.loc[("thesis", "a"), "episodes"] == "8" and pooled.loc[("added", "a"), "episodes"] == "7"
+    assert pooled.loc[("other", "a"), "episodes"] == "6"
+    # agent b reaches variants 0, 3, ...: thesis 1 + 2 + 1 = 4 of 8, additions 1 + 2 = 3 of 7
+    for group, k, n in (("thesis", 4, 8), ("added", 3, 7), ("other", 2, 6)):
+        lo, hi = wilson_by_bisection(k, n)
+        assert pooled.loc[(group, "b"), "success"] == \
+            f"{100 * k / n:.0f} % ({100 * lo:.0f}-{100 * hi:.0f})"
+    body = report.write_results(results, QUICK, tmp_path / "results.md", agents=()).read_text()
+    headings = [line for line in body.splitlines() if line.startswith("## ")]
+    assert headings[:3] == [
+        "## The thesis's situations pooled, by agent (open-water, head-on, rotterdam)",
+        "## The study's additions pooled, by agent (crossing-port, multi-ship)",
+        "## Other scenario files pooled, by agent (hand-written)"]
+    assert headings[-1] == "## What the numbers say about the thesis's claims, on its situations: b"
+
+
+def flipping_results():
+    """``ai`` does well on the thesis's situations and badly on the additions; ``penttinen`` keeps
+    the rules on the thesis's and breaks them on the additions. Pooled over all eight families,
+    every verdict below would flip."""
+    nan, n = math.nan, 20
+    out = []
+    for family, vessels in (("head-on", 1), ("rotterdam", 10), ("crossing-port", 1), ("multi-ship", 3)):
+        thesis = family in families.THESIS_FAMILIES
+        out.append(fake_result("ai", [1.0 if thesis else nan] * n, [not thesis] * n, family, vessels))
+        out.append(fake_result("penttinen", [1.2 if thesis else 1.0] * n, [thesis] * n, family,
+                               vessels))
+    return out
+
+
+def test_reading_uses_only_the_thesis_situations():
+    results = flipping_results()
+    control, multi, efficiency = claims(report.reading(results, agent="ai"))
+    assert "On the thesis's situations (head-on, rotterdam), ai" in control
+    assert "in 40 of 40" in control and verdict(control) == expected_verdict(40, 40) == "supported"
+    assert ("Beside the verdict, on the study's additions (crossing-port, multi-ship; 40 episodes), "
+            "ai succeeded in 0 of 40") in control
+    assert "multi-vessel situation (rotterdam; 20 episodes)" in multi
+    assert verdict(multi) == expected_verdict(20, 20) == "supported"
+    assert "additions (multi-ship; 20 episodes)" in multi        # reported beside, not read
+    # on the thesis's situations penttinen complies in 40 of 40, ai in 0 of 40
+    assert "situations with traffic (head-on, rotterdam)" in efficiency
+    assert "-0.200" in efficiency and verdict(efficiency) == "supported"
+    # the same episodes, the additions renamed as thesis situations: now every verdict flips
+    renamed = {"crossing-port": "crossing-starboard", "multi-ship": "overtaking"}
+    as_thesis = [{**r, "family": renamed.get(r["family"], r["family"])} for r in results]
+    control, multi, efficiency = claims(report.reading(as_thesis, agent="ai"))
+    assert verdict(control) == expected_verdict(40, 80) and verdict(multi) == expected_verdict(20, 40)
+    assert verdict(efficiency) == "not tested"
+
+
+def test_readings_for_two_agents(tmp_path):
+    results = flipping_results()
+    texts = report.readings(results, agents=("ai", "irl-dqn-thesis", "penttinen"))
+    assert list(texts) == ["ai", "penttinen"]                   # absent agents are left out
+    assert texts["ai"] == report.reading(results, "ai")
+    assert texts["penttinen"] == report.reading(results, "penttinen")
+    assert texts["ai"] != texts["penttinen"]
+    assert verdict(claims(texts["penttinen"])[2]) == "not tested"   # the rival read against itself
+    body = report.write_results(results, QUICK, tmp_path / "r.md", agents=("penttinen", "ai")).read_text()
+    assert body.index(texts["penttinen"]) < body.index(texts["ai"])
+    with pytest.raises(InputError, match="no results for agent 'irl-dqn'"):
+        report.reading(results, "irl-dqn")
 
 
 def test_json_safe_writes_no_nan():

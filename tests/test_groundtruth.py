@@ -13,8 +13,8 @@ def test_reward_vector_shape_and_window_values():
     r = gt.reward_vector()
     assert r.shape == (states.N_STATES,) == (1715,)
     assert np.isfinite(r).all()
-    s = states.encode(15.0, -32.0, 750.0, 6.0)
-    assert r[s] == pytest.approx(float(gt.reward(15.0, -32.0, 750.0, 6.0)))
+    s = states.encode(15.0, -32.0, 500.0, 6.0)
+    assert r[s] == pytest.approx(float(gt.reward(15.0, -32.0, 500.0, 6.0)))
 
 
 def test_hand_worked_values():

@@ -240,7 +240,7 @@ def test_max_dcpa_angle_rules_by_hand():
 def test_state_index_on_every_window_edge():
     values = []
     for vals, sym in zip(states.FEATURE_VALUES, states._SYMMETRIC):
-        edges = K._window_edges(vals, sym)
+        edges = states.window_edges(vals, sym)
         edges = np.concatenate([edges, -edges]) if sym else edges
         values.append(np.concatenate([edges, np.nextafter(edges, np.inf), np.nextafter(edges, -np.inf),
                                       vals, [0.0, -0.0, 1e9, -1e9]]))

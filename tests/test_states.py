@@ -19,11 +19,23 @@ def test_rudder_windows_bounded_by_midpoints(rudder, expected):
     assert S.decode(S.encode(rudder, 0, 2000, 0))[0] == expected
 
 
+def test_dcpa_windows_are_the_thesis_values_with_edges_at_midpoints():
+    # Thesis §3.3.3: seven values within 0-4200 m, finer where danger is.
+    np.testing.assert_array_equal(S.DCPA_VALUES, [150, 500, 950, 1500, 2150, 2900, 3750])
+    np.testing.assert_array_equal(S.window_edges(S.DCPA_VALUES), [325, 725, 1225, 1825, 2525, 3325])
+
+
 @pytest.mark.parametrize("dcpa, expected", [
-    (0, 150), (449, 150), (451, 750), (1049, 750), (1051, 1350), (3449, 3150), (3451, 3750), (4200, 3750),
+    (0, 150), (324, 150), (326, 500), (724, 500), (726, 950), (1224, 950), (1226, 1500), (1824, 1500),
+    (1826, 2150), (2524, 2150), (2526, 2900), (3324, 2900), (3326, 3750), (4200, 3750),
 ])
 def test_dcpa_windows(dcpa, expected):
     assert S.decode(S.encode(0, 0, dcpa, 0))[2] == expected
+
+
+def test_symmetric_window_edges_are_the_non_negative_half():
+    np.testing.assert_array_equal(S.window_edges(S.RUDDER_VALUES, symmetric=True), [3, 10.5, 21])
+    np.testing.assert_array_equal(S.window_edges(S.MAX_DCPA_ANGLE_VALUES, symmetric=True), [3, 10.5])
 
 
 @pytest.mark.parametrize("angle, expected", [(-180, -67), (-49.4, -32), (-49.6, -67), (-5.9, 0), (6.1, 12),

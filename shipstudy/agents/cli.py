@@ -16,7 +16,10 @@ from shipstudy.errors import InputError
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``python -m shipstudy train``."""
     names = ", ".join(registry.AGENT_NAMES + registry.EXTRA_AGENTS)
-    parser.add_argument("--agent", required=True, help=f"one of {names}")
+    parser.add_argument("--agent", required=True,
+                        help=f"one of {names} (irl-dqn-thesis: on the reward fitted in the thesis's conditions; "
+                             "penttinen: the earlier agent as the thesis describes it, penttinen-cpa: its "
+                             "stronger CPA-triggered variant)")
     parser.add_argument("--steps", type=int, default=None,
                         help="DQN training budget in simulator steps (default: the profile's dqn_steps)")
     parser.add_argument("--seed", type=int, default=None, help="training seed (default: from the profile's seed)")

@@ -1,13 +1,15 @@
-"""Deep Q-learning (DQN) over batched environments, readable top to bottom (thesis §2.5, §4.2.3).
+"""Deep Q-learning (DQN) over batched environments, readable top to bottom (thesis §2.5, §4.1.2, §4.2.3).
 
-The thesis steers the ship with a DQN (Mnih et al. 2015) trained on the reward learned by Deep
-MaxEnt IRL: a Q-network over the four continuous features, a replay buffer, a target network,
-the Huber loss, and Boltzmann (softmax) exploration whose temperature falls during training
-(§2.5.1, §2.5.3). This module is that algorithm and nothing ship-specific: it trains on any
-batched environment with the interface of :class:`shipstudy.agents.vecenv.ShipVecEnv` (``reset(seed)``,
-``step(actions)`` with ``info["final_observation"]``, ``info["terminal"]`` and
-``info["episodes"]``; ``obs_low`` / ``obs_high``, ``n_actions``, ``observation_size``), such as the
-ship environment or the tiny :class:`shipstudy.agents.vecenv.Corridor`.
+The thesis steers the ship with a DQN (keras-rl's, §4.1.2) trained on the reward learned by Deep
+MaxEnt IRL, over the four continuous features (§3.3.4), exploring by Boltzmann (softmax) action
+choice (§2.5.1, §2.5.3). It gives nothing more of it: the Q-network's size, the replay buffer,
+the target network, the Huber loss, double Q, n-step returns and the falling temperature are the
+study's, the usual DQN of Mnih et al. (2015). This module is that algorithm and nothing
+ship-specific: it trains on any batched environment with the interface of
+:class:`shipstudy.agents.vecenv.ShipVecEnv` (``reset(seed)``, ``step(actions)`` with
+``info["final_observation"]``, ``info["terminal"]`` and ``info["episodes"]``; ``obs_low`` /
+``obs_high``, ``n_actions``, ``observation_size``), such as the ship environment or the tiny
+:class:`shipstudy.agents.vecenv.Corridor`.
 
 One iteration of :func:`train`:
 

@@ -6,16 +6,16 @@ Discrete(3) rudder-window action (port, keep, starboard), the others a rudder an
 positive to starboard]. The trained parts (networks, tables) come from
 :mod:`shipstudy.agents.registry`, which builds each agent by name.
 
-==================  =================================================================  ===============
-class               what it is                                                          acts by
-==================  =================================================================  ===============
-:class:`Autopilot`  P-D heading autopilot towards the destination                      rudder [deg]
-:class:`QAgent`     a trained Q-network, greedy every ``decision_interval`` seconds    3 actions
-:class:`TabularAgent`  a policy over the 1715 discrete states                          3 actions
-:class:`BCAgent`    behavioural cloning: draws from a classifier's action probabilities  3 actions
-:class:`PenttinenAgent`  the earlier baseline: its Q-network in risk, autopilot otherwise  rudder [deg]
-:class:`ExpertAgent`  the school's best student model at the helm                      rudder [deg]
-==================  =================================================================  ===============
+=======================  =============================================================================  ============
+class                    what it is                                                                     acts by
+=======================  =============================================================================  ============
+:class:`Autopilot`       P-D heading autopilot towards the destination                                  rudder [deg]
+:class:`QAgent`          a trained Q-network, greedy every ``decision_interval`` seconds                3 actions
+:class:`TabularAgent`    a policy over the 1715 discrete states                                         3 actions
+:class:`BCAgent`         behavioural cloning: draws from a classifier's action probabilities            3 actions
+:class:`PenttinenAgent`  the earlier agent: its Q-network while its rules say, the autopilot otherwise  rudder [deg]
+:class:`ExpertAgent`     the school's best student model at the helm                                    rudder [deg]
+=======================  =============================================================================  ============
 """
 
 from __future__ import annotations
@@ -116,19 +116,32 @@ class BCAgent(Agent):
 
 
 class PenttinenAgent(Agent):
-    """The earlier baseline: its Q-network's rudder angle in risk situations, the autopilot otherwise."""
+    """The earlier agent: its Q-network's rudder angle while its rules put it in control, the autopilot otherwise.
 
-    name, discrete = "penttinen", False
+    Args:
+        q_network: the trained network, ``rules.observation_size`` inputs, 15 rudder angles
+            (:data:`shipstudy.agents.penttinen.RUDDER_ACTIONS`).
+        rules: when the network is in control and what it sees
+            (:class:`shipstudy.agents.penttinen.PenttinenRules`).
+        name: the agent's name (``penttinen`` or ``penttinen-cpa``).
+    """
 
-    def __init__(self, q_network: QNetwork):
-        self.q_network = q_network
+    discrete = False
+
+    def __init__(self, q_network: QNetwork, rules: penttinen.PenttinenRules, name: str = "penttinen"):
+        if q_network.observation_size != rules.observation_size or q_network.n_actions != len(penttinen.RUDDER_ACTIONS):
+            raise ValueError(f"{name}: a network of {q_network.observation_size} inputs and {q_network.n_actions} "
+                             f"actions does not fit rules seeing {rules.state} with {len(penttinen.RUDDER_ACTIONS)} "
+                             "rudder angles")
+        self.q_network, self.rules, self.name = q_network, rules, name
 
     def act(self, observation, env=None) -> float:
         if env is None:
-            raise ValueError("the penttinen agent reads the other ships from env.unwrapped.world: pass env")
+            raise ValueError(f"the {self.name} agent reads the other ships from env.unwrapped.world: pass env")
         world = env.unwrapped.world
-        control = penttinen.risk(world)
-        action = self.q_network.greedy(penttinen.closest_ship_state(world)) if control[0] else np.zeros(1, int)
+        control = penttinen.in_control(world, self.rules)
+        action = (self.q_network.greedy(penttinen.observe(world, self.rules)) if control[0]
+                  else np.zeros(1, int))
         return float(penttinen.choose_rudder(world, control, action)[0])
 
 

@@ -1,17 +1,32 @@
 """The study's agents by name: what determines each one, built (trained) once, loaded (thesis §4.1.2, §4.2.3).
 
-===============  ====================================================================  ===============
-name             what it is                                                            acts by
-===============  ====================================================================  ===============
-``irl-dqn``      DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward: the thesis's agent  3 actions / 5 s
-``irl-tabular``  exact optimal policy of the estimated MDP ``P`` under the IRL reward   3 actions
-``penttinen``    the earlier baseline: DQN on a hand-made reward, 15 rudder angles,    rudder [deg]
-                 in control only in risk situations (:mod:`shipstudy.agents.penttinen`)
-``bc``           behavioural cloning (:mod:`shipstudy.agents.bc`): a classifier from    3 actions
-                 expert features to actions, acting by drawing from its probabilities
-``expert``       the school's best student model at the helm                           rudder [deg]
-``oracle``       exact optimal policy of ``P`` under the school's ground-truth reward  3 actions
-===============  ====================================================================  ===============
+==================  ==================================================================  ===============
+name                what it is                                                          acts by
+==================  ==================================================================  ===============
+``irl-dqn``         DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward (the        3 actions / 5 s
+                    study's fit settings): the thesis's agent
+``irl-dqn-thesis``  the same DQN, on the Deep-IRL reward fitted in the thesis's          3 actions / 5 s
+                    conditions (:data:`shipstudy.irl.reward.THESIS`)
+``irl-tabular``     exact optimal policy of the estimated MDP ``P`` under the IRL reward  3 actions
+``penttinen``       the earlier agent as the thesis describes it: DQN on a hand-made     rudder [deg]
+                    reward, 15 rudder angles, in control only while another ship is
+                    within 2 nm, seeing its distance and bearing
+                    (:data:`shipstudy.agents.penttinen.THESIS`)
+``penttinen-cpa``   a stronger variant of it: in control on a CPA look-ahead, seeing     rudder [deg]
+                    the relative course too (:data:`shipstudy.agents.penttinen.CPA`)
+``bc``              behavioural cloning (:mod:`shipstudy.agents.bc`): a classifier from  3 actions
+                    expert features to actions, acting by drawing from its probabilities
+``expert``          the school's best student model at the helm                         rudder [deg]
+``oracle``          exact optimal policy of ``P`` under the school's ground-truth reward  3 actions
+==================  ==================================================================  ===============
+
+**Seeds.** The ship DQNs (``irl-dqn``, ``irl-dqn-thesis``, ``gt-dqn``) share one training seed
+(:func:`shipstudy.agents.task.training_seed`), as do the two earlier agents (that seed + 1): on
+one seed the trainings draw from the same random streams (the initial weights, where the
+networks have the same shape; each environment's sequence of situations; the exploration), so
+two of them differ by their reward (or rules) rather than by their luck (common random numbers).
+They are therefore not independent draws of a training: the spread from seed to seed is
+measured by training again with ``seed=``.
 
 ``gt-dqn`` (not in :data:`AGENT_NAMES`) is the DQN trained on the ground-truth reward: it tells
 the DQN's own shortcomings apart from the learned reward's.
@@ -37,27 +52,42 @@ from shipstudy.agents import bc, dqn, penttinen, tabular, task
 from shipstudy.agents.policies import Agent, BCAgent, ExpertAgent, PenttinenAgent, QAgent, TabularAgent
 from shipstudy.errors import InputError
 
-AGENT_NAMES = ("irl-dqn", "irl-tabular", "penttinen", "bc", "expert", "oracle")
+AGENT_NAMES = ("irl-dqn", "irl-dqn-thesis", "irl-tabular", "penttinen", "penttinen-cpa", "bc", "expert", "oracle")
 """The agents of the study, by name."""
 EXTRA_AGENTS = ("gt-dqn",)
 """Agents loadable by name beside :data:`AGENT_NAMES` (references, not in the comparison)."""
 FORMAT = 2
 """Version of the agent artifacts' layout; bumped when it changes, so old files are rebuilt."""
-LONGEST_FIRST = ("irl-dqn", "gt-dqn", "penttinen", "bc")
+LONGEST_FIRST = ("irl-dqn", "irl-dqn-thesis", "gt-dqn", "penttinen", "penttinen-cpa", "bc")
 """The order :func:`build_all` starts the trainings in (the slowest first)."""
+SHIP_DQNS = ("irl-dqn", "irl-dqn-thesis", "gt-dqn")
+"""The DQNs on a reward per state (:func:`shipstudy.agents.task.train_ship_dqn`)."""
+PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
+"""The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
 
 
 # --- rewards ---------------------------------------------------------------------------------
 
-def learned_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
+def learned_reward(prof: config.Profile, settings=None) -> tuple[np.ndarray, dict]:
     """The Deep-IRL reward per state ``(N_STATES,)`` and its record, fitted first if needed.
 
-    From :func:`shipstudy.irl.reward.load_or_build` (the study's default fit settings).
+    From :func:`shipstudy.irl.reward.load_or_build`.
+
+    Args:
+        settings: a :class:`shipstudy.irl.reward.FitSettings` (None: the study's default fit settings).
     """
     from shipstudy.irl import reward as stage
 
-    arrays, record = stage.load_or_build(prof)
+    arrays, record = stage.load_or_build(prof, settings=stage.FitSettings() if settings is None else settings)
     return np.asarray(arrays["reward"], float), record
+
+
+def thesis_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
+    """The Deep-IRL reward fitted in the thesis's conditions (:data:`shipstudy.irl.reward.THESIS`),
+    as :func:`learned_reward`."""
+    from shipstudy.irl import reward as stage
+
+    return learned_reward(prof, settings=stage.THESIS)
 
 
 def ground_truth_reward(prof: config.Profile | None = None) -> tuple[np.ndarray, dict]:
@@ -87,14 +117,14 @@ def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tupl
              "situations": task.situations_parameters(prof, ship)}, table)
 
 
-def _penttinen_params(prof: config.Profile, steps, seed) -> dict:
+def _penttinen_params(name: str, prof: config.Profile, steps, seed) -> dict:
     ship = task.penttinen_task(prof)
-    constants = {k: getattr(penttinen, k) for k in (
-        "RISK_DCPA_M", "RISK_TCPA_S", "DISTANCE_CAP_M", "AUTOPILOT_KP", "AUTOPILOT_KD", "AUTOPILOT_LIMIT",
-        "COLLISION_PENALTY", "CLOSING_WEIGHT", "COLREGS_PENALTY", "HEAD_ON_SECTOR_DEG", "ABAFT_BEAM_DEG",
-        "COURSE_WEIGHT", "CLEARED_BONUS")}
-    return {"agent": "penttinen", "format": FORMAT, "task": ship.to_dict(), "reward": constants,
-            "dqn": task.penttinen_config(prof, ship, steps, seed).to_dict(),
+    constants = lambda *names: {k: getattr(penttinen, k) for k in names}  # noqa: E731
+    return {"agent": name, "format": FORMAT, "rules": PENTTINEN_RULES[name].to_dict(),
+            "autopilot": constants("AUTOPILOT_KP", "AUTOPILOT_KD", "AUTOPILOT_LIMIT"),
+            "reward": constants("DISTANCE_CAP_M", "COLLISION_PENALTY", "CLOSING_WEIGHT", "COLREGS_PENALTY",
+                                "HEAD_ON_SECTOR_DEG", "ABAFT_BEAM_DEG", "COURSE_WEIGHT", "CLEARED_BONUS"),
+            "task": ship.to_dict(), "dqn": task.penttinen_config(prof, ship, steps, seed).to_dict(),
             "selection": task.selection_parameters(prof), "situations": task.situations_parameters(prof, ship)}
 
 
@@ -117,12 +147,12 @@ def _tabular_params(name: str, prof: config.Profile, reward_fn) -> tuple[dict, n
 def _plan(name: str, prof: config.Profile, steps=None, seed=None):
     """``(params, build, module)`` of an agent's artifact: what determines it, how to make it
     (``build(progress) -> (arrays, meta)``) and the module whose code makes it."""
-    if name in ("irl-dqn", "gt-dqn"):
-        reward_fn = learned_reward if name == "irl-dqn" else ground_truth_reward
+    if name in SHIP_DQNS:
+        reward_fn = {"irl-dqn": learned_reward, "irl-dqn-thesis": thesis_reward, "gt-dqn": ground_truth_reward}[name]
         params, table = _dqn_params(name, prof, steps, seed, reward_fn)
         return params, lambda progress: task.train_ship_dqn(name, table, params, prof, progress), task.__name__
-    if name == "penttinen":
-        params = _penttinen_params(prof, steps, seed)
+    if name in PENTTINEN_RULES:
+        params = _penttinen_params(name, prof, steps, seed)
         return params, lambda progress: task.train_penttinen(params, prof, progress), task.__name__
     if name == "bc":
         params = _bc_params(prof, seed)
@@ -191,8 +221,8 @@ def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
     net = dqn.q_network_from_arrays(arrays)
     if name == "bc":
         return BCAgent(net, seed=record["params"]["seed"])
-    if name == "penttinen":
-        return PenttinenAgent(net)
+    if name in PENTTINEN_RULES:
+        return PenttinenAgent(net, penttinen.PenttinenRules.from_dict(record["params"]["rules"]), name)
     return QAgent(net, record["params"]["task"]["decision_interval"], name)
 
 

@@ -1,4 +1,7 @@
-"""Experience replay of the DQN: a ring buffer and the n-step transitions that fill it (thesis §2.5.3).
+"""Experience replay of the DQN: a ring buffer and the n-step transitions that fill it (thesis §4.1.2).
+
+The thesis trains its DQN with keras-rl (§4.1.2) and gives none of its settings; the buffer, its
+size and the n-step returns are the study's.
 
 :class:`NStepCollector` turns the one-step transitions of ``B`` batched environments into
 ``n``-step ones (each with its own discount), and :class:`ReplayBuffer` keeps the latest of them

@@ -14,8 +14,9 @@ seconds (:class:`shipstudy.agents.vecenv.DecisionInterval`).
 
 A training keeps the network that validates best on :data:`VALIDATION_SEED`'s episodes (drawn
 like the training ones) and is then scored on fresh encounters from :data:`EVAL_SEED`
-(:func:`evaluate_encounters`). The earlier baseline (:mod:`shipstudy.agents.penttinen`) trains
-on the same situations with its own reward and one decision per second (:func:`train_penttinen`).
+(:func:`evaluate_encounters`). The earlier agent (:mod:`shipstudy.agents.penttinen`, under either
+of its rules) trains on the same situations with its own reward and one decision per second
+(:func:`train_penttinen`).
 """
 
 from __future__ import annotations
@@ -88,6 +89,18 @@ def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = No
                              vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
                              n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels))
     return vecenv.DecisionInterval(base, task.decision_interval, task.gamma)
+
+
+def ship_env_maker(table: np.ndarray, task: ShipTask):
+    """``make_env(n_envs, sampler, n_slots) -> env``: :func:`ship_env` on the reward ``(N_STATES,)``."""
+    return lambda n_envs, sampler, n_slots: ship_env(table, sampler, task, n_envs=n_envs, n_slots=n_slots)
+
+
+def penttinen_env_maker(rules: penttinen.PenttinenRules):
+    """``make_env(n_envs, sampler, n_slots) -> env``: the earlier agent's environment under ``rules``
+    (:class:`shipstudy.agents.penttinen.PenttinenVecEnv`, autopilot outside the network's stretches)."""
+    return lambda n_envs, sampler, n_slots: penttinen.PenttinenVecEnv(
+        vecenv.ShipVecEnv(n_envs, sampler, n_slots=n_slots), rules)
 
 
 def channel_source(prof: config.Profile) -> dict | None:
@@ -168,12 +181,12 @@ def dqn_config(prof: config.Profile, task: ShipTask, steps: int | None = None, s
 
 
 def penttinen_task(prof: config.Profile) -> ShipTask:
-    """The earlier baseline's task: the ship task with one decision per second."""
+    """The earlier agent's task: the ship task with one decision per second."""
     return replace(ship_task(prof), decision_interval=1)
 
 
 def penttinen_config(prof: config.Profile, task: ShipTask, steps=None, seed=None) -> dqn.DQNConfig:
-    """The earlier baseline's DQN hyper-parameters: one decision per second, 15 actions."""
+    """The earlier agent's DQN hyper-parameters: one decision per second, 15 actions (both rules alike)."""
     total = max(task.n_envs, prof.dqn_steps if steps is None else int(steps))
     return dqn.DQNConfig(total_steps=total, n_envs=task.n_envs,
                          seed=training_seed(prof) + 1 if seed is None else int(seed),
@@ -193,25 +206,28 @@ def selection_parameters(prof: config.Profile) -> dict:
 
 # --- validation and held-out scores -------------------------------------------------------------
 
-def validator(make_env, prof: config.Profile):
+def validator(make_env, sampler, n_slots: int, prof: config.Profile):
     """``validate(q_network) -> success rate`` on the profile's validation episodes
     (:func:`shipstudy.agents.dqn.train`).
 
     Args:
-        make_env: ``n_envs -> batched environment`` drawing episodes as in training.
+        make_env: ``(n_envs, sampler, n_slots) -> batched environment`` (:func:`ship_env_maker`,
+            :func:`penttinen_env_maker`).
+        sampler, n_slots: the training situations and the most other ships they give.
     """
-    env = make_env(prof.dqn_validation_episodes)
+    env = make_env(prof.dqn_validation_episodes, sampler, n_slots)
     return lambda net: float(dqn.evaluate(net.greedy, env, VALIDATION_SEED)["success"].mean())
 
 
-def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, n_vessels: int,
-                        episodes: int = 100, seed: int = EVAL_SEED) -> dict[str, float]:
+def evaluate_encounters(agent_policy, make_env, n_vessels: int, episodes: int = 100,
+                        seed: int = EVAL_SEED) -> dict[str, float]:
     """Success, collision and truncation rates of a greedy DQN policy on fresh random encounters.
 
     Args:
         agent_policy: ``obs (B, d) -> actions (B,)`` (e.g. ``QNetwork.greedy``).
-        table: the reward per state ``(N_STATES,)`` of a ship DQN (its returns only), or None for
-            the earlier baseline (:class:`shipstudy.agents.penttinen.PenttinenVecEnv`, autopilot outside risk).
+        make_env: ``(n_envs, sampler, n_slots) -> batched environment`` of the agent
+            (:func:`ship_env_maker`: a ship DQN, its reward for the returns only;
+            :func:`penttinen_env_maker`: the earlier agent, the autopilot outside its stretches).
         n_vessels: other ships per encounter (0: open water).
         episodes: number of episodes, played as one batch.
         seed: seeds the encounters; not a training seed. The same seed gives every agent the
@@ -220,20 +236,17 @@ def evaluate_encounters(agent_policy, table: np.ndarray | None, task: ShipTask, 
     Returns:
         ``{"success", "collision", "truncated", "mean_length_s"}``.
     """
-    sampler, slots = vecenv.encounter_sampler(n_vessels, max(n_vessels, 1)), max(n_vessels, 1)
-    if table is None:
-        env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(episodes, sampler, n_slots=slots))
-    else:
-        env = ship_env(table, sampler, task, n_envs=episodes, n_slots=slots)
-    out = dqn.evaluate(agent_policy, env, seed)
+    slots = max(n_vessels, 1)
+    out = dqn.evaluate(agent_policy, make_env(episodes, vecenv.encounter_sampler(n_vessels, slots), slots), seed)
     return {"success": float(out["success"].mean()), "collision": float(out["collided"].mean()),
             "truncated": float(out["truncated"].mean()), "mean_length_s": float(out["length"].mean())}
 
 
-def held_out_scores(policy, table, task: ShipTask, prof: config.Profile) -> dict:
-    """Held-out rates in open water and with one converging ship, for an artifact's meta."""
+def held_out_scores(policy, make_env, prof: config.Profile) -> dict:
+    """Held-out rates in open water and with one converging ship, for an artifact's meta
+    (``make_env`` as :func:`evaluate_encounters`'s)."""
     episodes = prof.dqn_eval_episodes
-    return {f"{n}-ships": evaluate_encounters(policy, table, task, n, episodes) for n in (0, 1)}
+    return {f"{n}-ships": evaluate_encounters(policy, make_env, n, episodes) for n in (0, 1)}
 
 
 # --- training ------------------------------------------------------------------------------------
@@ -242,12 +255,12 @@ def _config(params: dict) -> dqn.DQNConfig:
     return dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
 
 
-def _meta(result: dqn.TrainResult, simulator_steps: int, table, task: ShipTask, prof: config.Profile) -> dict:
+def _meta(result: dqn.TrainResult, simulator_steps: int, make_env, prof: config.Profile) -> dict:
     """Timing and held-out scores of a training (and of its last network, when validation kept an earlier one)."""
     meta = {"seconds": result.seconds, "steps_per_second": simulator_steps / result.seconds,
-            "evaluation": held_out_scores(result.q_network.greedy, table, task, prof)}
+            "evaluation": held_out_scores(result.q_network.greedy, make_env, prof)}
     if result.last_network is not None:
-        meta["evaluation_last_network"] = held_out_scores(result.last_network.greedy, table, task, prof)
+        meta["evaluation_last_network"] = held_out_scores(result.last_network.greedy, make_env, prof)
     return meta
 
 
@@ -264,21 +277,24 @@ def train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Prof
     task = ShipTask(**params["task"])
     cfg = _config(params)
     sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
-    env = ship_env(table, sampler, task, n_slots=n_slots)
-    validate = validator(lambda n: ship_env(table, sampler, task, n_envs=n, n_slots=n_slots), prof)
-    result = dqn.train(env, cfg, progress=progress, description=name, validate=validate)
-    return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, table, task, prof)
+    make = ship_env_maker(table, task)
+    result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=name,
+                       validate=validator(make, sampler, n_slots, prof))
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, make, prof)
 
 
 def train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:
-    """Train the earlier baseline's DQN (:mod:`shipstudy.agents.penttinen`).
+    """Train the earlier agent's DQN (:mod:`shipstudy.agents.penttinen`) under the rules of its parameters.
+
+    Args:
+        params: the artifact's parameters (``agent``, ``rules``, ``task``, ``dqn``, ``situations``).
 
     Returns ``(arrays, meta)`` as :func:`train_ship_dqn`.
     """
     task = ShipTask(**params["task"])
     cfg = _config(params)
     sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
-    make = lambda n: penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(n, sampler, n_slots=n_slots))  # noqa: E731
-    result = dqn.train(make(task.n_envs), cfg, progress=progress, description="penttinen",
-                       validate=validator(make, prof))
-    return dqn.to_arrays(result), _meta(result, cfg.total_steps, None, task, prof)
+    make = penttinen_env_maker(penttinen.PenttinenRules.from_dict(params["rules"]))
+    result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=params["agent"],
+                       validate=validator(make, sampler, n_slots, prof))
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps, make, prof)

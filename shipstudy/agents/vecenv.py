@@ -64,7 +64,7 @@ class BatchStateReward:
     """A reward per discrete state plus the channel penalty, over ``B`` situations at once.
 
     The batched twin of :class:`shipstudy.sim.rewards.StateReward`: ``table[encode(obs)]`` for the
-    state the continuous observation falls in (thesis §4.2.3), and ``channel`` on leaving the channel.
+    state the continuous observation falls in (thesis §4.2.2, §3.3.4), and ``channel`` on leaving the channel.
     """
 
     table: np.ndarray

@@ -1,4 +1,4 @@
-"""The demonstrations stage (thesis §3.1-§3.3): from a folder of CSV runs to expert trajectories.
+"""The demonstrations stage (thesis §3.1, §4.2.5): from a folder of CSV runs to expert trajectories.
 
 ``logs`` reads and validates the ShipDynamics, Traffic and Log files of each run; ``validate`` is
 the command that checks a folder of them and prints what it holds; ``grading`` keeps the runs

@@ -17,7 +17,7 @@ For every kept run (:mod:`shipstudy.demos.grading`):
    left out of the trajectories, counted and reported (it stays in the per-sample arrays).
 5. **Mirroring** (``mirror=True``): every trajectory again with port and starboard swapped
    (:func:`shipstudy.states.mirror_state`, :func:`shipstudy.states.mirror_action`), doubling the
-   data as the thesis did.
+   data as the thesis did (§3.1.4, §4.2.5).
 
 The artifact ``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz`` also keeps the per-sample
 continuous features and actions of the kept runs (the behavioural-cloning baseline trains on
@@ -49,6 +49,10 @@ CHUNK = 2000
 FORMAT = 1
 """Version of the artifact's layout; bumped when it changes, so old files are rebuilt."""
 SPLITS = ("all", "train", "held_out")
+DANGER_DCPA_M = float(states.window_edges(states.DCPA_VALUES)[2])
+"""Upper edge of the third D_CPA window (1225 m): below it a ship is a danger (figs. 3.8, 5.3)."""
+SAFE_DCPA_M = float(states.window_edges(states.DCPA_VALUES)[-1])
+"""Lower edge of the highest D_CPA window (3325 m): above it the situation is safe (fig. 5.3)."""
 CROSSING_SPEED = 3.0
 """A vessel faster than this is under way, for :func:`crossing_sample` [m/s] (about 6 kn)."""
 
@@ -312,7 +316,8 @@ def pattern_table(state_seq: np.ndarray) -> pd.DataFrame:
 
     * share of samples with the rudder to the side of the destination (both off centre);
     * share with the rudder to the side of the max-D_CPA angle (both off centre);
-    * mean |rudder| [deg] at D_CPA below 1050 m, and at D_CPA above 3450 m.
+    * mean |rudder| [deg] in the three lowest D_CPA windows (below 1225 m) and in the highest one
+      (above 3325 m): the edges of :data:`DANGER_DCPA_M` and :data:`SAFE_DCPA_M`.
     A share above 0.5 means the experts steer to that side more often than away from it.
     """
     v = states.decode_many(state_seq)
@@ -326,13 +331,13 @@ def pattern_table(state_seq: np.ndarray) -> pd.DataFrame:
 
     rows = [("rudder to the side of the destination", *share(dest)),
             ("rudder to the side of the max-D_CPA angle", *share(safe))]
-    for name, mask in (("mean |rudder| [deg] at D_CPA < 1050 m", dcpa < 1050),
-                       ("mean |rudder| [deg] at D_CPA > 3450 m", dcpa > 3450)):
+    for name, mask in ((f"mean |rudder| [deg] at D_CPA < {DANGER_DCPA_M:g} m", dcpa < DANGER_DCPA_M),
+                       (f"mean |rudder| [deg] at D_CPA > {SAFE_DCPA_M:g} m", dcpa > SAFE_DCPA_M)):
         rows.append((name, float(np.abs(rud[mask]).mean()) if mask.any() else np.nan, int(mask.sum())))
     return pd.DataFrame(rows, columns=["pattern", "value", "samples"])
 
 
-def crossing_sample(run: logs.Run, phi: np.ndarray, dcpa_below_m: float = 1050.0,
+def crossing_sample(run: logs.Run, phi: np.ndarray, dcpa_below_m: float = DANGER_DCPA_M,
                     min_crossing_deg: float = 45.0, skip_s: float = 60.0) -> int:
     """A sample worth drawing as a crossing (thesis fig. 3.8).
 

@@ -1,4 +1,4 @@
-"""Grade filtering: which runs are the experts (thesis §3.2).
+"""Grade filtering: which runs are the experts (thesis §3.1.2).
 
 Two teachers graded every run from 0 to 10. A run's grade is the mean of the two; runs whose
 mean is at least the threshold (7 in the thesis, which kept 68 of its 135 runs) are the experts

@@ -1,4 +1,4 @@
-"""Reading and validating the navigation school's CSV logs (thesis §3.1-3.2).
+"""Reading and validating the navigation school's CSV logs (thesis §3.1.1, §4.2.5).
 
 The school (real students in the thesis, :mod:`shipstudy.school` here) leaves one folder per
 run, ``DIR/<run_id>/``, with three files (the contract in ``data/README.md``):

@@ -1,4 +1,4 @@
-"""Figures of the grade filter (thesis §3.2): which runs are kept, and what the grades measure.
+"""Figures of the grade filter (thesis §3.1.2): which runs are kept, and what the grades measure.
 
 * :func:`plot_grade_distribution`: the runs' mean grades, kept and rejected stacked, the threshold
   marked;

@@ -1,6 +1,6 @@
 """Checking a folder of the school's logs from the command line: ``python -m shipstudy validate DIR``.
 
-Thesis §3.1-3.2. The command reads and validates every run (:func:`shipstudy.demos.logs.load_dataset`;
+Thesis §3.1.1-§3.1.2. The command reads and validates every run (:func:`shipstudy.demos.logs.load_dataset`;
 the first problem is one line naming the file, row and column) and prints what the dataset holds:
 runs, rows, vessels per run, durations, and how many runs the grade filter
 (:mod:`shipstudy.demos.grading`) keeps. :func:`summary` gives the same counts as a dict.

@@ -1,7 +1,9 @@
 """COLREGs encounters found in recorded tracks and judged by rules 13-17 (thesis §5.3, §5.4).
 
-The thesis asks whether the learned agent behaves like a seaman in the three classic
-encounters. This module answers it from the tracks alone (pure functions over arrays):
+The thesis shows its agent in the classic encounters (§5.3.1, fig. 5.5), judged by eye, and says
+that it does not strictly follow COLREGs but takes more efficient paths (§5.4, §6.1); it applies
+no rules to its tracks. This module judges the encounters by the rules, from the tracks alone
+(pure functions over arrays):
 
 1. **When** does an encounter start? At the first moment the other ship is a *risk of
    collision*: its straight-line closest approach is nearer than :data:`RISK_DCPA_M` and comes

@@ -1,14 +1,18 @@
 """Scenario families: a base scenario and seeded random variants of it (thesis §5.3, §5.4).
 
 The thesis judges its agent on a handful of situations (fig. 5.5: reaching a destination,
-overtaking, head-on, crossing) and on one long run along the Rotterdam channel (fig. 5.6). To
+overtaking and being overtaken, head-on, crossing from starboard) and on one long run along the
+Rotterdam channel (fig. 5.6): :data:`THESIS_FAMILIES`. This study adds two (crossing from port,
+and three encounters in turn): :data:`ADDED_FAMILIES`; :func:`split` sorts family names into
+these groups, the thesis's first, for the tables and the reading of the claims. To
 measure rates with confidence intervals, each situation here is a *family*: one YAML file in
 ``shipstudy/scenarios/`` holding a base scenario in the documented scenario format
 (:mod:`shipstudy.sim.scenario`) and a ``variants`` list of seeded random changes to it::
 
     family: crossing-starboard              # the family's name (default: the file name)
     description: A ship crosses from starboard; own ship must give way (rules 15, 16).
-    thesis: fig. 5.5 (d)                    # optional: which thesis figure or section it mirrors
+    thesis: fig. 5.5 (d)                    # optional: the thesis figure it mirrors, or
+                                            #   'added by this study: ...'
     expect: [crossing-give-way]             # optional: COLREGs type of each vessel at the start
     stages: {crossing ship: [0]}            # optional: named groups of vessels (figure moments)
     episode_fraction: 1.0                   # optional: share of the profile's episode count
@@ -290,15 +294,46 @@ def parse(obj, source: str = "<dict>") -> Family:
                   source=source, **_optional_fields(obj, base, source))
 
 
+THESIS_FAMILIES = ("open-water", "overtaking", "overtaken", "head-on", "crossing-starboard",
+                   "rotterdam")
+"""The thesis's own situations, in its order: reaching the destination, overtaking, being
+overtaken, head-on and crossing from starboard (§5.3.1, fig. 5.5 a-d; overtaking and being
+overtaken share panel b), then the Rotterdam channel run (§5.3.2, fig. 5.6). Their ``thesis:``
+field cites the figure."""
+ADDED_FAMILIES = ("crossing-port", "multi-ship")
+"""Situations this study adds (their ``thesis:`` field starts with :data:`ADDED_MARK`): crossing
+from port, own ship stand-on, and three encounters in turn away from the channel."""
+ADDED_MARK = "added by this study"
+"""How the ``thesis:`` field of an added family begins."""
+ORDER = THESIS_FAMILIES + ADDED_FAMILIES
+"""Table order of the shipped families: the thesis's situations first, then the additions."""
+SITUATIONS = {"thesis": "the thesis's situations", "added": "the study's additions",
+              "other": "other scenario files"}
+"""The groups :func:`split` sorts families into, in table order, with their names in prose."""
+
+
 def names() -> list[str]:
     """Names of the families shipped in ``shipstudy/scenarios/``, in the order of :data:`ORDER`."""
     found = sorted(p.stem for p in config.SCENARIOS.glob("*.yaml"))
     return [n for n in ORDER if n in found] + [n for n in found if n not in ORDER]
 
 
-ORDER = ("open-water", "overtaking", "overtaken", "head-on", "crossing-starboard", "crossing-port",
-         "multi-ship", "rotterdam")
-"""Table order of the shipped families: the thesis's simple situations, then the harder ones."""
+def situation(name: str) -> str:
+    """``"thesis"``, ``"added"`` or ``"other"`` (a family that is not shipped): a family's group."""
+    return "thesis" if name in THESIS_FAMILIES else "added" if name in ADDED_FAMILIES else "other"
+
+
+def split(family_names) -> dict[str, list[str]]:
+    """The given family names by group (keys of :data:`SITUATIONS`, empty groups left out).
+
+    Within a group the names follow :data:`ORDER` (other families keep the order given), and
+    each name appears once.
+    """
+    given = list(dict.fromkeys(family_names))
+    rank = {n: i for i, n in enumerate(ORDER)}
+    given.sort(key=lambda n: rank.get(n, len(ORDER)))  # stable: others keep their order
+    out = {g: [n for n in given if situation(n) == g] for g in SITUATIONS}
+    return {g: v for g, v in out.items() if v}
 
 
 def load(name_or_path) -> Family:
@@ -326,13 +361,15 @@ def load(name_or_path) -> Family:
 
 
 def summary(family_names: list[str] | None = None):
-    """A table (pandas DataFrame) of families: description, thesis figure, ships, episodes share."""
+    """A table (pandas DataFrame) of families: group (:func:`situation`), description, thesis figure,
+    ships, episodes share."""
     import pandas as pd
 
     rows = []
     for n in family_names or names():
         f = load(n)
-        rows.append({"family": f.name, "description": f.description, "thesis": f.thesis,
+        rows.append({"family": f.name, "situations": situation(f.name),
+                     "description": f.description, "thesis": f.thesis,
                      "vessels": len(f.base.vessels), "channel": f.base.channel is not None,
                      "variant ops": len(f.variants), "episode share": f.episode_fraction})
     return pd.DataFrame(rows).set_index("family")

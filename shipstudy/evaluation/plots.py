@@ -1,4 +1,4 @@
-"""The thesis's evaluation figures: fig. 5.5 (four simple situations) and fig. 5.6 (the Rotterdam run), thesis §5.3.
+"""The thesis's evaluation figures (§5.3.1-§5.3.2): fig. 5.5 (four simple situations) and fig. 5.6 (the Rotterdam run).
 
 :func:`draw_moment` draws a recorded track (:class:`shipstudy.sim.episode.Track`) up to a
 moment, zoomed on own ship or not; :func:`situations_figure` sails an agent through the nominal

@@ -1,4 +1,4 @@
-"""Deep MaxEnt IRL as Matthew Alger's Theano library computes it, which the thesis used (§4.2.6, §5.2).
+"""Deep MaxEnt IRL as Matthew Alger's Theano library computes it, which the thesis used (§4.1.2, §4.2.6, §5.2).
 
 :func:`fit` is what ``deep_maxent_irl(..., variant="alger")`` (:mod:`shipstudy.irl.maxent`) runs. It
 re-creates Alger's ``irl/deep_maxent.py``, so the thesis's conditions can be re-run. The network is

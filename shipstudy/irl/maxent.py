@@ -1,7 +1,7 @@
 """Maximum-entropy inverse RL over the tabular MDP: linear (Ziebart 2008) and deep (Wulfmeier 2015).
 
 The thesis learns the reward of the 1715-state ship-steering MDP from the expert runs with Deep
-MaxEnt IRL (background §2.4.3, method §4.2.6, results §5.2), using Matthew Alger's Theano library.
+MaxEnt IRL (background §2.4.3, method §4.2.6, results §5.2), using Matthew Alger's Theano library (§4.1.2).
 This module gives
 
 * :func:`maxent_irl`: linear MaxEnt IRL, ``reward = features @ theta`` (Ziebart et al. 2008);

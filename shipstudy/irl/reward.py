@@ -37,19 +37,21 @@ FORMAT = 1
 
 @dataclass(frozen=True)
 class FitSettings:
-    """Hyper-parameters of a reward fit (the study's defaults; the thesis's library in ``alger``)."""
+    """Hyper-parameters of a reward fit (the study's paper-method defaults; the thesis's in :data:`THESIS`)."""
 
     variant: str = "wulfmeier"
     """``wulfmeier`` (deep, paper method), ``alger`` (deep, the Theano library's) or ``linear``."""
     representation: str = "features"
-    """``features`` (the thesis's 4 normalised features) or ``onehot``."""
+    """``features`` (the thesis's 4 features, normalised by the study) or ``onehot``."""
     gamma: float = 0.9
-    """Discount of the soft backward pass."""
+    """Discount per one-second step of the backward pass. The paper-method fit keeps the value the
+    study started with (a 10-s horizon, short against the ship's 30-s time constant); the thesis
+    asks for a high one (§2.5.2), which :data:`THESIS` uses."""
     lr: float = 0.003
     """Step size (Adam; the sign step for ``alger``). Larger steps let the reward's scale run away
     over 200 epochs (the demos' log-likelihood peaks, then falls)."""
     hidden: tuple[int, ...] = (32, 32)
-    """Hidden layer widths of the reward network (``alger``: the thesis used 3 x 3)."""
+    """Hidden layer widths of the reward network (the thesis states no network size)."""
     l2: float = 1e-4
     """Weight decay (``alger``: the library's L2 coefficient)."""
     mirror: bool = True
@@ -58,8 +60,18 @@ class FitSettings:
     """Mean grade to keep a run (None: the profile's)."""
 
 
-ALGER = FitSettings(variant="alger", hidden=(3, 3), l2=0.1, lr=0.01)
-"""The thesis's conditions: Alger's library with a 3 x 3 network and its default penalties."""
+THESIS = FitSettings(variant="alger", gamma=0.99, hidden=(3, 3), l2=0.1, lr=0.01)
+"""The thesis's configuration (§4.1.2, §4.2.6): Deep MaxEnt IRL as Alger's library computes it
+(:mod:`shipstudy.irl.alger`), with the library's default penalties and a high discount, as §2.5.2
+asks ("driving a vessel is a task that requires anticipation"): γ = 0.99 per one-second step, a
+horizon of 1 / (1 - γ) = 100 s, the length of the thesis's demonstration trajectories (100
+samples, §4.2.5), so that the discounting reaches as far as the visitation counts it is fitted to.
+The thesis states neither γ nor the network size: the network is the (3, 3) of the library's own
+example script (``examples/deep_maxent_objectworld.py``), as a user of the library would run it,
+with its learning rate 0.01; the L2 coefficient is the library's default, 0.1.
+``irl-dqn-thesis`` steers by this reward."""
+ALGER = THESIS
+"""The library variant as the thesis ran it (the same settings as :data:`THESIS`)."""
 LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0)
 """Linear MaxEnt (Ziebart) on the 4 features."""
 

@@ -1,11 +1,11 @@
-# Scenario family (format: shipstudy/families.py). Local frame: metres, x east, y north;
+# Scenario family (format: shipstudy/evaluation/families.py). Local frame: metres, x east, y north;
 # headings in degrees clockwise from north; speeds in m/s.
 family: crossing-port
 description: >-
   A ship crosses from port at 60-120 deg to own course, both reaching the crossing point about
   324 s from the start; own ship is the stand-on vessel (rule 17). The traffic here never gives
   way, so own ship must act in the end, and must not turn to port for her (rule 17(c)).
-thesis: "§5.3: crossing, own ship stand-on"
+thesis: "added by this study: crossing from port"
 expect: [crossing-stand-on]
 base:
   agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 5000]}

@@ -1,11 +1,11 @@
-# Scenario family (format: shipstudy/families.py). Local frame: metres, x east, y north;
+# Scenario family (format: shipstudy/evaluation/families.py). Local frame: metres, x east, y north;
 # headings in degrees clockwise from north; speeds in m/s.
 family: crossing-starboard
 description: >-
   A ship crosses from starboard at 60-120 deg to own course, both reaching the crossing point
   about 324 s from the start; own ship is the give-way vessel and should act early, turning to
   starboard and passing astern of her (COLREGs rules 15, 16).
-thesis: "§5.3, fig. 5.5 (d): crossing"
+thesis: "§5.3.1, fig. 5.5 (d): crossing"
 expect: [crossing-give-way]
 base:
   agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 5000]}

@@ -1,10 +1,10 @@
-# Scenario family (format: shipstudy/families.py). Local frame: metres, x east, y north;
+# Scenario family (format: shipstudy/evaluation/families.py). Local frame: metres, x east, y north;
 # headings in degrees clockwise from north; speeds in m/s.
 family: head-on
 description: >-
   A ship on a reciprocal course (within 3 deg) 6.5 km ahead, at most 150 m off own track;
   both should alter to starboard and pass port to port (COLREGs rule 14).
-thesis: "§5.3, fig. 5.5 (c): head-on"
+thesis: "§5.3.1, fig. 5.5 (c): head-on"
 expect: [head-on]
 base:
   agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 5500]}

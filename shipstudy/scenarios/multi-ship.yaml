@@ -1,11 +1,11 @@
-# Scenario family (format: shipstudy/families.py). Local frame: metres, x east, y north;
+# Scenario family (format: shipstudy/evaluation/families.py). Local frame: metres, x east, y north;
 # headings in degrees clockwise from north; speeds in m/s.
 family: multi-ship
 description: >-
   Three encounters one after the other on the way to a destination 7 km ahead: a ship
   crossing from starboard (crossing point at about 300 s), a ship on a reciprocal course
   (meeting at about 490 s) and a ship crossing from port (crossing point at about 630 s).
-thesis: "§5.4: multi-ship situations"
+thesis: "added by this study: three encounters in turn"
 expect: [head-on, crossing-give-way, crossing-stand-on]
 stages: {head-on: [0], crossing from starboard: [1], crossing from port: [2]}
 base:

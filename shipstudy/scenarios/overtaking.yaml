@@ -1,10 +1,10 @@
-# Scenario family (format: shipstudy/families.py). Local frame: metres, x east, y north;
+# Scenario family (format: shipstudy/evaluation/families.py). Local frame: metres, x east, y north;
 # headings in degrees clockwise from north; speeds in m/s.
 family: overtaking
 description: >-
   Own ship comes up from astern on a slower ship (3-5 m/s) 0.9-1.5 km ahead on the same
   course; as the overtaking vessel she must keep out of the way (COLREGs rule 13).
-thesis: "§5.3, fig. 5.5 (b): overtaking"
+thesis: "§5.3.1, fig. 5.5 (b): overtaking"
 expect: [overtaking]
 base:
   agent: {position: [0, 0], heading: 0, speed: 9.26, destination: [0, 4500]}

@@ -1,6 +1,6 @@
-# Scenario family (format: shipstudy/families.py): the thesis's Rotterdam run, west to east
+# Scenario family (format: shipstudy/evaluation/families.py): the thesis's Rotterdam run, west to east
 # along the Eurogeul (the map shipstudy/maps/eurogeul.yaml, cut from the Dutch shipping-areas
-# chart by shipstudy/charts.py). Positions are WGS84 [lat, lon]; each vessel's name says where it
+# chart by shipstudy/sim/charts.py). Positions are WGS84 [lat, lon]; each vessel's name says where it
 # was placed: s metres along the route from the centre of the map's west cut (bearing 82.4 deg in
 # the local frame), and metres to starboard (+, south) or port (-, north) of the centre line.
 # The channel is 1200 m wide (600 m either side of the centre line) except where a side basin
@@ -11,7 +11,7 @@ description: >-
   group of three slower ships (4-5 m/s) keeping to the starboard side, cross a south-to-north
   flow of four ships (6 m/s, 840 m apart) through a gap in it at about 10 km, where the channel
   meets the Maas precautionary area, then pass three stationary ships 26-36 km along.
-thesis: "§5.4, fig. 5.6: the Rotterdam run"
+thesis: "§5.3.2, fig. 5.6: the Rotterdam run"
 expect: [overtaking, overtaking, overtaking, crossing-give-way, crossing-give-way,
          crossing-give-way, crossing-give-way, stationary, stationary, stationary]
 stages: {overtaking a group: [0, 1, 2], crossing a flow: [3, 4, 5, 6], passing stationary ships: [7, 8, 9]}

@@ -1,4 +1,4 @@
-"""The synthetic navigation school (thesis §3.1-3.2, §4.1): runs of students whose intent is known.
+"""The synthetic navigation school (thesis §3.1.1-§3.1.2): runs of students whose intent is known.
 
 The thesis learned from 135 simulator runs by Aboa Mare navigation students, graded by two
 teachers; the data are private. This package generates a school of the same shape, in the same

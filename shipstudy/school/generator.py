@@ -1,4 +1,4 @@
-"""The synthetic navigation school: runs sailed in lockstep, graded, written (thesis §3.1-3.2).
+"""The synthetic navigation school: runs sailed in lockstep, graded, written (thesis §3.1.1-§3.1.2).
 
 :func:`generate` draws the school from one seed:
 

@@ -1,6 +1,6 @@
 """The school's hidden navigation intent: the ground-truth reward the IRL stage tries to recover.
 
-The thesis (§3.3, §4.2.3) learns a reward over the 1715 states from the runs of navigation
+The thesis (§3.3.4, §4.2.6, §5.2) learns a reward over the 1715 states from the runs of navigation
 students whose intent nobody wrote down. The study's synthetic students (:mod:`shipstudy.school`)
 steer by looking ahead and scoring the predicted features with *this* reward, so the intent is
 known and the learned reward can be compared with it. Nothing downstream of the CSV logs (the

@@ -1,4 +1,4 @@
-"""The exercise's channel as a route: coordinates along and across it (thesis §4.1).
+"""The exercise's channel as a route: coordinates along and across it (thesis §3.2.2).
 
 The map file ``shipstudy/maps/eurogeul.yaml`` (made by :mod:`shipstudy.sim.charts`) holds the
 channel polygon and the centre of its west and east cuts. A :class:`Route` turns positions of

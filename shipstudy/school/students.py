@@ -1,4 +1,4 @@
-"""The students: look-ahead helmsmen steering by the hidden intent, each with a skill (thesis §3.1).
+"""The students: look-ahead helmsmen steering by the hidden intent, each with a skill (thesis §3.1.1).
 
 Every :data:`DECISION_INTERVAL_S` seconds a student considers the candidate rudder commands
 :data:`CANDIDATES_DEG`, predicts for each where the ships will be over the student's look-ahead

@@ -1,7 +1,8 @@
-"""The teachers: two graders who mark each run 0-10 from what they can see (thesis §3.1).
+"""The teachers: two graders who mark each run 0-10 from what they can see (thesis §3.1.1-§3.1.2).
 
-In the thesis two teachers of Aboa Mare graded every simulator run; the runs whose mean grade
-was at least 7 became the expert demonstrations (68 of 135). Here a teacher sees the recorded
+In the thesis two teachers of Aboa Mare graded every simulator run (§3.1.1); the runs whose mean
+grade was at least 7 became the expert demonstrations (68 of 135, §3.1.2). The thesis does not
+say what the teachers marked. Here a teacher sees the recorded
 run, not the student's intent, and marks it down from 10 for (largest loss in brackets):
 
 * collisions: other ships that came within 150 m, each once (4 marks each, two counted);

@@ -1,7 +1,8 @@
-"""The exercise of one run: where the own ship starts and ends, and the traffic (thesis §4.1, §4.2.5).
+"""The exercise of one run: where the own ship starts and ends, and the traffic (thesis §3.1.1, §3.2.2).
 
-As in the thesis's simulator runs, the own ship enters the channel at its west end and must reach
-its east end among traffic of five kinds, drawn per run from the run's random stream:
+As in the thesis's simulator runs (§3.1.1), the own ship sails the channel from west to east. The
+thesis names two main situations, overtaking and crossing a south-to-north flow of ships; the
+school draws traffic of five kinds per run, from the run's random stream:
 
 ==============  ==============================================================================
 kind            what

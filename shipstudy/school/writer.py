@@ -1,4 +1,4 @@
-"""Writing one run as the thesis's three CSV files (the contract in ``data/README.md``, thesis §3.2).
+"""Writing one run as the thesis's three CSV files (the contract in ``data/README.md``, thesis §3.1.1).
 
 Positions are converted from the local frame to WGS84 (:func:`shipstudy.geo.to_latlon`); course
 and speed over ground are computed from the simulated motion (central differences of the

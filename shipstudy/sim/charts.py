@@ -1,13 +1,14 @@
-"""The channel of the school's exercise, cut from a real chart (thesis §4.1, the Rotterdam scenario).
+"""The channel of the school's exercise, cut from a real chart (thesis §3.2.2, the Rotterdam map).
 
-The thesis's students sailed the approach to Rotterdam in the Aboa Mare simulator. The study
-takes the channel from the Dutch North Sea shipping-areas chart (``../shared/data/charts/``, see
-``ORIGIN.md``): the feature ``DW route naar Europoort`` is the Eurogeul, the deep-water route
-into Rotterdam, drawn as two polygons. Its eastern polygon runs straight on a bearing of about
-82 deg for some 45 km before it bends into the Maas precautionary area; a 42.6 km west-east
-section of it is the school's channel. The fairway is 1.2 km wide (1199-1200 m measured across
-the route every kilometre), except where its south edge bulges out to about 3 km wide, 17-23 km
-from the section's west end.
+The thesis's students sailed the approach to Rotterdam in the Aboa Mare simulator (§3.1.1); the
+thesis drew its map from OpenSeaMap around the experts' positions with a 5 km margin (§3.2.2, fig.
+3.2) and does not give the channel's outline. The study takes the channel from the Dutch North Sea
+shipping-areas chart (``../shared/data/charts/``, see ``ORIGIN.md``): the feature ``DW route naar
+Europoort`` is the Eurogeul, the deep-water route into Rotterdam, drawn as two polygons. Its
+eastern polygon runs straight on a bearing of about 82 deg for some 45 km before it bends into the
+Maas precautionary area; a 42.6 km west-east section of it is the school's channel. The fairway is
+1.2 km wide (1199-1200 m measured across the route every kilometre), except where its south edge
+bulges out to about 3 km wide, 17-23 km from the section's west end.
 
 :func:`channel_section` clips that polygon between two cross lines perpendicular to the route
 and simplifies it with Douglas-Peucker (:func:`douglas_peucker`, written here); :func:`write_map`

@@ -1,6 +1,7 @@
 """Ship dynamics: a first-order Nomoto steering model for the own ship, straight lines for the others.
 
-Own ship (thesis §4.1, "Simple Ship Sim" rebuilt): constant speed, heading driven by the rudder
+Own ship (the study's stand-in for the thesis's "Simple Ship Sim", §3.2.1, whose ship physics the
+thesis does not give): constant speed, heading driven by the rudder
 through the first-order Nomoto model
 
     T * dr/dt + r = K * delta,        dpsi/dt = r,
@@ -28,11 +29,11 @@ gives 1.35 deg/s, a turning radius of about 390 m at 9.26 m/s."""
 NOMOTO_T = 30.0
 """Nomoto time constant T [s]."""
 DT = 1.0
-"""Simulator time step [s], the thesis's logging interval."""
+"""Simulator time step [s]: the thesis's logging interval and simulator step (§3.1.1, §3.2.1)."""
 OWN_SPEED = 9.26
-"""Default own-ship speed [m/s] (18 kn), as in the thesis's transition sampling."""
+"""Default own-ship speed [m/s] (18 kn): the thesis's fixed speed, the experts' average (§3.3.1, §4.2.4)."""
 OTHER_SPEED = 6.0
-"""Default speed of other ships in the transition sampling [m/s]."""
+"""Default speed of other ships in the transition sampling [m/s] (the thesis's, §4.2.4)."""
 RUDDER_LIMIT = 35.0
 """Largest rudder angle the dynamics accept [deg]; the school's students steer within it."""
 COLLISION_DISTANCE = 150.0

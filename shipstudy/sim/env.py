@@ -1,4 +1,4 @@
-"""The ship simulator as a gymnasium environment, ``shipstudy/ShipNavigation-v0`` (thesis §4.1, §4.2.2)."""
+"""The ship simulator as a gymnasium environment, ``shipstudy/ShipNavigation-v0`` (thesis §3.2.1, §4.1.1, §4.2.2)."""
 
 from __future__ import annotations
 

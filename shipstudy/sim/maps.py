@@ -1,5 +1,8 @@
 """Named maps: channel polygons kept in the package as small YAML files with their source named.
 
+The thesis's map is the simulator's Rotterdam map (thesis §3.2.2); the study's is cut from a chart
+(:mod:`shipstudy.sim.charts`).
+
 A map file ``shipstudy/maps/NAME.yaml`` holds::
 
     name: eurogeul

@@ -1,4 +1,4 @@
-"""Figures of the world the ships sail in (thesis §3.1 and §3.3, figs. 3.1, 3.2 and 3.8).
+"""Figures of the world the ships sail in (thesis §3.1.1, §3.2.2 and §3.3.3: figs. 3.1, 3.2 and 3.8).
 
 * :func:`plot_chart`: the areas of a GeoJSON chart around Rotterdam, the channel highlighted, the
   school's tracks on top (fig. 3.2);

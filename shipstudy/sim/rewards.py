@@ -39,7 +39,7 @@ class EventReward:
 class StateReward:
     """A reward per discrete state (learned or ground truth), plus the channel penalty.
 
-    ``table[encode(obs)]`` for the state the continuous observation falls in (thesis §4.2.3).
+    ``table[encode(obs)]`` for the state the continuous observation falls in (thesis §4.2.2, §3.3.4).
     """
 
     table: np.ndarray

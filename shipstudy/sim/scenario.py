@@ -1,5 +1,8 @@
 """Scenarios as data: YAML files (or dicts) saying where ships start, where they go and how fast.
 
+Simple Ship Sim, the thesis's simulator, set its scenarios by YAML configuration files too (thesis
+§3.2.1); this format is the study's own.
+
 A scenario in the local frame (metres, x east, y north; headings in degrees clockwise from north)::
 
     name: crossing-from-starboard          # optional
