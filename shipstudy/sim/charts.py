@@ -66,12 +66,39 @@ class ChannelSection:
     """Vertices of the chart polygon the section was cut from."""
 
 
-def read_feature(path: Path | str, name: str = FEATURE) -> list[np.ndarray]:
-    """Outer rings of every polygon of the chart features called ``name``.
+def read_areas(path: Path | str) -> list[tuple[str, list[np.ndarray]]]:
+    """The named areas of a GeoJSON chart (its Polygon and MultiPolygon features; others skipped).
 
     Args:
-        path: a GeoJSON file of (Multi)Polygon features with a ``name`` property.
-        name: the feature name.
+        path: a GeoJSON FeatureCollection with a ``name`` property on each feature.
+
+    Returns:
+        ``[(name, [outer ring (n, 2) as (lat, lon) deg, ...]), ...]``, the name with its white
+        space normalised.
+
+    Raises:
+        InputError: the file is missing, unreadable, or not a collection of polygons.
+    """
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+        out = []
+        for f in data["features"]:
+            geom, name = f["geometry"], " ".join(str(f["properties"].get("name", "")).split())
+            if geom["type"] not in ("Polygon", "MultiPolygon"):
+                continue
+            polys = geom["coordinates"] if geom["type"] == "MultiPolygon" else [geom["coordinates"]]
+            out.append((name, [np.asarray(poly[0], float)[:, ::-1] for poly in polys]))
+    except OSError as err:
+        raise InputError(f"{path}: cannot read the chart GeoJSON ({err}); pass the path of the "
+                         "shipping-areas chart (see ../shared/data/ORIGIN.md)") from None
+    except (ValueError, KeyError, TypeError, IndexError) as err:
+        raise InputError(f"{path}: not a GeoJSON FeatureCollection of polygons ({err!r})") from None
+    return out
+
+
+def read_feature(path: Path | str, name: str = FEATURE) -> list[np.ndarray]:
+    """Outer rings of every polygon of the chart features called ``name`` (see :func:`read_areas`).
 
     Returns:
         List of ``(n, 2)`` rings in the local frame [m].
@@ -79,21 +106,13 @@ def read_feature(path: Path | str, name: str = FEATURE) -> list[np.ndarray]:
     Raises:
         InputError: the file is missing or unreadable, or has no such feature.
     """
-    path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except (OSError, ValueError) as err:
-        raise InputError(f"{path}: cannot read the chart GeoJSON ({err}); pass the path of the "
-                         "shipping-areas chart (see ../shared/data/ORIGIN.md)") from None
+    wanted = " ".join(name.split())
     rings = []
-    for feat in data.get("features", []):
-        if feat.get("properties", {}).get("name") != name:
+    for area, latlon_rings in read_areas(path):
+        if area != wanted:
             continue
-        geom = feat["geometry"]
-        polys = geom["coordinates"] if geom["type"] == "MultiPolygon" else [geom["coordinates"]]
-        for poly in polys:
-            lonlat = np.asarray(poly[0], float)
-            x, y = geo.to_local(lonlat[:, 1], lonlat[:, 0])
+        for latlon in latlon_rings:
+            x, y = geo.to_local(latlon[:, 0], latlon[:, 1])
             rings.append(np.stack([x, y], axis=-1))
     if not rings:
         raise InputError(f"{path}: no feature named {name!r}; is this the shipping-areas chart?")

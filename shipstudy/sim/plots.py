@@ -14,7 +14,6 @@ ships in the colours and outlines of :mod:`shipstudy.sim.render`. Each function 
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -22,8 +21,8 @@ import numpy as np
 from matplotlib.patches import Polygon
 
 from shipstudy import features, geo
-from shipstudy.errors import InputError
 from shipstudy.plotting import DPI, KM, new_axes
+from shipstudy.sim import charts
 from shipstudy.sim.render import OTHER_COLOUR, OWN_COLOUR, ship_outline
 
 ROTTERDAM_BOUNDS = (2.6, 4.25, 51.78, 52.2)
@@ -32,29 +31,6 @@ ROTTERDAM_PLACES = {"Rotterdam (Maasmond) →": (52.02, 4.2)}
 """Labels written on the default chart: where the channel leads [lat, lon deg]."""
 CHANNEL_NAMES = ("DW route naar Europoort",)
 """Chart areas highlighted as the channel: the Eurogeul, the deep-water route into Rotterdam."""
-
-
-def read_chart(path: Path) -> list[tuple[str, list[np.ndarray]]]:
-    """The named areas of a GeoJSON chart (Polygon / MultiPolygon features).
-
-    Returns:
-        ``[(name, [ring (n, 2) as (lat, lon) deg, ...]), ...]``: the outer ring of each polygon.
-    """
-    path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-        out = []
-        for f in data["features"]:
-            geom, name = f["geometry"], " ".join(str(f["properties"].get("name", "")).split())
-            polys = geom["coordinates"] if geom["type"] == "MultiPolygon" else [geom["coordinates"]]
-            if geom["type"] not in ("Polygon", "MultiPolygon"):
-                continue
-            out.append((name, [np.asarray(p[0], float)[:, ::-1] for p in polys]))
-    except FileNotFoundError:
-        raise InputError(f"{path}: chart file not found; give the path of a GeoJSON chart") from None
-    except (ValueError, KeyError, TypeError, IndexError) as err:
-        raise InputError(f"{path}: not a GeoJSON FeatureCollection of polygons ({err!r})") from None
-    return out
 
 
 def plot_chart(path: Path, ax=None, bounds=ROTTERDAM_BOUNDS, highlight=CHANNEL_NAMES,
@@ -74,7 +50,7 @@ def plot_chart(path: Path, ax=None, bounds=ROTTERDAM_BOUNDS, highlight=CHANNEL_N
         ax.annotate(label, np.array(geo.to_local(lat, lon)) / KM, fontsize=9, ha="right",
                     va="bottom", zorder=5)
     lon0, lon1, lat0, lat1 = bounds
-    for name, rings in read_chart(path):
+    for name, rings in charts.read_areas(path):
         for ring in rings:
             lat, lon = ring[:, 0], ring[:, 1]
             if lon.max() < lon0 or lon.min() > lon1 or lat.max() < lat0 or lat.min() > lat1:
