@@ -425,7 +425,7 @@ def test_bc_learns_a_rule_and_round_trips():
     test = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (2000, 4)).astype(np.float32)
     truth = np.where(test[:, 1] < -20, 0, np.where(test[:, 1] > 20, 2, 1))
     assert (net.greedy(test) == truth).mean() > 0.95
-    again = policies.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True)
+    again = policies.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True, decision_interval=1)
     assert [again.act(x) for x in test[:50]] == net.greedy(test[:50]).tolist()
 
 
@@ -435,7 +435,7 @@ def test_bc_agent_draws_actions_with_the_cloned_probabilities():
         for p in net.parameters():
             p.zero_()
         net.mlp[-1].bias.copy_(torch.log(torch.tensor([0.1, 0.7, 0.2])))
-    agent = policies.BCAgent(net, seed=0)
+    agent = policies.BCAgent(net, seed=0, decision_interval=1)  # every second a decision
     freq = np.bincount([agent.act(np.zeros(4)) for _ in range(4000)], minlength=3) / 4000
     np.testing.assert_allclose(freq, [0.1, 0.7, 0.2], atol=0.03)
     assert policies.BCAgent(net, greedy=True).act(np.zeros(4)) == 1
@@ -531,7 +531,7 @@ def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(mon
     monkeypatch.setenv("SHIPSTUDY_DATA", str(tmp_path / "parallel"))
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "parallel" / "processed")
     seconds = registry.build_all(names, prof, workers=2, progress=False)
-    assert list(seconds) == ["gt-dqn", "penttinen"]  # longest first
+    assert list(seconds) == ["penttinen", "gt-dqn"]  # longest first (registry.LONGEST_FIRST)
     for n in names:
         path = registry.artifact_path(n, prof)
         assert path.is_relative_to(tmp_path / "parallel")

@@ -3,6 +3,8 @@ trajectories, mirroring, the split and the artifact."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -188,3 +190,117 @@ def test_crossing_sample_meets_its_criteria(dataset_dir):
     i = dm.crossing_sample(run, phi)
     assert 60 <= i < run.n_samples  # the vessels of the fixture cross the own ship's course
     assert phi[i, 2] < dm.DANGER_DCPA_M and phi[i, 3] != 0
+
+
+# ----------------------------------------------------------------------------------------------
+# The decision interval Δ
+
+
+def straight_run(rudder_deg, run_id: str = "run_001", grade: float = 9.0) -> logs.Run:
+    """A run alone at sea heading north at 5 m/s with a given rudder log: every feature but the
+    rudder is fixed (destination ahead, D_CPA at its cap, max-D_CPA angle 0), so a sample's state
+    is ``states.encode(rudder window value, 0, 3750, 0)``."""
+    T = len(rudder_deg)
+    own = pd.DataFrame({"time_s": np.arange(T, dtype=float), "x_m": 0.0, "y_m": 5.0 * np.arange(T),
+                        "heading_deg": 0.0, "speed_ms": 5.0, "rudder_deg": np.asarray(rudder_deg, float)})
+    log = {"run_id": run_id, "student_id": "S", "grade_teacher_1": grade, "grade_teacher_2": grade}
+    return logs.Run(run_id, own, pd.DataFrame(), log, (), np.zeros((T, 0, 2)), np.zeros((T, 0)),
+                    np.zeros((T, 0)))
+
+
+# Window values as rudder angles, so each sample sits in a known window (index 0..6 = -27..27).
+HAND_RUDDER = [0, 0, 6, 15, 15, 6, 0, -6, -15, -27, -27, -15, 0, 6]
+HAND_WINDOW = [3, 3, 4, 5, 5, 4, 3, 2, 1, 0, 0, 1, 3, 4]
+# Δ = 3: the action at t is the sign of window[t + 3] - window[t], + 1 (t = 0..10, 3 samples left out):
+HAND_ACTIONS_3 = [2, 2, 1, 0, 0, 0, 0, 0, 1, 2, 2]
+
+
+def test_actions_over_a_decision_interval():
+    np.testing.assert_array_equal(states.feature_windows(np.array(HAND_RUDDER, float), 0, 0, 0)[:, 0],
+                                  HAND_WINDOW)
+    np.testing.assert_array_equal(dm.rudder_actions(HAND_RUDDER, delta=3), HAND_ACTIONS_3)
+    # Δ = 1 is the step to the next sample, as before.
+    np.testing.assert_array_equal(dm.rudder_actions(HAND_RUDDER, delta=1),
+                                  [1, 2, 2, 1, 0, 0, 0, 0, 0, 1, 2, 2, 2])
+    assert dm.rudder_actions([5.0, 6.0, 7.0], delta=3).shape == (0,)
+    assert dm.rudder_actions([5.0], delta=3).shape == (0,)
+    for bad in (0, -2, 2.5, True):
+        with pytest.raises(ValueError, match="delta"):
+            dm.rudder_actions(HAND_RUDDER, delta=bad)
+
+
+def test_hand_built_run_read_every_three_seconds():
+    run = straight_run(HAND_RUDDER)
+    S = {r: states.encode(r, 0, 3750, 0) for r in (-27, -15, -6, 0, 6, 15, 27)}
+    phi, s, a = dm.run_samples(run, delta=3)
+    np.testing.assert_array_equal(s, [S[r] for r in HAND_RUDDER[:11]])  # every 1-s sample but the last 3
+    np.testing.assert_array_equal(a, HAND_ACTIONS_3)
+    np.testing.assert_array_equal(phi[:, 0], HAND_RUDDER[:11])
+    arrays, meta = dm.build(logs.Dataset(Path("hand"), [run]), 7.0, 2, mirror=True, seed=0,
+                            progress=False, delta=3)
+    # Phase 0 decides at samples 0, 3, 6, 9; phase 1 at 1, 4, 7, 10; phase 2 at 2, 5, 8: pieces of
+    # 2 decisions give 2 + 2 + 1 trajectories and leave sample 8's decision over.
+    expected = [[(S[0], 2), (S[15], 0)], [(S[0], 0), (S[-27], 2)],     # phase 0: samples 0, 3 | 6, 9
+                [(S[0], 2), (S[15], 0)], [(S[-6], 0), (S[-27], 2)],    # phase 1: samples 1, 4 | 7, 10
+                [(S[6], 1), (S[6], 0)]]                                # phase 2: samples 2, 5
+    np.testing.assert_array_equal(arrays["trajectories"][:5], expected)
+    np.testing.assert_array_equal(arrays["trajectory_start"], [0, 6, 1, 7, 2] * 2)
+    np.testing.assert_array_equal(arrays["trajectory_phase"], [0, 0, 1, 1, 2] * 2)
+    np.testing.assert_array_equal(arrays["trajectory_mirrored"], [False] * 5 + [True] * 5)
+    np.testing.assert_array_equal(arrays["trajectories"][5:], dm.mirror_trajectories(np.array(expected)))
+    assert meta["remainder_samples"] == {"run_001": 1} and meta["remainder_total"] == 1
+    assert meta["no_action_samples"] == 3 and meta["n_samples"] == 11 and meta["delta"] == 3
+    np.testing.assert_array_equal(arrays["actions"], HAND_ACTIONS_3)
+    np.testing.assert_array_equal(arrays["sample_time"], np.arange(11.0))
+
+
+def test_delta_one_gives_todays_arrays(dataset_dir):
+    """Δ = 1 against the arrays written out from their definition: states of all samples but the
+    last, actions the window step to the next sample, the pairs cut from the start of each run."""
+    ds = logs.load_dataset(dataset_dir, progress=False)
+    arrays, meta = dm.build(ds, 7.0, 40, mirror=False, seed=0, progress=False, delta=1)
+    traj, start = [], []
+    for run in (ds["run_001"], ds["run_002"]):
+        full = states.encode_observation(dm.run_features(run))
+        w = states.window_indices(full)[:, 0]
+        pairs = np.stack([full[:-1], np.sign(np.diff(w)) + 1], -1)
+        traj += [pairs[k * 40:(k + 1) * 40] for k in range(3)]  # 149 pairs: 3 of 40, 29 left
+        start += [0, 40, 80]
+    np.testing.assert_array_equal(arrays["trajectories"], traj)
+    np.testing.assert_array_equal(arrays["trajectory_start"], start)
+    assert not arrays["trajectory_phase"].any() and meta["remainder_total"] == 2 * 29
+    default, _ = dm.build(ds, 7.0, 40, mirror=True, seed=0, progress=False)
+    again, _ = dm.build(ds, 7.0, 40, mirror=True, seed=0, progress=False, delta=1)
+    assert set(default) == set(again)
+    for k in default:
+        assert default[k].dtype == again[k].dtype and default[k].tobytes() == again[k].tobytes(), k
+
+
+def test_phases_read_the_per_sample_pairs_every_delta(dataset_dir):
+    ds = logs.load_dataset(dataset_dir, progress=False)
+    arrays, meta = dm.build(ds, 7.0, 10, mirror=False, seed=0, progress=False, delta=5)
+    # 150 samples -> 145 pairs with a 5-s action; each phase has 29 decisions: 2 trajectories, 9 left.
+    assert arrays["trajectories"].shape == (2 * 10, 10, 2) and meta["n_samples"] == 2 * 145
+    assert meta["remainder_samples"] == {"run_001": 45, "run_002": 45} and meta["no_action_samples"] == 10
+    _, s, a = dm.run_samples(ds["run_002"], delta=5)
+    for j in np.flatnonzero(arrays["trajectory_run"] == 1):
+        first, p = arrays["trajectory_start"][j], arrays["trajectory_phase"][j]
+        assert first % 5 == p
+        idx = first + 5 * np.arange(10)
+        np.testing.assert_array_equal(arrays["trajectories"][j], np.stack([s[idx], a[idx]], -1))
+    rudder = ds["run_002"].own["rudder_deg"].to_numpy()
+    np.testing.assert_array_equal(a, dm.rudder_actions(rudder, 5))
+
+
+def test_artifact_names_and_params_record_delta(tmp_path):
+    prof = config.profile("quick")
+    assert dm.artifact_path(prof, 7.0, True).name == "demos-thr7-mirror.npz"
+    assert dm.artifact_path(prof, 7.0, False, delta=5).name == "demos-thr7-plain-5s.npz"
+    root = write_dataset(tmp_path / "school", {f"run_{i:03d}": (9.0, 8.0) for i in range(1, 6)}, n_samples=130)
+    kw = dict(dataset_dir=root, path=tmp_path / "demos-3s.npz")
+    demos, record = dm.load_or_build(prof, delta=3, **kw)
+    assert record["params"]["delta"] == 3 and record["meta"]["no_action_samples"] == 15
+    phi, acts, _ = dm.expert_samples(prof, split="all", delta=3, **kw)
+    assert phi.shape == (5 * 127, 4)
+    run = logs.read_run(root / "run_001")
+    np.testing.assert_array_equal(acts[:127], dm.rudder_actions(run.own["rudder_deg"].to_numpy(), 3))

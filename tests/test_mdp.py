@@ -293,3 +293,63 @@ def test_operator_products_match_a_loop_over_states_and_actions(both_paths):
     for op in (dense, sparse):
         np.testing.assert_allclose(op.expect(torch.from_numpy(v)).numpy(), expect, rtol=1e-12)
         np.testing.assert_allclose(op.push(torch.from_numpy(w.T.copy())).numpy(), push, rtol=1e-12)
+
+
+# ---------------------------------------------------------------------------------------------
+# Rewards per state and action
+# ---------------------------------------------------------------------------------------------
+
+
+def test_state_action_reward_on_branch_matches_hand_solution():
+    """On the branch, a cost on action 1 in state 0 outweighs the better state it leads to."""
+    P = branch()
+    r_state = np.array([0.0, 0.0, 1.0])  # state 2 is better by 1 per step
+    r_sa = np.repeat(r_state[:, None], 2, axis=1)
+    r_sa[0, 1] -= 20.0  # reaching state 2 costs 20 once
+    gamma = 0.9
+    v, q = mdp.value_iteration(P, r_sa, gamma)
+    # Q(0, 0) = 0 + 0.9 * 0; Q(0, 1) = -20 + 0.9 * (1 / 0.1) = -11.
+    assert q[0, 0] == pytest.approx(0.0, abs=1e-9)
+    assert q[0, 1] == pytest.approx(-20.0 + 0.9 * 10.0, abs=1e-7)
+    assert mdp.optimal_policy(P, r_sa, gamma)[0] == 0
+    assert mdp.optimal_policy(P, r_state, gamma)[0] == 1
+    # A state reward given as (n_states, n_actions) with equal columns is the same problem.
+    same = np.repeat(r_state[:, None], 2, axis=1)
+    np.testing.assert_allclose(mdp.value_iteration(P, same, gamma)[0], mdp.value_iteration(P, r_state, gamma)[0])
+    np.testing.assert_allclose(mdp.policy_value(P, 0 * mdp.optimal_policy(P, r_sa, gamma), r_sa, gamma)[0], 0.0,
+                               atol=1e-9)
+    np.testing.assert_allclose(mdp.policy_value(P, np.array([1, 0, 0]), r_sa, gamma)[0], -11.0, atol=1e-7)
+
+
+def test_state_action_visits_sum_to_the_state_visits_and_match_the_policy():
+    P = random_sparse_P(6, 3, 4, seed=2)
+    rng = np.random.default_rng(0)
+    r_sa = rng.normal(size=(6, 3))
+    start = np.full(6, 1 / 6)
+    svf, log_pi = mdp.maxent_forward_backward(P, r_sa, 0.9, start, 7)
+    svf_sa, log_pi2 = mdp.maxent_forward_backward(P, r_sa, 0.9, start, 7, state_action=True)
+    np.testing.assert_allclose(log_pi, log_pi2)
+    assert svf_sa.shape == (6, 3)
+    np.testing.assert_allclose(svf_sa.sum(axis=1), svf, atol=1e-12)
+    assert svf_sa.sum() == pytest.approx(7.0)
+    # By hand: D_0 = start, D_{t+1}(s') = sum D_t(s) pi_t(a|s) P[s, a, s'], visits sum D_t(s) pi_t(a|s).
+    pi, d, want = np.exp(log_pi), start.copy(), np.zeros((6, 3))
+    for t in range(7):
+        want += d[:, None] * pi[t]
+        d = np.einsum("s,sa,sap->p", d, pi[t], P)
+    np.testing.assert_allclose(svf_sa, want, atol=1e-12)
+    with pytest.raises(ValueError, match="reward must have shape"):
+        mdp.value_iteration(P, np.zeros((6, 2)), 0.9)
+
+
+def test_sample_trajectories_follows_a_deterministic_chain_and_the_policy_frequencies():
+    P = branch()
+    policy = np.zeros((3, 3, 2))
+    policy[:, :, 1] = 1.0  # always action 1: 0 -> 2, then 2 stays
+    out = mdp.sample_trajectories(P, policy, np.array([0, 1]), np.random.default_rng(0))
+    np.testing.assert_array_equal(out[0], [[0, 1], [2, 1], [2, 1]])
+    np.testing.assert_array_equal(out[1, :, 0], [1, 1, 1])
+    policy = np.full((1, 3, 2), 0.5)
+    policy[0, 0] = [0.25, 0.75]
+    out = mdp.sample_trajectories(P, policy, np.zeros(20_000, int), np.random.default_rng(1))
+    assert out[:, 0, 1].mean() == pytest.approx(0.75, abs=0.01)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from shipstudy import config, features, states
+from shipstudy.errors import InputError
 from shipstudy.mdp import coverage as C, sampling, transitions as T
 from shipstudy.sim import dynamics, world as W
 
@@ -15,24 +16,39 @@ from shipstudy.sim import dynamics, world as W
 CHI2_999 = {4: 18.467, 6: 22.458}
 
 
-def _foundation(sits: sampling.Situations):
-    """Features and states before/after one step, by the NumPy foundation on a batched World."""
+def _foundation(sits: sampling.Situations, step_seconds: int = 1):
+    """Features and states before/after ``step_seconds`` steps, by the NumPy foundation on a batched
+    World; also the World after them."""
     world = sits.to_world()
     obs0 = W.observe(world)
-    obs1 = W.observe(W.step(world, sits.next_rudder()))
-    return obs0, obs1, states.encode_observation(obs0), states.encode_observation(obs1)
+    after, rudder = world, sits.next_rudder()
+    for _ in range(step_seconds):
+        after = W.step(after, rudder)
+    obs1 = W.observe(after)
+    return obs0, obs1, states.encode_observation(obs0), states.encode_observation(obs1), after
 
 
 # --- the kernel against the foundation ---------------------------------------------------------
 
 
-@pytest.mark.parametrize("design", ["plain", "stratified"])
-def test_kernel_matches_foundation_on_random_situations(design):
+@pytest.mark.parametrize("design, step_seconds", [("plain", 1), ("stratified", 1), ("plain", 5),
+                                                  ("stratified", 5)])
+def test_kernel_matches_foundation_on_random_situations(design, step_seconds):
     sits = sampling.draw_situations(np.random.default_rng(11), 3000, design)
     rng = np.random.default_rng(12)
     sits.yaw_rate = rng.uniform(-1.5, 1.5, len(sits))  # also yaw rates off the sampling rule
-    s0, s1, feats = T.transition_states(sits, with_features=True)
-    obs0, obs1, r0, r1 = _foundation(sits)
+    # A third of the situations with a ship 0-40 m from the destination: at 6 m/s many arrive
+    # within a 5 s interval (and stay there), some do not.
+    near = np.arange(0, len(sits), 3)
+    bearing_deg = rng.uniform(0.0, 360.0, near.size)
+    gap = rng.uniform(0.0, 40.0, near.size)
+    sits.others_pos[near, 0] = sits.destination[near] + gap[:, None] * np.stack(
+        [np.sin(np.radians(bearing_deg)), np.cos(np.radians(bearing_deg))], axis=1)
+    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=step_seconds)
+    obs0, obs1, r0, r1, after = _foundation(sits, step_seconds)
+    if step_seconds > 1:
+        arrived = (after.others_speed[near, 0] == 0.0) & (gap > 6.0)  # arrived in a later step
+        assert arrived.sum() > 100
     np.testing.assert_array_equal(s0, r0)
     np.testing.assert_array_equal(s1, r1)
     # The same arithmetic (shipstudy.kernels): the max-D_CPA angle exactly, the rest to rounding.
@@ -42,16 +58,19 @@ def test_kernel_matches_foundation_on_random_situations(design):
     assert len(set(r0.tolist())) > 300  # the situations cover many states
 
 
-def test_kernel_matches_foundation_on_edge_situations():
-    # Ships on the destination, 3 m short of it (arrives within the 6 m step: stops on it) and
-    # 7 m short (does not); headings at the wrap at north; a rudder at the port limit moved
-    # further to port (stays at -27).
+@pytest.mark.parametrize("step_seconds, short", [(1, [0.0, 3.0, 7.0]), (5, [0.0, 25.0, 31.0])])
+def test_kernel_matches_foundation_on_edge_situations(step_seconds, short):
+    # Ships on the destination, just short of it (arrives within the last 6 m step: stops on it)
+    # and a little further (does not); headings at the wrap at north (crossing it within the
+    # interval); a rudder at the port limit moved further to port (stays at -27).
     dest = np.array([3000.0, 1000.0])
-    others = np.array([dest, dest - [3.0, 0.0], dest - [0.0, 7.0]])
+    others = np.array([dest - [0.0, short[0]], dest - [short[1], 0.0], dest - [0.0, short[2]]])
     sits = sampling.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
                              [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
-    s0, s1, feats = T.transition_states(sits, with_features=True)
-    obs0, obs1, r0, r1 = _foundation(sits)
+    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=step_seconds)
+    obs0, obs1, r0, r1, after = _foundation(sits, step_seconds)
+    np.testing.assert_array_equal(after.others_speed[0], [0.0, 0.0, 6.0])  # arrived, arrived, not
+    np.testing.assert_array_equal(after.others_pos[0, :2], [dest, dest])
     np.testing.assert_array_equal(s0, r0)
     np.testing.assert_array_equal(s1, r1)
     np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-9)
@@ -81,6 +100,40 @@ def test_clear_water_turn_to_starboard_by_hand():
     dest_angle = math.degrees(math.atan2(4000.0 - x1, -y1)) - h1  # about -0.76 deg: centre window
     np.testing.assert_allclose(feats[0, 1], [27.0, dest_angle, 4200.0, 0.0], atol=1e-9)
     assert s1[0] == states.encode(27.0, 0.0, 4200.0, 0.0)
+
+
+def test_clear_water_turn_over_a_ten_second_interval_by_hand():
+    # The situation above, the rudder put to 27 deg and held 10 s. Closed-form Nomoto from
+    # psi0 = 90 deg, r0 = 0.75 deg/s: psi(t) = 90 + K d t + (r0 - K d) T (1 - e^(-t/T)), the
+    # steady 1.35 deg/s less the decaying shortfall of the start; psi(10) = 98.40 deg (the yaw
+    # rate carried from second to second: restarting each second from r0 would give 97.6).
+    # Position: each second 9.26 m along the mean of that second's start and end headings (the
+    # advance of dynamics). The ships astern stay out of reach on every trace heading (they fall
+    # behind at 6 m/s, TCPA < 0): D_CPA capped at 4200 m, a flat trace, max-D_CPA angle 0.
+    others = [[-4900.0, 0.0], [-4800.0, 50.0], [-4800.0, -50.0]]
+    sits = sampling.make_situations(90.0, 0.75, 5, states.STARBOARD, [4000.0, 0.0], others)
+    K, Tn, rudder = dynamics.NOMOTO_K, dynamics.NOMOTO_T, 27.0
+
+    def psi(t):
+        return 90.0 + K * rudder * t + (0.75 - K * rudder) * Tn * (1.0 - math.exp(-t / Tn))
+
+    assert psi(10) == pytest.approx(98.3976, abs=1e-4)
+    means = [math.radians((psi(k) + psi(k + 1)) / 2.0) for k in range(10)]
+    x = sum(9.26 * math.sin(m) for m in means)
+    y = sum(9.26 * math.cos(m) for m in means)
+    assert (x, y) == pytest.approx((92.29, -6.55), abs=0.01)
+    dest_angle = math.degrees(math.atan2(4000.0 - x, 0.0 - y)) - psi(10)
+    assert dest_angle == pytest.approx(-8.49, abs=0.01)  # window -12 deg (edges -22 and -6)
+
+    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=10)
+    assert s0[0] == states.encode(15.0, 0.0, 4200.0, 0.0)
+    np.testing.assert_allclose(feats[0, 1], [27.0, dest_angle, 4200.0, 0.0], rtol=0, atol=1e-9)
+    assert s1[0] == states.encode(27.0, dest_angle, 4200.0, 0.0) == states.encode(27.0, -12.0, 4200.0, 0.0)
+    assert T.reference_states(sits, 10)[1][0] == s1[0]
+    # At 1 s the same action only moves the rudder window (the state above), bit for bit as before.
+    one = T.transition_states(sits, with_features=True)
+    assert one[1][0] == states.encode(27.0, 0.0, 4200.0, 0.0)
+    np.testing.assert_array_equal(one[2], T.transition_states(sits, with_features=True, step_seconds=1)[2])
 
 
 def test_head_on_meeting_turning_to_port_by_hand():
@@ -114,11 +167,12 @@ def test_head_on_meeting_turning_to_port_by_hand():
 # --- fast estimator against the per-sample reference ---------------------------------------------
 
 
-@pytest.mark.parametrize("design", ["plain", "stratified"])
-def test_fast_and_reference_give_identical_states_on_the_same_samples(design):
-    sits = sampling.sample_situations(1500, seed=5, design=design)
-    fast = T.transition_states(sits)
-    ref = T.reference_states(sits)
+@pytest.mark.parametrize("design, step_seconds, n", [("plain", 1, 1500), ("stratified", 1, 1500),
+                                                     ("plain", 5, 600)])
+def test_fast_and_reference_give_identical_states_on_the_same_samples(design, step_seconds, n):
+    sits = sampling.sample_situations(n, seed=5, design=design)
+    fast = T.transition_states(sits, step_seconds=step_seconds)
+    ref = T.reference_states(sits, step_seconds)
     np.testing.assert_array_equal(fast[0], ref[0])
     np.testing.assert_array_equal(fast[1], ref[1])
 
@@ -171,6 +225,59 @@ def test_same_seed_same_counts_whatever_chunk_size_and_threads(design):
     assert (fewer <= one).all() and fewer.sum() == n - 20_000
     other = T.count_transitions(n, 10, design, progress=False)
     assert not np.array_equal(one, other)
+
+
+# --- the decision interval ---------------------------------------------------------------------------
+
+
+def test_at_interval_names_and_validates():
+    plain = sampling.DESIGNS["plain"]
+    assert sampling.at_interval(plain, 1) is plain and plain.step_seconds == 1
+    five = sampling.at_interval("plain", 5)
+    assert (five.name, five.step_seconds) == ("plain-5s", 5)
+    assert five == replace(plain, name="plain-5s", step_seconds=5)
+    assert sampling.as_design("plain-5s") == five and sampling.as_design("stratified-10s").keep_rate == 0.25
+    assert sampling.at_interval(five, 10).name == "plain-10s" and sampling.at_interval(five, 1) == plain
+    assert T.artifact_path(config.profile("quick"), five).name == "transitions-plain-5s.npz"
+    assert T.artifact_params(10, 0, five)["design"]["step_seconds"] == 5
+    assert T.artifact_params(10, 0, five) != T.artifact_params(10, 0, plain)
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(InputError, match="step_seconds"):
+            sampling.at_interval(plain, bad)
+        with pytest.raises(InputError, match="step_seconds"):
+            T.transition_states(sampling.sample_situations(3, 0), step_seconds=bad)
+    with pytest.raises(InputError, match="design"):
+        sampling.as_design("clever-5s")
+
+
+def test_same_situations_at_every_interval():
+    # Common random numbers: the interval changes neither the situations nor the thinning, so the
+    # samples of every (s, a) pair are the same ones at 1 s and at 5 s; only where they go differs.
+    design = replace(sampling.DESIGNS["stratified"], pilot_samples=20_000)
+    five = sampling.at_interval(design, 5)
+    a, b = sampling.block_situations(4, 2, design), sampling.block_situations(4, 2, five)
+    for name in ("heading", "yaw_rate", "rudder_index", "action", "destination", "others_pos", "u"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    np.testing.assert_array_equal(T.acceptance_table(design, 4), T.acceptance_table(five, 4))
+    one, later = (T.count_transitions(40_000, 4, d, progress=False) for d in (design, five))
+    np.testing.assert_array_equal(one.sum(axis=2), later.sum(axis=2))
+    assert not np.array_equal(one, later)
+    # The longer interval moves more samples off the rudder-shift target.
+    assert T.rudder_shift_share(later)["share_samples"] < T.rudder_shift_share(one)["share_samples"] - 0.05
+
+
+def test_rudder_shift_share_of_hand_built_counts():
+    counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
+    s = states.encode(0.0, 12.0, 750.0, 0.0)
+    target = T.fallback_next_state()[s, states.STARBOARD]  # rudder 6, the rest held
+    other = states.encode(6.0, 32.0, 750.0, 0.0)
+    counts[s, states.STARBOARD, target], counts[s, states.STARBOARD, other] = 3, 1  # target most likely
+    counts[s, states.KEEP, s], counts[s, states.KEEP, other] = 2, 2  # a tie with the target counts
+    counts[s, states.PORT, other] = 5  # the target never reached
+    share = T.rudder_shift_share(counts)
+    assert share["pairs"] == 3 and share["share_pairs"] == pytest.approx(2 / 3)
+    assert share["share_samples"] == pytest.approx(5 / 13)  # (3 + 2) on target of 4 + 4 + 5
+    assert T.rudder_shift_share(counts, min_samples=5) == {"pairs": 1, "share_pairs": 0.0, "share_samples": 0.0}
 
 
 # --- the matrix and the never-sampled rule ------------------------------------------------------
@@ -305,6 +412,19 @@ def test_load_or_build_stores_and_reuses_the_counts(tmp_path, monkeypatch):
     np.testing.assert_array_equal(again["counts"], counts)
     np.testing.assert_array_equal(again["P"], P)
     np.testing.assert_array_equal(T.load_P(prof, verbose=False), P)
+
+
+def test_load_or_build_at_an_interval_stores_its_own_artifact(tmp_path, monkeypatch):
+    monkeypatch.setattr(config, "INTERIM", tmp_path)
+    prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
+    arrays, record = T.load_or_build(prof, "plain-5s", verbose=False)
+    assert T.artifact_path(prof, "plain-5s").exists() and not T.artifact_path(prof).exists()
+    assert record["params"]["design"]["step_seconds"] == 5 and record["params"]["design"]["name"] == "plain-5s"
+    np.testing.assert_array_equal(arrays["counts"], T.count_transitions(5000, 3, "plain-5s", progress=False))
+    np.testing.assert_array_equal(T.load_P(prof, sampling.at_interval("plain", 5), verbose=False), arrays["P"])
+    P, counts = T.estimate(5000, 3, "plain-5s", progress=False)
+    np.testing.assert_array_equal(counts, arrays["counts"])
+    np.testing.assert_array_equal(P, arrays["P"])
 
 
 def test_bad_budget_is_refused():

@@ -22,7 +22,7 @@ from shipstudy.agents.task import EVAL_SEED
 from shipstudy.sim.env import ShipNavigationEnv
 from shipstudy.sim.episode import Episode, outcome, run_episode
 
-DQN_AGENTS = ("irl-dqn", "irl-dqn-thesis", "gt-dqn", "penttinen", "penttinen-cpa")
+DQN_AGENTS = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn", "penttinen", "penttinen-cpa")
 """The agents trained by a DQN (they have learning curves)."""
 
 

@@ -12,7 +12,7 @@ class                    what it is                                             
 :class:`Autopilot`       P-D heading autopilot towards the destination                                  rudder [deg]
 :class:`QAgent`          a trained Q-network, greedy every ``decision_interval`` seconds                3 actions
 :class:`TabularAgent`    a policy over the 1715 discrete states                                         3 actions
-:class:`BCAgent`         behavioural cloning: draws from a classifier's action probabilities            3 actions
+:class:`BCAgent`         behavioural cloning: a classifier's draw every ``decision_interval`` seconds   3 actions
 :class:`PenttinenAgent`  the earlier agent: its Q-network while its rules say, the autopilot otherwise  rudder [deg]
 :class:`ExpertAgent`     the school's best student model at the helm                                    rudder [deg]
 =======================  =============================================================================  ============
@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from shipstudy import states
-from shipstudy.agents import penttinen
+from shipstudy.agents import bc, penttinen
 from shipstudy.agents.dqn import QNetwork
 from shipstudy.sim.episode import episode_rng
 
@@ -77,40 +77,70 @@ class QAgent(Agent):
 
 
 class TabularAgent(Agent):
-    """A policy ``(N_STATES,)`` over the 1715 states, acting on the state the observation falls in."""
+    """A policy ``(N_STATES,)`` over the 1715 states, acting on the state the observation falls in,
+    every ``decision_interval`` seconds (the Δ of the MDP it is optimal in), keeping the rudder between."""
 
-    def __init__(self, policy: np.ndarray, name: str):
-        self.policy, self.name = np.asarray(policy, int), name
+    def __init__(self, policy: np.ndarray, name: str, decision_interval: int = 1):
+        self.policy, self.name, self.decision_interval = np.asarray(policy, int), name, int(decision_interval)
+        self.t = 0
+
+    def reset(self, env) -> None:
+        self.t = 0
 
     def act(self, observation, env=None) -> int:
-        return int(self.policy[int(states.encode_observation(observation))])
+        decide = self.t % self.decision_interval == 0
+        self.t += 1
+        return int(self.policy[int(states.encode_observation(observation))]) if decide else states.KEEP
 
 
 class BCAgent(Agent):
-    """Behavioural cloning: actions drawn from the classifier's expert-action probabilities.
+    """Behavioural cloning: the classifier's action every ``decision_interval`` seconds, "keep" between.
 
-    The experts keep the rudder in more than 99 % of their seconds, so the single most likely
-    action is "keep" almost everywhere and a greedy clone would never steer; drawn from the
-    cloned probabilities, rudder changes come as often as the experts' (``greedy=True`` for argmax).
-    Each episode draws from :func:`shipstudy.sim.episode.episode_rng` (the environment's seed).
+    It draws each decision from the cloned probabilities (of the observation clipped into the
+    experts' box, :func:`shipstudy.agents.bc.in_support`) rather than taking the likeliest action,
+    chosen by the episodes' outcome (full profile, Δ = 5 s, three trainings, the variants of
+    ``task.VALIDATION_SEED``, apart from the reported ones: 50 open-water episodes, 20 of each
+    one-ship family). Both reach the destination in open water in all 50 episodes; with another
+    ship the greedy clone, for which "keep" is the likeliest action nearly everywhere, collided in
+    95 % of the overtakings, 65 % of the head-on and 70 % of the crossings from starboard (the same
+    for all three trainings), the drawing one in 55-65 %, 0-15 % and 35-40 %. Each episode draws
+    from :func:`shipstudy.sim.episode.episode_rng` (the environment's seed).
+
+    Args:
+        classifier: the network of :func:`shipstudy.agents.bc.train_bc` (4 features in, 3 logits out).
+        seed: the draws' stream before the first ``reset``.
+        greedy: act on the likeliest action (True) instead of drawing.
+        decision_interval: seconds per decision [s], the Δ the classifier was trained at
+            (:attr:`shipstudy.agents.bc.BCConfig.decision_interval`; a decision is the rudder-window
+            change over the next Δ seconds); the window is held in between, as :class:`QAgent` does.
     """
 
     name = "bc"
 
-    def __init__(self, classifier: QNetwork, seed: int = 0, greedy: bool = False):
-        self.classifier, self.greedy = classifier, greedy
+    def __init__(self, classifier: QNetwork, seed: int = 0, greedy: bool = False,
+                 decision_interval: int = bc.BCConfig.decision_interval):
+        if int(decision_interval) < 1:
+            raise ValueError(f"bc: decision_interval must be at least 1 s, got {decision_interval}")
+        self.classifier, self.greedy, self.decision_interval = classifier, greedy, int(decision_interval)
         self.rng = np.random.default_rng(seed)
+        self.t = 0
 
     def reset(self, env) -> None:
         self.rng = episode_rng(env)
+        self.t = 0
 
     def probabilities(self, observation) -> np.ndarray:
-        """Cloned action probabilities ``(3,)`` of one observation (softmax of the logits)."""
-        logits = self.classifier.q_values(np.asarray(observation)[None])[0].astype(float)
+        """Cloned action probabilities ``(3,)`` of one observation ``(4,)``, clipped into the experts' box first
+        (:func:`shipstudy.agents.bc.in_support`), as the softmax of the logits."""
+        logits = self.classifier.q_values(bc.in_support(self.classifier, observation)[None])[0].astype(float)
         p = np.exp(logits - logits.max())
         return p / p.sum()
 
     def act(self, observation, env=None) -> int:
+        decide = self.t % self.decision_interval == 0
+        self.t += 1
+        if not decide:
+            return states.KEEP
         p = self.probabilities(observation)
         return int(p.argmax()) if self.greedy else int(self.rng.choice(len(p), p=p))
 

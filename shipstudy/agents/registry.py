@@ -3,11 +3,15 @@
 ==================  ==================================================================  ===============
 name                what it is                                                          acts by
 ==================  ==================================================================  ===============
-``irl-dqn``         DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward (the        3 actions / 5 s
-                    study's fit settings): the thesis's agent
+``irl-dqn``         DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward selected    3 actions / 5 s
+                    from the held-out demonstrations (:func:`shipstudy.irl.sweep.selected_settings`,
+                    in the MDP at the DQN's 5-s decision interval): the thesis's agent, improved
+``irl-dqn-paper``   the same DQN, on the paper method's reward in the thesis's 1-s MDP   3 actions / 5 s
+                    (:data:`shipstudy.irl.reward.PAPER`), the study's first fit
 ``irl-dqn-thesis``  the same DQN, on the Deep-IRL reward fitted in the thesis's          3 actions / 5 s
                     conditions (:data:`shipstudy.irl.reward.THESIS`)
-``irl-tabular``     exact optimal policy of the estimated MDP ``P`` under the IRL reward  3 actions
+``irl-tabular``     exact optimal policy of the estimated MDP ``P`` (at the reward's Δ)   3 actions / Δ
+                    under the selected IRL reward
 ``penttinen``       the earlier agent as the thesis describes it: DQN on a hand-made     rudder [deg]
                     reward, 15 rudder angles, in control only while another ship is
                     within 2 nm, seeing its distance and bearing
@@ -31,6 +35,11 @@ measured by training again with ``seed=``.
 ``gt-dqn`` (not in :data:`AGENT_NAMES`) is the DQN trained on the ground-truth reward: it tells
 the DQN's own shortcomings apart from the learned reward's.
 
+**Replicates.** ``load_or_build(prof, name, replicate=r)`` trains a ship DQN again with the
+training seed moved by :data:`REPLICATE_SEED_STEP` times ``r`` (artifact ``agent-NAME-rR.npz``);
+:data:`REPLICATED` agents are trained :data:`N_REPLICATES` times, so that the spread of a
+training shows beside the difference between agents.
+
 **The stage** (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build`
 ``(prof, name, **settings) -> (arrays, record)`` gives the arrays and record of an agent's artifact
 (``data/processed/PROFILE/agent-NAME.npz``, parameters in the ``.json`` beside it), built when it
@@ -52,16 +61,23 @@ from shipstudy.agents import bc, dqn, penttinen, tabular, task
 from shipstudy.agents.policies import Agent, BCAgent, ExpertAgent, PenttinenAgent, QAgent, TabularAgent
 from shipstudy.errors import InputError
 
-AGENT_NAMES = ("irl-dqn", "irl-dqn-thesis", "irl-tabular", "penttinen", "penttinen-cpa", "bc", "expert", "oracle")
+AGENT_NAMES = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "irl-tabular", "penttinen", "penttinen-cpa", "bc",
+               "expert", "oracle")
 """The agents of the study, by name."""
 EXTRA_AGENTS = ("gt-dqn",)
 """Agents loadable by name beside :data:`AGENT_NAMES` (references, not in the comparison)."""
 FORMAT = 2
 """Version of the agent artifacts' layout; bumped when it changes, so old files are rebuilt."""
-LONGEST_FIRST = ("irl-dqn", "irl-dqn-thesis", "gt-dqn", "penttinen", "penttinen-cpa", "bc")
+LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl-dqn-paper", "gt-dqn", "bc")
 """The order :func:`build_all` starts the trainings in (the slowest first)."""
-SHIP_DQNS = ("irl-dqn", "irl-dqn-thesis", "gt-dqn")
+SHIP_DQNS = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
 """The DQNs on a reward per state (:func:`shipstudy.agents.task.train_ship_dqn`)."""
+REPLICATED = ("irl-dqn", "irl-dqn-thesis")
+"""The agents trained :data:`N_REPLICATES` times (their seed spread is reported)."""
+N_REPLICATES = 3
+"""Trainings of each :data:`REPLICATED` agent (replicate 0 is the agent of every table)."""
+REPLICATE_SEED_STEP = 1000
+"""Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
 PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
 """The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
 
@@ -69,17 +85,26 @@ PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA
 # --- rewards ---------------------------------------------------------------------------------
 
 def learned_reward(prof: config.Profile, settings=None) -> tuple[np.ndarray, dict]:
-    """The Deep-IRL reward per state ``(N_STATES,)`` and its record, fitted first if needed.
+    """The Deep-IRL reward, ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``, and its record, fitted first if needed.
 
     From :func:`shipstudy.irl.reward.load_or_build`.
 
     Args:
-        settings: a :class:`shipstudy.irl.reward.FitSettings` (None: the study's default fit settings).
+        settings: a :class:`shipstudy.irl.reward.FitSettings` (None: the one selected from the
+            held-out demonstrations, :func:`shipstudy.irl.sweep.selected_settings`).
     """
+    from shipstudy.irl import reward as stage, sweep
+
+    arrays, record = stage.load_or_build(prof, settings=sweep.selected_settings(prof) if settings is None else settings)
+    return np.asarray(arrays["reward"], float), record
+
+
+def paper_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
+    """The paper method's reward in the thesis's 1-s MDP (:data:`shipstudy.irl.reward.PAPER`),
+    as :func:`learned_reward`."""
     from shipstudy.irl import reward as stage
 
-    arrays, record = stage.load_or_build(prof, settings=stage.FitSettings() if settings is None else settings)
-    return np.asarray(arrays["reward"], float), record
+    return learned_reward(prof, settings=stage.PAPER)
 
 
 def thesis_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
@@ -108,6 +133,11 @@ def _reward_params(table: np.ndarray, record: dict) -> dict:
 
 # --- parameters: everything that determines an agent's artifact ------------------------------------
 
+def _reward_delta(record: dict) -> int:
+    """The decision interval [s] of the MDP a learned reward was fitted in (1 for others)."""
+    return int((((record or {}).get("params") or {}).get("settings") or {}).get("delta", 1))
+
+
 def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
     ship = task.ship_task(prof)
     table, record = reward_fn(prof)
@@ -131,24 +161,39 @@ def _penttinen_params(name: str, prof: config.Profile, steps, seed) -> dict:
 def _bc_params(prof: config.Profile, seed) -> dict:
     from shipstudy.demos import demonstrations
 
-    _, record = demonstrations.load_or_build(prof)
-    return {"agent": "bc", "format": FORMAT, "bc": bc.BCConfig().to_dict(), "demonstrations": record["params"],
+    cfg = bc.BCConfig()
+    _, record = demonstrations.load_or_build(prof, delta=cfg.decision_interval)
+    return {"agent": "bc", "format": FORMAT, "bc": cfg.to_dict(), "demonstrations": record["params"],
             "seed": task.training_seed(prof) + 2 if seed is None else int(seed)}
 
 
 def _tabular_params(name: str, prof: config.Profile, reward_fn) -> tuple[dict, np.ndarray]:
-    from shipstudy.mdp import transitions
+    from shipstudy.mdp import sampling, transitions
 
     table, record = reward_fn(prof)
+    delta = _reward_delta(record)
+    design = sampling.at_interval("plain", delta)
     return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "gamma": tabular.GAMMA,
-             "transitions": transitions.artifact_params(prof.n_transition_samples, prof.seed)}, table)
+             "decision_interval": delta,
+             "transitions": transitions.artifact_params(prof.n_transition_samples, prof.seed, design)}, table)
 
 
-def _plan(name: str, prof: config.Profile, steps=None, seed=None):
+def _replicate_seed(name: str, prof: config.Profile, seed, replicate: int):
+    """The training seed of replicate ``replicate`` (None: the agent's default when ``replicate`` is 0)."""
+    if replicate == 0:
+        return seed
+    if name not in SHIP_DQNS:
+        raise InputError(f"only the ship DQNs ({', '.join(SHIP_DQNS)}) have replicates, not {name!r}")
+    return (task.training_seed(prof) if seed is None else int(seed)) + REPLICATE_SEED_STEP * int(replicate)
+
+
+def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0):
     """``(params, build, module)`` of an agent's artifact: what determines it, how to make it
     (``build(progress) -> (arrays, meta)``) and the module whose code makes it."""
+    seed = _replicate_seed(name, prof, seed, replicate)
     if name in SHIP_DQNS:
-        reward_fn = {"irl-dqn": learned_reward, "irl-dqn-thesis": thesis_reward, "gt-dqn": ground_truth_reward}[name]
+        reward_fn = {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
+                     "gt-dqn": ground_truth_reward}[name]
         params, table = _dqn_params(name, prof, steps, seed, reward_fn)
         return params, lambda progress: task.train_ship_dqn(name, table, params, prof, progress), task.__name__
     if name in PENTTINEN_RULES:
@@ -159,14 +204,15 @@ def _plan(name: str, prof: config.Profile, steps=None, seed=None):
         return params, lambda progress: bc.build(params, prof, progress), bc.__name__
     reward_fn = learned_reward if name == "irl-tabular" else ground_truth_reward
     params, table = _tabular_params(name, prof, reward_fn)
-    return params, lambda progress: tabular.build(table, prof), tabular.__name__
+    return params, lambda progress: tabular.build(table, prof, params["decision_interval"]), tabular.__name__
 
 
 # --- the stage: artifacts by name -------------------------------------------------------------
 
-def artifact_path(name: str, prof: config.Profile | None = None):
-    """``data/processed/PROFILE/agent-NAME.npz``."""
-    return config.processed_path(f"agent-{name}.npz", prof or config.profile())
+def artifact_path(name: str, prof: config.Profile | None = None, replicate: int = 0):
+    """``data/processed/PROFILE/agent-NAME.npz`` (replicate ``r > 0``: ``agent-NAME-rR.npz``)."""
+    suffix = f"-r{int(replicate)}" if replicate else ""
+    return config.processed_path(f"agent-{name}{suffix}.npz", prof or config.profile())
 
 
 def check_name(name: str) -> None:
@@ -176,7 +222,7 @@ def check_name(name: str) -> None:
 
 
 def load_or_build(prof: config.Profile | None, name: str, steps: int | None = None, seed: int | None = None,
-                  progress: bool = True) -> tuple[dict, dict]:
+                  progress: bool = True, replicate: int = 0) -> tuple[dict, dict]:
     """The arrays and record of agent ``name``'s artifact, trained (built) first if missing or stale.
 
     Args:
@@ -185,6 +231,7 @@ def load_or_build(prof: config.Profile | None, name: str, steps: int | None = No
         steps: DQN training budget in simulator steps (default ``prof.dqn_steps``).
         seed: training seed (default derived from the profile's, :func:`shipstudy.agents.task.training_seed`).
         progress: tqdm bars.
+        replicate: train again with another seed (see the module docstring; ship DQNs only).
 
     Returns:
         ``(arrays, record)`` of the artifact (``{}, {}`` for ``expert``): a DQN's checkpoint
@@ -195,8 +242,8 @@ def load_or_build(prof: config.Profile | None, name: str, steps: int | None = No
     prof = prof or config.profile()
     if name == "expert":
         return {}, {}
-    params, make, module = _plan(name, prof, steps, seed)
-    return artifacts.load_or_build(artifact_path(name, prof), params, lambda: make(progress), code=module)
+    params, make, module = _plan(name, prof, steps, seed, replicate)
+    return artifacts.load_or_build(artifact_path(name, prof, replicate), params, lambda: make(progress), code=module)
 
 
 def build(name: str, prof: config.Profile | None = None, steps: int | None = None, seed: int | None = None,
@@ -210,17 +257,19 @@ def build(name: str, prof: config.Profile | None = None, steps: int | None = Non
     return load_or_build(prof, name, steps, seed, progress)
 
 
-def is_fresh(name: str, prof: config.Profile) -> bool:
+def is_fresh(name: str, prof: config.Profile, replicate: int = 0) -> bool:
     """Whether agent ``name``'s artifact exists, made with today's parameters and code (``expert``: always)."""
-    return name == "expert" or artifacts.is_fresh(artifact_path(name, prof), _plan(name, prof)[0])
+    return name == "expert" or artifacts.is_fresh(artifact_path(name, prof, replicate),
+                                                  _plan(name, prof, replicate=replicate)[0])
 
 
 def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
     if name in ("irl-tabular", "oracle"):
-        return TabularAgent(arrays["policy"], name)
+        return TabularAgent(arrays["policy"], name, record["params"].get("decision_interval", 1))
     net = dqn.q_network_from_arrays(arrays)
     if name == "bc":
-        return BCAgent(net, seed=record["params"]["seed"])
+        return BCAgent(net, seed=record["params"]["seed"],
+                       decision_interval=record["params"]["bc"].get("decision_interval", 1))
     if name in PENTTINEN_RULES:
         return PenttinenAgent(net, penttinen.PenttinenRules.from_dict(record["params"]["rules"]), name)
     return QAgent(net, record["params"]["task"]["decision_interval"], name)
@@ -246,45 +295,65 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     return _from_arrays(name, arrays, record)
 
 
-def _timed_build(name: str, prof: config.Profile, progress: bool) -> float:
-    """:func:`load_or_build` (in this process or a worker's); returns the seconds it took."""
+def _timed_build(job, prof: config.Profile, progress: bool) -> float:
+    """:func:`load_or_build` of ``job`` (a name, or ``(name, replicate)``), in this process or a
+    worker's; returns the seconds it took."""
+    name, replicate = (job, 0) if isinstance(job, str) else job
     t0 = time.perf_counter()
-    load_or_build(prof, name, progress=progress)
+    load_or_build(prof, name, progress=progress, replicate=replicate)
     return time.perf_counter() - t0
 
 
-def build_all(names, prof: config.Profile | None = None, workers: int = 1, progress: bool = True) -> dict:
+def replicate_jobs(names) -> list[tuple[str, int]]:
+    """``(name, replicate)`` of every training of ``names``: replicate 0 of each, and the others of the
+    :data:`REPLICATED` ones."""
+    return [(n, r) for n in names for r in (range(N_REPLICATES) if n in REPLICATED else (0,))]
+
+
+def build_all(names, prof: config.Profile | None = None, workers: int = 1, progress: bool = True,
+              replicates: bool = False) -> dict:
     """Train (or build) every agent of ``names`` whose artifact is missing or stale.
 
-    With ``workers > 1`` the trainings run in that many processes at once, longest first (the
-    DQNs train on one thread each, so two of them on two cores take the time of one). Each
-    artifact is the same as when built alone: a training's randomness comes from its own seed only.
-    Everything the trainings read (reward, demonstrations, the school's runs) is made here, before
-    any worker starts, so that no two processes build the same artifact.
+    The trainings are the tasks of :func:`shipstudy.parallel.map_tasks`: with ``workers > 1``
+    they run on a Dask cluster of that many single-threaded worker processes (or on the cluster at
+    ``$SHIPSTUDY_SCHEDULER``), started longest first (two DQNs on two cores take the time of
+    one). Each artifact is the same as when built alone: a training's randomness comes from its
+    own seed only. Everything the trainings read (reward, demonstrations, the school's runs) is
+    made here, before any worker starts, so that no two processes build the same artifact.
+    With ``replicates``, the :data:`REPLICATED` agents are trained :data:`N_REPLICATES` times.
 
     Returns:
-        ``{name: seconds}`` of the agents built now (the ones already up to date are left out).
+        ``{name: seconds}`` of the agents built now, longest first (the ones already up to date
+        are left out; a replicate ``r > 0`` is named ``"NAME (replicate r)"``).
     """
-    from tqdm.auto import tqdm
+    from functools import partial
+
+    from shipstudy import parallel
 
     prof = prof or config.profile()
     for name in names:
         check_name(name)
-    missing = [n for n in names if not is_fresh(n, prof)]  # planning builds the upstream artifacts
-    missing.sort(key=lambda n: LONGEST_FIRST.index(n) if n in LONGEST_FIRST else len(LONGEST_FIRST))
-    if workers <= 1 or len(missing) <= 1:
-        return {name: _timed_build(name, prof, progress) for name in missing}
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    jobs = [(n, r) for n, r in (replicate_jobs(names) if replicates else [(n, 0) for n in names])]
+    missing = list(dict.fromkeys(j for j in jobs if not is_fresh(j[0], prof, j[1])))  # planning builds the upstream
+    missing.sort(key=lambda j: (LONGEST_FIRST.index(j[0]) if j[0] in LONGEST_FIRST else len(LONGEST_FIRST), j[1]))
+    here = parallel.runs_in_process(workers, len(missing))  # a training's own bars only in this process
+    label = lambda j: j[0] if j[1] == 0 else f"{j[0]} (replicate {j[1]})"  # noqa: E731
+    seconds = parallel.map_tasks(partial(_timed_build, prof=prof, progress=progress and here), missing, workers,
+                                 desc="agents trained", progress=progress, label=label)
+    return {label(j): t for j, t in zip(missing, seconds)}
 
-    bar = tqdm(total=len(missing), desc=f"agents trained ({workers} processes)", disable=not progress)
-    seconds = {}
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = {pool.submit(_timed_build, name, prof, False): name for name in missing}  # no bars
-        for future in as_completed(futures):
-            seconds[futures[future]] = future.result()
-            bar.set_postfix_str(f"{futures[future]} in {seconds[futures[future]]:.0f} s")
-            bar.update()
-    bar.close()
-    return {name: seconds[name] for name in missing}
 
+def replicate_scores(prof: config.Profile | None = None, names=REPLICATED):
+    """Held-out rates of every replicate of ``names`` (training them first if needed): success and
+    collision in open water and with one converging ship, from each training's own held-out
+    encounters (:func:`shipstudy.agents.task.held_out_scores`), one row per (agent, replicate)."""
+    import pandas as pd
+
+    prof = prof or config.profile()
+    rows = []
+    for name, replicate in replicate_jobs(names):
+        _, record = load_or_build(prof, name, progress=False, replicate=replicate)
+        scores = record["meta"]["evaluation"]
+        rows.append({"agent": name, "replicate": replicate, "seed": record["params"]["dqn"]["seed"],
+                     **{f"{k} {m}": scores[k][m] for k in ("0-ships", "1-ships") for m in ("success", "collision")}})
+    return pd.DataFrame(rows)

@@ -27,6 +27,7 @@ import numpy as np
 
 from shipstudy import config, states
 from shipstudy.agents import dqn, penttinen, vecenv
+from shipstudy.irl import forms
 
 SEED_STREAM = 6
 """Stream number mixed with the profile seed for the agents' training."""
@@ -74,21 +75,45 @@ def training_seed(prof: config.Profile) -> int:
 # --- the environment: reward per state, situations ----------------------------------------------
 
 def dqn_reward(table: np.ndarray) -> np.ndarray:
-    """A reward per state scaled to ``[-1, 0]``: ``(r - max r) / (max r - min r)``, shape ``(N_STATES,)``."""
+    """A reward per state scaled to ``[-1, 0]``: ``(r - max r) / (max r - min r)``, shape ``(N_STATES,)``.
+
+    A reward per state and action ``(N_STATES, N_ACTIONS)`` (the ``situation`` form of
+    :mod:`shipstudy.irl.forms`) is scaled by its state part (:func:`dqn_action_reward` gives the
+    action part on the same scale).
+    """
     table = np.asarray(table, float)
+    if table.ndim == 2:
+        table = forms.state_part(table)
     span = table.max() - table.min()
     if table.shape != (states.N_STATES,) or not np.isfinite(table).all() or span <= 0:
         raise ValueError(f"a reward needs {states.N_STATES} finite values, not all equal")
     return (table - table.max()) / span
 
 
+def dqn_action_reward(table: np.ndarray, decision_interval: int) -> np.ndarray:
+    """The cost of each action at a decision, ``(N_ACTIONS,)``, on the scale of :func:`dqn_reward`.
+
+    A reward per state and action was learned in the MDP at Δ-second decisions, where a decision's
+    reward is ``r(s) + c(a)``; the DQN receives the state's reward every second, ``Δ`` times a
+    decision, so the action's cost is scaled by ``Δ`` to keep the learned ratio of the two. Zeros
+    for a reward per state.
+    """
+    table = np.asarray(table, float)
+    if table.ndim == 1:
+        return np.zeros(states.N_ACTIONS)
+    part = forms.state_part(table)
+    return forms.action_part(table) / (part.max() - part.min()) * decision_interval
+
+
 def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = None,
              n_slots: int | None = None) -> vecenv.DecisionInterval:
-    """The batched training (or evaluation) environment of a ship DQN on a reward per state ``(N_STATES,)``."""
+    """The batched training (or evaluation) environment of a ship DQN on a learned reward,
+    ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``."""
     base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler,
                              vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
                              n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels))
-    return vecenv.DecisionInterval(base, task.decision_interval, task.gamma)
+    return vecenv.DecisionInterval(base, task.decision_interval, task.gamma,
+                                   action_reward=dqn_action_reward(table, task.decision_interval))
 
 
 def ship_env_maker(table: np.ndarray, task: ShipTask):

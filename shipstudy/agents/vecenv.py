@@ -263,10 +263,15 @@ class DecisionInterval:
         k: seconds per decision.
         gamma: discount per second.
         hold: the action of the other seconds (1 = keep the rudder window).
+        action_reward: ``(n_actions,)`` added to a decision's reward for its action (a learned cost
+            of moving the rudder); None adds nothing.
     """
 
-    def __init__(self, env: ShipVecEnv, k: int, gamma: float, hold: int = states.KEEP):
+    def __init__(self, env: ShipVecEnv, k: int, gamma: float, hold: int = states.KEEP,
+                 action_reward: np.ndarray | None = None):
         self.env, self.k, self.gamma, self.hold = env, int(k), float(gamma), int(hold)
+        self.action_reward = None if action_reward is None or not np.any(action_reward) else \
+            np.asarray(action_reward, float)
         self.steps_per_action = self.k
         self.n_envs, self.n_actions = env.n_envs, env.n_actions
         self.observation_size, self.obs_low, self.obs_high = env.observation_size, env.obs_low, env.obs_high
@@ -278,6 +283,8 @@ class DecisionInterval:
         """One decision: ``actions`` ``(B,)`` in the first second, ``hold`` in the ``k - 1`` others."""
         B = self.n_envs
         total, discount = np.zeros(B), 1.0
+        if self.action_reward is not None:
+            total += self.action_reward[np.asarray(actions, np.int64)]
         ended = np.zeros(B, bool)
         flags = {k: np.zeros(B, bool) for k in ("terminated", "truncated", "terminal", "arrived",
                                                  "collided", "left_channel")}

@@ -7,24 +7,38 @@ For every kept run (:mod:`shipstudy.demos.grading`):
    position (thesis §4.2.5); the own ship's heading is the logged one, its speed and the other
    vessels' courses and speeds are recomputed from positions (:mod:`shipstudy.demos.logs`).
 2. **State** of each sample: :func:`shipstudy.states.encode_many`.
-3. **Action** of each sample: the change of the rudder *window* from this sample to the next:
-   window index up = starboard (2), down = port (0), same = keep (1). A jump of more than one
-   window between two samples (a fast rudder movement) counts as one step in its direction,
-   the most the 3-action MDP can express. The last sample of a run has no next one and so no
-   action: a run of ``T`` samples gives ``T - 1`` (state, action) pairs.
+3. **Action** of each sample: the change of the rudder *window* from this sample to the one
+   ``delta`` seconds later (the decision interval Δ, default 1 s, the next sample): window index
+   up = starboard (2), down = port (0), same = keep (1). A jump of more than one window (a fast
+   rudder movement) counts as one step in its direction, the most the 3-action MDP can express.
+   The last Δ samples of a run have no sample Δ seconds later and so no action: a run of ``T``
+   samples gives ``T - Δ`` (state, action) pairs; the Δ left out are counted.
 4. **Trajectories**: the pairs cut from the start of the run into non-overlapping pieces of
-   ``trajectory_length`` (100); the remainder at the end of each run (fewer than 100 pairs) is
-   left out of the trajectories, counted and reported (it stays in the per-sample arrays).
+   ``trajectory_length`` (100) decisions. For Δ > 1 the run is read every Δ seconds, at each of
+   the Δ phases ``p = 0 .. Δ-1`` (samples ``p, p + Δ, p + 2Δ, ...``), and each phase is cut so:
+   a decision is the state at a sample and the window change over the next Δ seconds, so the
+   next decision's rudder window is where the action led. The remainder at the end of each
+   phase (fewer than 100 pairs) is left out of the trajectories, counted and reported per run
+   (it stays in the per-sample arrays).
 5. **Mirroring** (``mirror=True``): every trajectory again with port and starboard swapped
    (:func:`shipstudy.states.mirror_state`, :func:`shipstudy.states.mirror_action`), doubling the
    data as the thesis did (§3.1.4, §4.2.5).
 
-The artifact ``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz`` also keeps the per-sample
-continuous features and actions of the kept runs (the behavioural-cloning baseline trains on
-them) and a seeded train/held-out split of the kept runs (the evaluation replays held-out runs).
-Its parameters record the dataset's fingerprint, seed, threshold, mirroring and length, and the
-code that made it (:mod:`shipstudy.artifacts`), so a stale artifact is rebuilt. :func:`load_or_build`
-is the stage, in the study's one contract: ``(demos, record)``, ``demos`` the arrays above.
+**Why a decision interval.** At 1 Hz the rudder window rarely changes between two samples: some
+97 % of the experts' actions are "keep", and a learner that always keeps is nearly always right.
+A student decides every 5 s (:data:`shipstudy.school.students.DECISION_INTERVAL_S`) and the DQN
+acts every 5 s (``decision_interval`` of :mod:`shipstudy.agents.task`); read every Δ = 5 s, an
+action is the rudder change of one decision. The per-sample arrays keep every 1-s sample
+(features, states), each with the action over the next Δ seconds, so behavioural cloning at Δ
+trains on every second's situation with the Δ-ahead action.
+
+The artifact ``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz`` (``...-5s.npz`` at Δ = 5 s)
+also keeps the per-sample continuous features and actions of the kept runs (the
+behavioural-cloning baseline trains on them) and a seeded train/held-out split of the kept runs
+(the evaluation replays held-out runs). Its parameters record the dataset's fingerprint, seed,
+threshold, mirroring, length and Δ, and the code that made it (:mod:`shipstudy.artifacts`), so a
+stale artifact is rebuilt. :func:`load_or_build` is the stage, in the study's one contract:
+``(demos, record)``, ``demos`` the arrays above.
 """
 
 from __future__ import annotations
@@ -77,29 +91,41 @@ def run_features(run: logs.Run) -> np.ndarray:
     return np.concatenate(out, axis=0)
 
 
-def rudder_actions(rudder_deg: np.ndarray) -> np.ndarray:
-    """Actions from a rudder sequence: the sign of the rudder-window change to the next sample.
+def check_delta(delta) -> int:
+    """The decision interval Δ as an int >= 1 [s]; a clear error otherwise."""
+    if isinstance(delta, bool) or not float(delta).is_integer() or int(delta) < 1:
+        raise ValueError(f"delta (the decision interval) must be a whole number of seconds >= 1, got {delta!r}")
+    return int(delta)
+
+
+def rudder_actions(rudder_deg: np.ndarray, delta: int = 1) -> np.ndarray:
+    """Actions from a rudder sequence: the sign of the rudder-window change over the next Δ samples.
 
     Args:
-        rudder_deg: ``(T,)`` rudder angles [deg, positive to starboard].
+        rudder_deg: ``(T,)`` rudder angles [deg, positive to starboard], one per second.
+        delta: decision interval Δ [s]: the action at ``t`` is ``sign(window[t + Δ] - window[t])``.
 
     Returns:
-        ``(T - 1,)`` int actions: 0 port (window down), 1 keep, 2 starboard (window up); a jump of
-        several windows counts as one step.
+        ``(max(T - Δ, 0),)`` int actions: 0 port (window down), 1 keep, 2 starboard (window up); a
+        jump of several windows counts as one step. The last Δ samples have none.
     """
+    delta = check_delta(delta)
     window = states.feature_windows(np.asarray(rudder_deg, float), 0.0, 0.0, 0.0)[..., 0]
-    return (np.sign(np.diff(window)) + 1).astype(np.int64)
+    return (np.sign(window[delta:] - window[:max(len(window) - delta, 0)]) + 1).astype(np.int64)
 
 
-def run_samples(run: logs.Run) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(features, states, actions) of a run's samples that have an action (all but the last).
+def run_samples(run: logs.Run, delta: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(features, states, actions) of a run's samples that have an action (all but the last Δ).
+
+    Args:
+        run: the run.
+        delta: decision interval Δ [s]; each sample's action is the window change over the next Δ s.
 
     Returns:
-        ``features (T-1, 4)``, ``states (T-1,)`` int, ``actions (T-1,)`` int.
+        ``features (T-Δ, 4)``, ``states (T-Δ,)`` int, ``actions (T-Δ,)`` int.
     """
-    phi = run_features(run)
-    acts = rudder_actions(run.own["rudder_deg"].to_numpy())
-    phi = phi[:-1]
+    acts = rudder_actions(run.own["rudder_deg"].to_numpy(), delta)
+    phi = run_features(run)[:len(acts)]
     return phi, states.encode_observation(phi), acts
 
 
@@ -116,6 +142,35 @@ def cut_trajectories(state_seq: np.ndarray, actions: np.ndarray, length: int) ->
     k = len(state_seq) // length
     pairs = np.stack([state_seq, actions], axis=-1)[: k * length]
     return pairs.reshape(k, length, 2).astype(np.int64), len(state_seq) - k * length
+
+
+def phase_trajectories(state_seq: np.ndarray, actions: np.ndarray, length: int,
+                       delta: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """Trajectories of decisions every Δ samples, at each of the Δ phases, from per-sample pairs.
+
+    Phase ``p`` reads samples ``p, p + Δ, p + 2Δ, ...`` and is cut by :func:`cut_trajectories`;
+    with per-sample actions over the next Δ samples (:func:`run_samples`), the action of one
+    decision leads to the rudder window of the next.
+
+    Args:
+        state_seq, actions: ``(n,)`` int each, one pair per sample.
+        length: decisions per trajectory.
+        delta: decision interval Δ [samples].
+
+    Returns:
+        ``(trajectories (k, length, 2), start (k,), phase (k,), remainder)``, phase by phase:
+        ``start`` the sample index of each trajectory's first decision, ``remainder`` the pairs
+        left at the ends of all phases.
+    """
+    out, starts, phases, rest = [], [], [], 0
+    for p in range(check_delta(delta)):
+        t, r = cut_trajectories(state_seq[p::delta], actions[p::delta], length)
+        out.append(t)
+        starts.append(p + np.arange(len(t)) * length * delta)
+        phases.append(np.full(len(t), p))
+        rest += r
+    return (np.concatenate(out), np.concatenate(starts).astype(np.int64),
+            np.concatenate(phases).astype(np.int64), rest)
 
 
 def mirror_trajectories(trajectories: np.ndarray) -> np.ndarray:
@@ -152,17 +207,24 @@ def split_runs(n_runs: int, seed: int, held_out_fraction: float = HELD_OUT_FRACT
 
 def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirror: bool,
           seed: int, held_out_fraction: float = HELD_OUT_FRACTION,
-          progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+          progress: bool = True, delta: int = 1) -> tuple[dict[str, np.ndarray], dict]:
     """Demonstrations of the runs kept at ``threshold``: the arrays and counts of the artifact.
+
+    Args:
+        delta: decision interval Δ [s] (see the module docstring); 1 reads every sample.
 
     Returns:
         ``(arrays, meta)``. Arrays: ``trajectories (n_traj, L, 2)`` int (state, action);
         ``trajectory_run (n_traj,)`` index into ``run_ids``; ``trajectory_start (n_traj,)`` sample
-        index in its run; ``trajectory_mirrored (n_traj,)`` bool; ``run_ids (n_kept,)`` str,
-        ``grades (n_kept,)``, ``held_out (n_kept,)`` bool; per sample (all kept runs, unmirrored):
-        ``features (N, 4)``, ``states (N,)``, ``actions (N,)``, ``sample_run (N,)``,
-        ``sample_time (N,)`` [s]. Meta: counts (``remainder_samples`` per run included).
+        index in its run of the first decision; ``trajectory_phase (n_traj,)`` its phase in
+        ``0 .. Δ-1`` (all 0 for Δ = 1); ``trajectory_mirrored (n_traj,)`` bool; ``run_ids
+        (n_kept,)`` str, ``grades (n_kept,)``, ``held_out (n_kept,)`` bool; per sample (all kept
+        runs, unmirrored, all but each run's last Δ): ``features (N, 4)``, ``states (N,)``,
+        ``actions (N,)`` (over the next Δ s), ``sample_run (N,)``, ``sample_time (N,)`` [s].
+        Meta: counts (``remainder_samples`` per run, and ``no_action_samples``, the samples
+        without a Δ-ahead action, included).
     """
+    delta = check_delta(delta)
     kept = grading.kept_run_ids(dataset, threshold)
     if not kept:
         raise InputError(f"{dataset.path}: no run has a mean grade >= {threshold:g}; lower the "
@@ -170,22 +232,20 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
     per_sample, trajs, remainders = [], [], {}
     for i, run_id in enumerate(tqdm(kept, desc="demonstrations", disable=not progress, leave=False)):
         run = dataset[run_id]
-        phi, s, a = run_samples(run)
-        per_sample.append((phi, s, a, np.full(len(s), i), run.time[:-1]))
-        t, remainders[run_id] = cut_trajectories(s, a, trajectory_length)
-        trajs.append((t, np.full(len(t), i), np.arange(len(t)) * trajectory_length))
-    traj = np.concatenate([t for t, _, _ in trajs])
-    run_index = np.concatenate([r for _, r, _ in trajs])
-    start = np.concatenate([b for _, _, b in trajs])
+        phi, s, a = run_samples(run, delta)
+        per_sample.append((phi, s, a, np.full(len(s), i), run.time[:len(s)]))
+        t, b, p, remainders[run_id] = phase_trajectories(s, a, trajectory_length, delta)
+        trajs.append((t, np.full(len(t), i), b, p))
+    traj, run_index, start, phase = (np.concatenate(c) for c in zip(*trajs))
     mirrored = np.zeros(len(traj), bool)
     if mirror:
         traj = np.concatenate([traj, mirror_trajectories(traj)])
-        run_index, start = np.tile(run_index, 2), np.tile(start, 2)
+        run_index, start, phase = np.tile(run_index, 2), np.tile(start, 2), np.tile(phase, 2)
         mirrored = np.repeat([False, True], len(mirrored))
     cols = [np.concatenate(c) for c in zip(*per_sample)]
     arrays = {
         "trajectories": traj, "trajectory_run": run_index, "trajectory_start": start,
-        "trajectory_mirrored": mirrored, "run_ids": np.array(kept),
+        "trajectory_phase": phase, "trajectory_mirrored": mirrored, "run_ids": np.array(kept),
         "grades": np.array([dataset[r].grade for r in kept]),
         "held_out": split_runs(len(kept), seed, held_out_fraction),
         "features": cols[0], "states": cols[1].astype(np.int64), "actions": cols[2],
@@ -193,28 +253,32 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
     }
     meta = {"n_runs": len(dataset), "n_kept": len(kept), "n_trajectories": int(len(traj)),
             "n_samples": int(len(cols[1])), "remainder_samples": remainders,
-            "remainder_total": int(sum(remainders.values()))}
+            "remainder_total": int(sum(remainders.values())), "delta": delta,
+            "no_action_samples": int(sum(min(delta, dataset[r].n_samples) for r in kept))}
     return arrays, meta
 
 
 def describe(meta: dict, params: dict) -> str:
     """One line saying what the demonstrations hold and what was left out."""
     mirrored = " (half of them mirrored)" if params["mirror"] else ""
+    delta = params.get("delta", 1)
+    every = f" decisions every {delta} s (in {delta} phases)" if delta > 1 else ""
     return (f"{meta['n_kept']} of {meta['n_runs']} runs kept at grade >= {params['threshold']:g}: "
-            f"{meta['n_trajectories']} trajectories of {params['trajectory_length']}{mirrored}; "
+            f"{meta['n_trajectories']} trajectories of {params['trajectory_length']}{every}{mirrored}; "
             f"{meta['remainder_total']} (state, action) pairs at run ends, shorter than a "
             f"trajectory, left out of the trajectories")
 
 
-def artifact_path(prof: config.Profile, threshold: float, mirror: bool) -> Path:
-    """``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz``."""
-    return config.interim_path(f"demos-thr{threshold:g}-{'mirror' if mirror else 'plain'}.npz", prof)
+def artifact_path(prof: config.Profile, threshold: float, mirror: bool, delta: int = 1) -> Path:
+    """``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz``; ``...-{mirror,plain}-5s.npz`` at Δ = 5 s."""
+    every = f"-{check_delta(delta)}s" if delta != 1 else ""
+    return config.interim_path(f"demos-thr{threshold:g}-{'mirror' if mirror else 'plain'}{every}.npz", prof)
 
 
 def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
                   threshold: float | None = None, dataset_dir: Path | None = None,
-                  path: Path | None = None,
-                  dataset: logs.Dataset | None = None) -> tuple[dict[str, np.ndarray], dict]:
+                  path: Path | None = None, dataset: logs.Dataset | None = None,
+                  delta: int = 1) -> tuple[dict[str, np.ndarray], dict]:
     """The demonstrations artifact, built (and the school's data generated) if missing or stale.
 
     Args:
@@ -225,6 +289,7 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
             :func:`shipstudy.school.ensure_dataset` if needed).
         path: artifact file (default: :func:`artifact_path`).
         dataset: the runs of ``dataset_dir`` already loaded (saves reading them again).
+        delta: decision interval Δ [s] (the module docstring); 1 reads every sample.
 
     Returns:
         ``(demos, record)``: the arrays of :func:`build` and ``{"params": ..., "meta": ...}``
@@ -232,19 +297,21 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
     """
     prof = prof or config.profile()
     threshold = prof.grade_threshold if threshold is None else float(threshold)
+    delta = check_delta(delta)
     if dataset_dir is None:
         from shipstudy import school
 
         dataset_dir = school.ensure_dataset(prof)
     params = {"stage": "demonstrations", "format": FORMAT, "dataset": logs.fingerprint(dataset_dir),
               "seed": prof.seed, "threshold": threshold, "mirror": bool(mirror),
-              "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION}
+              "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION,
+              "delta": delta}
 
     def make():
         runs = dataset or logs.load_dataset(dataset_dir, trajectory_length=prof.trajectory_length)
-        return build(runs, threshold, prof.trajectory_length, mirror, prof.seed)
+        return build(runs, threshold, prof.trajectory_length, mirror, prof.seed, delta=delta)
 
-    return artifacts.load_or_build(path or artifact_path(prof, threshold, mirror), params, make)
+    return artifacts.load_or_build(path or artifact_path(prof, threshold, mirror, delta), params, make)
 
 
 def select(demos: dict[str, np.ndarray], split: str = "all") -> np.ndarray:
@@ -258,11 +325,13 @@ def select(demos: dict[str, np.ndarray], split: str = "all") -> np.ndarray:
 
 
 def expert_samples(prof: config.Profile | None = None, split: str = "train", mirror: bool = False,
-                   threshold: float | None = None, **kwargs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                   threshold: float | None = None, delta: int = 1,
+                   **kwargs) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Continuous (features, action) pairs of the experts, for behavioural cloning.
 
     Args:
-        prof, threshold, kwargs: as :func:`load_or_build`.
+        prof, threshold, delta, kwargs: as :func:`load_or_build`; at Δ > 1 every second's
+            situation with the action over the next Δ seconds.
         split: ``all``, ``train`` or ``held_out`` runs.
         mirror: add the mirrored pairs.
 
@@ -272,7 +341,7 @@ def expert_samples(prof: config.Profile | None = None, split: str = "train", mir
     """
     if split not in SPLITS:
         raise ValueError(f"unknown split {split!r}: choose one of {SPLITS}")
-    demos, _ = load_or_build(prof, mirror=True, threshold=threshold, **kwargs)
+    demos, _ = load_or_build(prof, mirror=True, threshold=threshold, delta=delta, **kwargs)
     held = demos["held_out"][demos["sample_run"]]
     take = np.ones(len(held), bool) if split == "all" else (held if split == "held_out" else ~held)
     phi, acts = demos["features"][take], demos["actions"][take]
@@ -394,9 +463,8 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
     known = {} if demos is None else {str(r): i for i, r in enumerate(demos["run_ids"])}
     rows = []
     for run in tqdm(dataset.runs, desc="run metrics", disable=not progress, leave=False):
-        if run.run_id in known:
-            phi = demos["features"][demos["sample_run"] == known[run.run_id]]
-        else:
+        phi = demos["features"][demos["sample_run"] == known[run.run_id]] if run.run_id in known else None
+        if phi is None or len(phi) != run.n_samples - 1:  # not held, or demonstrations at Δ > 1
             phi = run_features(run)[:-1]
         gap = run.others_pos - run.own_pos[:, None, :]
         closest = float(np.hypot(gap[..., 0], gap[..., 1]).min()) if gap.shape[1] else np.inf

@@ -98,12 +98,16 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
 
     Args:
         agent_names: agent names (see :func:`load_agent`) or agent objects.
-        workers: with more than one, the (agent, family) evaluations of agents given by name run
-            in that many worker processes; the results are the same as with one.
+        workers: the (agent, family) evaluations are the tasks of
+            :func:`shipstudy.parallel.map_tasks` on that many Dask worker processes (or on the
+            cluster at ``$SHIPSTUDY_SCHEDULER``); the results are the same as with one. With an
+            agent object among the agents, every evaluation runs in this process, in order.
 
     Returns:
         One result per (agent, family), agents outer, in the order given.
     """
+    from shipstudy import parallel
+
     prof = prof or config.profile()
     family_list = [families.load(f) for f in (family_names or families.names())]
     named = [a for a in agent_names if isinstance(a, str)]
@@ -114,23 +118,9 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     for a in named:  # (and check every name) here, once, before any worker starts
         load_agent(a, prof)
     jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
-    bar = tqdm(total=len(jobs), desc="evaluations", disable=not progress)
-    if workers <= 1 or not all(isinstance(a, str) for a in agent_names):
-        out = []
-        for job in jobs:
-            out.append(_evaluate_job(*job))
-            bar.update()
-    else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
-
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-            futures = [pool.submit(_evaluate_job, *job) for job in jobs]
-            for f in futures:
-                f.add_done_callback(lambda _: bar.update())
-            out = [f.result() for f in futures]
-    bar.close()
-    return out
+    return parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
+                              desc="evaluations", progress=progress,
+                              label=lambda job: f"{getattr(job[0], 'name', job[0])} on {job[1].name}")
 
 
 def _evaluate_job(agent, family, episodes, seed, prof) -> dict:

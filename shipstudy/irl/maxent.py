@@ -47,7 +47,7 @@ import torch
 from torch import nn
 from tqdm.auto import tqdm
 
-from shipstudy.irl import alger
+from shipstudy.irl import alger, forms
 from shipstudy.irl.problem import IRLResult, Problem, demo_log_likelihood, new_history, prepare, record
 from shipstudy.mdp.solvers import maxent_forward_backward, solver_threads
 
@@ -84,19 +84,25 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
     """
     pb, horizon = problem, problem.horizon
     mu_demo = torch.from_numpy(pb.mu_demo / horizon)
+    mu_demo_sa = torch.from_numpy(pb.mu_demo_sa / horizon)
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
     history, began = new_history(), time.perf_counter()
     for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
-        reward = model(pb.inputs).squeeze(1)
+        reward = model(pb.inputs)
+        reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
+        per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)
         r = reward.detach().double().numpy()
-        svf, log_policy = maxent_forward_backward(pb.op, r, params["gamma"], pb.start, horizon)
-        grad = mu_demo - torch.from_numpy(svf) / horizon  # d log-likelihood per step / d reward
+        svf, log_policy = maxent_forward_backward(pb.op, r, params["gamma"], pb.start, horizon,
+                                                  state_action=per_action)
+        # d log-likelihood per step / d reward
+        grad = (mu_demo_sa if per_action else mu_demo) - torch.from_numpy(svf) / horizon
         optimiser.zero_grad()
         reward.backward(-grad.to(reward.dtype))  # the optimiser descends, so hand it the negative
         optimiser.step()
         record(history, epoch, demo_log_likelihood(log_policy, pb.demos, horizon), grad, r, began)
     with torch.no_grad():
-        final = model(pb.inputs).squeeze(1).double().numpy()
+        final = model(pb.inputs)
+        final = (final.squeeze(1) if final.dim() == 2 and final.shape[1] == 1 else final).double().numpy()
     return IRLResult(reward=final, history=history, params=params)
 
 
@@ -162,6 +168,7 @@ def deep_maxent_irl(
     *,
     l1: float | None = None,
     vi_threshold: float = alger.VI_THRESHOLD,
+    form: str = "state",
     return_history: bool = False,
     progress: bool = False,
 ) -> np.ndarray | IRLResult:
@@ -196,6 +203,10 @@ def deep_maxent_irl(
         horizon: steps of the visitation frequencies, at most the demo length (default: the length).
         l1: ``"alger"`` only: the library's L1 coefficient (default the library's 0.1).
         vi_threshold: ``"alger"`` only: the value-iteration threshold on the last state.
+        form: ``"wulfmeier"`` only: the reward's form (:mod:`shipstudy.irl.forms`): ``"state"``, one
+            network over the features, a reward per state; ``"situation"``, a network over the
+            situation's features plus a learned cost of the rudder and of moving it, a reward per
+            state and action ``(n_states, n_actions)`` (the features must be the 4 state features).
         return_history: return an :class:`IRLResult` (reward, training curves) instead of the reward.
         progress: show a progress bar.
 
@@ -206,13 +217,15 @@ def deep_maxent_irl(
         raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
     if variant == "wulfmeier" and l1:
         raise ValueError("l1 is a parameter of the alger variant only")
+    if variant != "wulfmeier" and form != "state":
+        raise ValueError(f"the {form!r} reward form is fitted by the wulfmeier variant only")
     problem = prepare(features, P, demos, horizon)
     hidden = tuple(int(h) for h in hidden)
     l2 = DEFAULT_L2[variant] if l2 is None else l2
     params = dict(method=f"deep_maxent/{variant}", gamma=gamma, epochs=epochs, lr=lr, hidden=list(hidden),
-                  l2=l2, seed=seed, horizon=problem.horizon)
+                  l2=l2, seed=seed, horizon=problem.horizon, form=form)
     if variant == "wulfmeier":
-        model = _seeded(seed, lambda: _mlp(problem.phi.shape[1], hidden))
+        model = _seeded(seed, lambda: forms.build(form, problem.phi.shape[1], hidden))
         fit = _fit_maxent(model, problem, params, progress)
     else:
         params.update(l1=alger.L1 if l1 is None else l1, vi_threshold=vi_threshold)

@@ -26,6 +26,7 @@ __all__ = [
     "Problem",
     "prepare",
     "empirical_svf",
+    "empirical_sa_visits",
     "start_distribution",
     "demo_log_likelihood",
     "new_history",
@@ -84,6 +85,17 @@ def empirical_svf(demos, n_states: int, horizon: int | None = None) -> np.ndarra
     return np.bincount(states.ravel(), minlength=n_states) / states.shape[0]
 
 
+def empirical_sa_visits(demos, n_states: int, n_actions: int, horizon: int | None = None) -> np.ndarray:
+    """The demos' (state, action) visitation counts per trajectory over their first ``horizon`` steps.
+
+    Returns:
+        ``(n_states, n_actions)``, summing to ``horizon``; its sum over actions is :func:`empirical_svf`.
+    """
+    sa = np.asarray(demos)[:, :horizon, :2].astype(np.int64)
+    flat = np.bincount((sa[..., 0] * n_actions + sa[..., 1]).ravel(), minlength=n_states * n_actions)
+    return flat.reshape(n_states, n_actions) / sa.shape[0]
+
+
 def start_distribution(demos, n_states: int) -> np.ndarray:
     """The demos' empirical start-state distribution, ``(n_states,)``."""
     starts = np.asarray(demos)[:, 0, 0].astype(np.int64)
@@ -125,6 +137,9 @@ class Problem:
     horizon: int
     mu_demo: np.ndarray
     """Demo visitation counts per trajectory over the horizon, ``(n_states,)``."""
+    mu_demo_sa: np.ndarray
+    """Demo (state, action) visitation counts per trajectory over the horizon, ``(n_states, n_actions)``
+    (the gradient of a reward per state and action)."""
     start: np.ndarray
     """Empirical start-state distribution, ``(n_states,)``."""
 
@@ -149,6 +164,7 @@ def prepare(features, P, demos, horizon: int | None) -> Problem:
     dense = torch.from_numpy(phi)
     inputs = dense.to_sparse() if np.count_nonzero(phi) <= SPARSE_FEATURES_DENSITY * phi.size else dense
     return Problem(dense, inputs, op, demos, horizon, empirical_svf(demos, op.n_states, horizon),
+                   empirical_sa_visits(demos, op.n_states, op.n_actions, horizon),
                    start_distribution(demos, op.n_states))
 
 
@@ -169,8 +185,8 @@ def record(history: dict, epoch: int, log_likelihood: float, grad: torch.Tensor,
         history: curves of :func:`new_history`, appended to in place.
         epoch: the epoch's number.
         log_likelihood: the demos' mean action log-likelihood per step.
-        grad: ``(mu_demo - E[mu]) / horizon``, ``(n_states,)``.
-        reward: the epoch's reward ``(n_states,)``.
+        grad: ``(mu_demo - E[mu]) / horizon``, ``(n_states,)`` (or per state and action).
+        reward: the epoch's reward ``(n_states,)`` (or ``(n_states, n_actions)``).
         began: :func:`time.perf_counter` when the fit began [s].
     """
     history["epoch"].append(epoch)

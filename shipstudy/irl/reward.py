@@ -20,36 +20,48 @@ The stage (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+import hashlib
+import json
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
 
 from shipstudy import artifacts, config, states
 from shipstudy.demos import demonstrations
-from shipstudy.irl import maxent as irl, metrics, problem
-from shipstudy.mdp import solvers as mdp, transitions
+from shipstudy.irl import forms, maxent as irl, metrics, problem
+from shipstudy.mdp import sampling, solvers as mdp, transitions
 from shipstudy.school import groundtruth
 
-FORMAT = 1
+FORMAT = 2
 """Version of the reward artifact's layout; bump it when the fit changes meaning."""
+EVAL_GAMMA = 0.9
+"""Discount per decision of the EVD: the value a reward's optimal policy loses under the school's
+intent is measured in the MDP the reward was fitted in, with this discount (at Δ = 1 s the
+measure of the study's earlier tables; at Δ = 5 s a horizon of about 50 s)."""
 
 
 @dataclass(frozen=True)
 class FitSettings:
-    """Hyper-parameters of a reward fit (the study's paper-method defaults; the thesis's in :data:`THESIS`)."""
+    """Hyper-parameters of a reward fit (the paper method's defaults; the thesis's in :data:`THESIS`)."""
 
     variant: str = "wulfmeier"
     """``wulfmeier`` (deep, paper method), ``alger`` (deep, the Theano library's) or ``linear``."""
     representation: str = "features"
     """``features`` (the thesis's 4 features, normalised by the study) or ``onehot``."""
+    form: str = "state"
+    """``state`` (the thesis's reward per state) or ``situation`` (a reward of the situation plus a
+    learned cost of the rudder and of moving it, per state and action): :mod:`shipstudy.irl.forms`."""
+    delta: int = 1
+    """Decision interval Δ [s] of the MDP: ``P`` for Δ-second steps (:func:`shipstudy.mdp.sampling.at_interval`)
+    and the demonstrations read every Δ seconds (:func:`shipstudy.demos.demonstrations.load_or_build`).
+    1 is the thesis's MDP."""
     gamma: float = 0.9
-    """Discount per one-second step of the backward pass. The paper-method fit keeps the value the
-    study started with (a 10-s horizon, short against the ship's 30-s time constant); the thesis
+    """Discount per decision of the backward pass. The paper-method fit at Δ = 1 s keeps the value
+    the study started with (a 10-s horizon, short against the ship's 30-s time constant); the thesis
     asks for a high one (§2.5.2), which :data:`THESIS` uses."""
     lr: float = 0.003
-    """Step size (Adam; the sign step for ``alger``). Larger steps let the reward's scale run away
-    over 200 epochs (the demos' log-likelihood peaks, then falls)."""
+    """Step size (Adam; the sign step for ``alger``)."""
     hidden: tuple[int, ...] = (32, 32)
     """Hidden layer widths of the reward network (the thesis states no network size)."""
     l2: float = 1e-4
@@ -58,8 +70,17 @@ class FitSettings:
     """Train on the demonstrations doubled by mirroring, as the thesis did."""
     threshold: float | None = None
     """Mean grade to keep a run (None: the profile's)."""
+    seed: int = 0
+    """Added to the profile's seed for the network's initial weights (the ablation fits 3 seeds)."""
+
+    def label(self) -> str:
+        """A short readable name of the settings, for tables."""
+        base = {"wulfmeier": "deep", "alger": "deep (library)", "linear": "linear"}[self.variant]
+        return f"{base}, {self.form}, Δ={self.delta} s, γ={self.gamma:g}"
 
 
+PAPER = FitSettings()
+"""The paper method (Wulfmeier et al. 2015) in the thesis's MDP (Δ = 1 s), as the study first fitted it."""
 THESIS = FitSettings(variant="alger", gamma=0.99, hidden=(3, 3), l2=0.1, lr=0.01)
 """The thesis's configuration (§4.1.2, §4.2.6): Deep MaxEnt IRL as Alger's library computes it
 (:mod:`shipstudy.irl.alger`), with the library's default penalties and a high discount, as §2.5.2
@@ -84,27 +105,45 @@ def _features(representation: str) -> np.ndarray:
     raise ValueError(f"representation must be 'features' or 'onehot', got {representation!r}")
 
 
+def design(settings: FitSettings) -> sampling.SamplingDesign:
+    """The sampling design of the settings' ``P``: the thesis's plain design at the decision interval."""
+    return sampling.at_interval("plain", settings.delta)
+
+
+def operator(prof: config.Profile, delta: int = 1) -> mdp.TransitionOperator:
+    """``P`` at decision interval ``delta`` [s], prepared for repeated products (built first if needed)."""
+    return mdp.as_operator(transitions.load_P(prof, sampling.at_interval("plain", delta), verbose=False))
+
+
+def demos_at(prof: config.Profile, settings: FitSettings, mirror: bool | None = None) -> dict:
+    """The demonstrations a fit of ``settings`` reads (mirrored as the settings say, unless ``mirror``)."""
+    mirror = settings.mirror if mirror is None else mirror
+    return demonstrations.load_or_build(prof, mirror=mirror, threshold=settings.threshold,
+                                        delta=settings.delta)[0]
+
+
 def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = None,
         progress: bool = True) -> irl.IRLResult:
     """Fit a reward on the profile's expert demonstrations (training runs only) and its ``P``."""
     prof = prof or config.profile()
-    P = transitions.load_P(prof)
-    demos, _ = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
-    train = demonstrations.select(demos, "train")
+    op = operator(prof, settings.delta)
+    train = demonstrations.select(demos_at(prof, settings), "train")
     phi = _features(settings.representation)
-    op = mdp.as_operator(P)
-    common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed, horizon=prof.irl_horizon,
-                  return_history=True, progress=progress)
+    common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed + settings.seed,
+                  horizon=prof.irl_horizon, return_history=True, progress=progress)
     if settings.variant == "linear":
         return irl.maxent_irl(phi, op, train, settings.gamma, l2=settings.l2, **common)
+    extra = {} if settings.form == "state" else {"form": settings.form}
     return irl.deep_maxent_irl(phi, op, train, settings.gamma, hidden=settings.hidden, l2=settings.l2,
-                               variant=settings.variant, **common)
+                               variant=settings.variant, **common, **extra)
 
 
 def artifact_name(settings: FitSettings) -> str:
+    """``reward-VARIANT-FORM-DELTAs-...-HASH.npz``: readable, and unique per settings (the hash)."""
     thr = "profile" if settings.threshold is None else f"{settings.threshold:g}"
-    return (f"reward-{settings.variant}-{settings.representation}-{'mirror' if settings.mirror else 'plain'}"
-            f"-thr{thr}.npz")
+    digest = hashlib.sha256(json.dumps(asdict(settings), sort_keys=True).encode()).hexdigest()[:8]
+    return (f"reward-{settings.variant}-{settings.form}-{settings.delta}s-"
+            f"{'mirror' if settings.mirror else 'plain'}-thr{thr}-seed{settings.seed}-{digest}.npz")
 
 
 def load_or_build(prof: config.Profile | None = None, settings: FitSettings = FitSettings(),
@@ -117,14 +156,15 @@ def load_or_build(prof: config.Profile | None = None, settings: FitSettings = Fi
         progress: show the fit's progress bar.
 
     Returns:
-        ``(arrays, record)``: ``arrays["reward"]`` ``(n_states,)``; the record's ``params`` hold
-        the settings, the profile's budgets, the upstream artifacts' parameters (their code
-        included) and this stage's code, so a change anywhere upstream refits; ``meta`` holds
-        the training curves.
+        ``(arrays, record)``: ``arrays["reward"]`` ``(n_states,)`` (form ``state``) or
+        ``(n_states, n_actions)`` (form ``situation``); the record's ``params`` hold the settings,
+        the profile's budgets, the upstream artifacts' parameters (their code included) and this
+        stage's code, so a change anywhere upstream refits; ``meta`` holds the training curves.
     """
     prof = prof or config.profile()
-    _, p_record = transitions.load_or_build(prof, verbose=False)
-    _, d_record = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold)
+    _, p_record = transitions.load_or_build(prof, design(settings), verbose=False)
+    _, d_record = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold,
+                                               delta=settings.delta)
     params = {"stage": "reward", "format": FORMAT, "settings": asdict(settings), "epochs": prof.irl_epochs,
               "horizon": prof.irl_horizon, "seed": prof.seed, "transitions": p_record["params"],
               "demonstrations": d_record["params"]}
@@ -164,25 +204,28 @@ def tabular_bc_policy(demos: np.ndarray) -> np.ndarray:
     return order[counts[:, order].argmax(axis=1)]
 
 
-def _turn_agreement(policy: np.ndarray, demos: np.ndarray) -> float:
+def turn_agreement(policy: np.ndarray, demos: np.ndarray) -> float:
     """Agreement over the demo pairs whose action is a rudder change (port or starboard)."""
     sa = np.asarray(demos)[..., :2].reshape(-1, 2).astype(np.int64)
     turns = sa[sa[:, 1] != states.KEEP]
     return float(np.mean(policy[turns[:, 0]] == turns[:, 1])) if len(turns) else float("nan")
 
 
-def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
-             gamma: float = FitSettings.gamma) -> pd.DataFrame:
+def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None, delta: int = 1,
+             gamma: float = EVAL_GAMMA) -> pd.DataFrame:
     """EVD, correlation and held-out agreement of each named reward against the ground truth.
 
-    Each reward is judged by its optimal policy in the estimated MDP. Three policies without a
-    reward are added as references: ``tabular BC`` (the experts' most frequent action per state),
-    ``always keep`` (never touch the rudder) and ``zero reward`` (ties: always port, knowing
-    nothing), which set the scale of the EVD.
+    Each reward is judged by its optimal policy in the estimated MDP at decision interval ``delta``
+    (the one it was fitted in), with discount ``gamma`` per decision, from the held-out experts'
+    start states (read every ``delta`` seconds). Three policies without a reward are added as
+    references: ``tabular BC`` (the experts' most frequent action per state), ``always keep``
+    (never touch the rudder) and ``zero reward`` (ties: always port, knowing nothing), which set the
+    scale of the EVD. A reward per state and action is correlated with the intent by its state part
+    (:func:`shipstudy.irl.forms.state_part`): the intent has no cost of moving the rudder.
     """
     prof = prof or config.profile()
-    op = mdp.as_operator(transitions.load_P(prof, verbose=False))
-    demos, _ = demonstrations.load_or_build(prof, mirror=False)
+    op = operator(prof, delta)
+    demos, _ = demonstrations.load_or_build(prof, mirror=False, delta=delta)
     held, train = demonstrations.select(demos, "held_out"), demonstrations.select(demos, "train")
     start = problem.start_distribution(held, states.N_STATES)
     true = groundtruth.reward_vector()
@@ -193,26 +236,85 @@ def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
                      "zero reward": mdp.optimal_policy(op, np.zeros(states.N_STATES), gamma)})
     rows = []
     for name, policy in policies.items():
-        r = rewards.get(name)
+        r = None if rewards.get(name) is None else forms.state_part(rewards[name])
         rows.append({"reward": name,
                      "EVD": float(v_best - start @ mdp.policy_value(op, policy, true, gamma)),
                      "correlation": metrics.reward_correlation(true, r) if r is not None and np.std(r) > 0 else np.nan,
                      "agreement (held-out)": metrics.action_agreement(policy, held),
-                     "agreement on turns": _turn_agreement(policy, held)})
+                     "agreement on turns": turn_agreement(policy, held)})
     return pd.DataFrame(rows).set_index("reward")
 
 
-def sensitivity(prof: config.Profile | None = None, thresholds=(6.0, 7.0, 8.0),
+def sensitivity(prof: config.Profile | None = None, thresholds=(6.0, 7.0, 8.0), base: FitSettings = PAPER,
                 progress: bool = False) -> pd.DataFrame:
-    """Recovery of the deep (paper) reward with mirroring on and off and at several grade thresholds."""
+    """Recovery of the ``base`` fit with mirroring on and off and at several grade thresholds."""
     prof = prof or config.profile()
     rewards, sizes = {}, {}
     for mirror in (True, False):
         for thr in thresholds:
             name = f"mirror={'on' if mirror else 'off'}, threshold={thr:g}"
-            rewards[name] = load_or_build(prof, FitSettings(mirror=mirror, threshold=thr), progress)[0]["reward"]
-            demos, _ = demonstrations.load_or_build(prof, mirror=mirror, threshold=thr)
-            sizes[name] = len(demonstrations.select(demos, "train"))
-    table = recovery(rewards, prof).drop(index=["zero reward", "tabular BC", "always keep"])
+            settings = replace(base, mirror=mirror, threshold=thr)
+            rewards[name] = load_or_build(prof, settings, progress)[0]["reward"]
+            sizes[name] = len(demonstrations.select(demos_at(prof, settings), "train"))
+    table = recovery(rewards, prof, base.delta).drop(index=["zero reward", "tabular BC", "always keep"])
     table.insert(0, "training trajectories", pd.Series(sizes))
     return table
+
+
+def judged(rewards: dict[tuple[str, int], np.ndarray], rows: dict[str, FitSettings],
+           prof: config.Profile | None = None) -> pd.DataFrame:
+    """EVD and correlation with the intent of every ``(configuration, seed)`` reward of an ablation
+    (:func:`shipstudy.irl.sweep.run`), each judged in the MDP of its own decision interval; the
+    references ``always keep`` and ``zero reward`` per interval as rows of seed -1. For reporting:
+    the selection never reads it."""
+    prof = prof or config.profile()
+    out = []
+    for delta in sorted({s.delta for s in rows.values()}):
+        keys = [k for k in rewards if rows[k[0]].delta == delta]
+        table = recovery({f"{k[0]}#{k[1]}": rewards[k] for k in keys}, prof, delta)
+        for k in keys:
+            row = table.loc[f"{k[0]}#{k[1]}"]
+            out.append({"configuration": k[0], "seed": k[1], "EVD": row["EVD"], "correlation": row["correlation"]})
+        for ref in ("always keep", "zero reward"):
+            out.append({"configuration": f"{ref} (Δ={delta} s)", "seed": -1, "EVD": table.loc[ref, "EVD"],
+                        "correlation": np.nan})
+    return pd.DataFrame(out)
+
+
+def recovery_check(prof: config.Profile | None = None, settings: FitSettings | None = None, scale: float = 3.0,
+                   seed: int = 0) -> pd.DataFrame:
+    """Can the fit recover the intent when the experts are what MaxEnt IRL assumes? (A diagnosis.)
+
+    Demonstrations are drawn in the estimated MDP itself from the MaxEnt policy of ``scale`` times
+    the school's intent (finite horizon, the settings' discount), from the training trajectories'
+    start states, as many trajectories as the training set has; the settings' fit is run on them
+    and judged as :func:`recovery` judges (EVD and correlation, held-out start states). A high
+    correlation here and a low one on the school's runs says the fit works and the students are
+    not MaxEnt agents in this MDP. Judging only: nothing is chosen from it.
+
+    Returns:
+        One row per form (``state``, ``situation``) of the settings: EVD, correlation, the "keep"
+        share of the drawn demonstrations.
+    """
+    prof = prof or config.profile()
+    settings = settings or FitSettings(delta=5, gamma=0.98)
+    op = operator(prof, settings.delta)
+    P = op.to_numpy()
+    train = demonstrations.select(demos_at(prof, settings), "train")
+    start = problem.start_distribution(train, states.N_STATES)
+    true = groundtruth.reward_vector()
+    _, log_policy = mdp.maxent_forward_backward(op, scale * true, settings.gamma, start, train.shape[1])
+    rng = np.random.default_rng(np.random.SeedSequence([prof.seed, seed, 77]))
+    drawn = mdp.sample_trajectories(P, np.exp(log_policy), train[:, 0, 0], rng)
+    rows, rewards = {}, {}
+    for form in forms.FORMS:
+        fit_settings = replace(settings, form=form)
+        extra = {} if form == "state" else {"form": form}
+        rewards[form] = irl.deep_maxent_irl(states.state_features(), op, drawn, fit_settings.gamma,
+                                            epochs=prof.irl_epochs, lr=fit_settings.lr,
+                                            hidden=fit_settings.hidden, l2=fit_settings.l2,
+                                            seed=prof.seed + seed, horizon=prof.irl_horizon, **extra)
+        rows[form] = {"keep share of the drawn demos": float(np.mean(drawn[..., 1] == states.KEEP))}
+    table = recovery(rewards, prof, settings.delta)
+    out = pd.DataFrame(rows).T
+    return out.join(table[["EVD", "correlation"]])

@@ -1,12 +1,15 @@
-"""Compiled kernel of the transition sampling (thesis §4.2.4): one simulator step and the states around it.
+"""Compiled kernel of the transition sampling (thesis §4.2.4): one decision interval and the states around it.
 
 :func:`transition_kernel` does, for every sample of a block, what the NumPy foundation does for
 a :class:`~shipstudy.sim.world.World` of one situation:
 
 1. the four features of the situation and its state (:func:`shipstudy.kernels.observe_one`, the
    compiled :func:`shipstudy.features.observe` and :func:`shipstudy.states.encode_many`);
-2. one simulator step with the rudder the action selects (:func:`shipstudy.sim.world.step`);
-3. the four features and the state after the step.
+2. ``n_steps`` one-second simulator steps with the rudder the action selects held
+   (:func:`shipstudy.sim.world.step` applied ``n_steps`` times; the own ship's yaw rate carried
+   from step to step, the other ships re-aimed at the destination at each step, as the
+   foundation does); ``n_steps = 1`` is the thesis's one-second MDP;
+3. the four features and the state after the last step.
 
 Between 1 and 2, a sample may be thinned out by its first state (the stratified design of
 :mod:`shipstudy.mdp.transitions`): it is kept when its uniform draw is below ``accept[state]``, and
@@ -17,7 +20,7 @@ The arithmetic follows the foundation operation by operation, with two deliberat
 that save trigonometry: the D_CPA trace rotates the own velocity onto its headings (see
 :mod:`shipstudy.kernels`), and another ship's velocity is its speed times the unit vector to its
 destination instead of ``heading_vector(bearing(...), speed)``. Both change features by rounding
-only (about 1e-11 m and deg); the states and max-D_CPA angles are the foundation's:
+only (about 1e-11 m and deg, also after many steps); the states and max-D_CPA angles are the foundation's:
 ``tests/test_transitions.py`` and ``tests/test_kernels.py`` check this on random and edge situations.
 
 The situations are those of :mod:`shipstudy.mdp.transitions`: the own ship at the origin, the other
@@ -58,34 +61,43 @@ def _ships_at_start(i, others, dest_x, dest_y, speed, pos, vel) -> None:
 
 @njit(cache=True, inline="always")
 def _step_ships(dest_x, dest_y, speed, pos, vel) -> None:
-    """``world.step`` for the other ships (in place): straight on, or stop on the destination."""
+    """``world.step`` for the other ships (in place): one second straight at the destination, or
+    stop on it when it is within a step (and stay there, velocity 0).
+
+    The velocity is set again towards the destination from the present position, as the
+    foundation's bearing is; on the first step it is the one :func:`_ships_at_start` set.
+    """
     for j in range(pos.shape[0]):
-        if np.hypot(dest_x - pos[j, 0], dest_y - pos[j, 1]) <= speed * dynamics.DT:
+        ex, ey = dest_x - pos[j, 0], dest_y - pos[j, 1]
+        dist = np.hypot(ex, ey)
+        if dist <= speed * dynamics.DT:
             pos[j, 0], pos[j, 1], vel[j, 0], vel[j, 1] = dest_x, dest_y, 0.0, 0.0
         else:
+            vel[j, 0], vel[j, 1] = speed * (ex / dist), speed * (ey / dist)
             pos[j, 0] = pos[j, 0] + vel[j, 0] * dynamics.DT
             pos[j, 1] = pos[j, 1] + vel[j, 1] * dynamics.DT
 
 
 @njit(cache=True, inline="always")
-def _step_own(heading, yaw_rate, rudder, speed) -> tuple:
-    """``world.step`` for the own ship from the origin: ``(x, y, heading)`` after one step.
+def _step_own(x, y, heading, yaw_rate, rudder, speed) -> tuple:
+    """``world.step`` for the own ship: ``(x, y, heading, yaw_rate)`` one second later.
 
-    Exact Nomoto step with the rudder held (``dynamics.nomoto_step``), then ``dynamics.advance``
-    along the mean of the start and end headings; the heading returned is wrapped to [0, 360).
+    Exact Nomoto step with the rudder held (``dynamics.nomoto_step``: the heading and the yaw
+    rate after one second), then ``dynamics.advance`` along the mean of the start and end
+    headings; the heading returned is wrapped to [0, 360), as ``world.step`` stores it.
     """
     steady = dynamics.NOMOTO_K * rudder
     excess = yaw_rate - steady
     heading1 = heading + steady * dynamics.DT + excess * dynamics.NOMOTO_T * (1.0 - _DECAY)
     mean = np.radians((heading + heading1) / 2.0)
-    x1 = speed * dynamics.DT * np.sin(mean)
-    y1 = speed * dynamics.DT * np.cos(mean)
-    return x1, y1, heading1 % 360.0
+    x1 = x + speed * dynamics.DT * np.sin(mean)
+    y1 = y + speed * dynamics.DT * np.cos(mean)
+    return x1, y1, heading1 % 360.0, steady + excess * _DECAY
 
 
 @njit(cache=True, inline="always")
-def _one_transition(i, sit, accept, own_speed, other_speed, scratch, out) -> None:
-    """Sample ``i``: its state, then (unless rejected) one step and the state after it.
+def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, out) -> None:
+    """Sample ``i``: its state, then (unless rejected) ``n_steps`` steps and the state after them.
 
     Args: see :func:`transition_kernel`; ``scratch`` = (positions ``(n, 2)``, velocities
     ``(n, 2)``, valid ``(n,)``, trace ``(41,)``) of the other ships, owned by the calling lane.
@@ -104,8 +116,10 @@ def _one_transition(i, sit, accept, own_speed, other_speed, scratch, out) -> Non
         return
 
     rudder1 = _RUDDER[min(max(rudder_index[i] + action[i] - 1, 0), _N_RUDDER - 1)]
-    x1, y1, heading1 = _step_own(heading[i], yaw_rate[i], rudder1, own_speed)
-    _step_ships(dx, dy, other_speed, pos, vel)
+    x1, y1, heading1, yaw1 = 0.0, 0.0, heading[i], yaw_rate[i]
+    for _ in range(n_steps):
+        x1, y1, heading1, yaw1 = _step_own(x1, y1, heading1, yaw1, rudder1, own_speed)
+        _step_ships(dx, dy, other_speed, pos, vel)
     dest1, dcpa1, max1, s1 = kernels.observe_one(rudder1, x1, y1, heading1, own_speed, dx, dy,
                                                  pos, vel, valid, trace)
     next_out[i] = s1
@@ -117,18 +131,18 @@ def _one_transition(i, sit, accept, own_speed, other_speed, scratch, out) -> Non
 
 
 @njit(cache=True)
-def _transition_range(start, stop, sit, accept, own_speed, other_speed, out) -> None:
+def _transition_range(start, stop, sit, accept, own_speed, other_speed, n_steps, out) -> None:
     """Samples ``start .. stop - 1`` one after the other, with scratch arrays of their own."""
     n_ships = sit[5].shape[1]
     scratch = (np.empty((n_ships, 2)), np.empty((n_ships, 2)), np.ones(n_ships, np.bool_),
                np.empty(kernels.N_TRACE))
     for i in range(start, stop):
-        _one_transition(i, sit, accept, own_speed, other_speed, scratch, out)
+        _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, out)
 
 
 @njit(parallel=True, cache=True)
-def transition_kernel(sit, accept, own_speed, other_speed, out, n_lanes) -> None:
-    """States (and optionally features) before and after one step, for every sample.
+def transition_kernel(sit, accept, own_speed, other_speed, n_steps, out, n_lanes) -> None:
+    """States (and optionally features) before and after ``n_steps`` one-second steps, for every sample.
 
     Args:
         sit: the samples, a tuple of arrays ``(heading (n,) [deg], yaw_rate (n,) [deg/s],
@@ -137,6 +151,7 @@ def transition_kernel(sit, accept, own_speed, other_speed, out, n_lanes) -> None
         accept: (n_states,) probability of keeping a sample in each state: a sample is kept
             when ``u < accept[state]`` (all ones: every sample kept).
         own_speed, other_speed: [m/s].
+        n_steps: one-second steps the rudder is held for (the decision interval [s], >= 1).
         out: outputs ``(state (n,) int, next_state (n,) int, features (n, 2, 4) or (0, 2, 4))``;
             ``next_state`` is -1 for a rejected sample; features before/after are written only
             when the array is not empty.
@@ -145,7 +160,7 @@ def transition_kernel(sit, accept, own_speed, other_speed, out, n_lanes) -> None
     n = sit[0].shape[0]
     for lane in prange(n_lanes):
         _transition_range(lane * n // n_lanes, (lane + 1) * n // n_lanes, sit, accept,
-                          own_speed, other_speed, out)
+                          own_speed, other_speed, n_steps, out)
 
 
 @njit(cache=True)

@@ -5,11 +5,18 @@ destination, heading and rudder, and three other ships at 6.0 m/s converging on 
 :class:`SamplingDesign` states that design and a stratified variant of it; :func:`draw_situations`
 draws ``n`` situations and actions, and :func:`block_situations` the reproducible block ``b`` of
 a seed. :mod:`shipstudy.mdp.transitions` steps and counts them.
+
+The **decision interval** (``SamplingDesign.step_seconds``, :func:`at_interval`) is how long an
+action's rudder is held before the next state is read: 1 s, the thesis's MDP, by default. The
+situations do not depend on it: the same seed and block give the same situations and actions at
+every interval (common random numbers), so matrices at different intervals differ only by the
+time the ships are stepped.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+import re
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -58,6 +65,26 @@ class SamplingDesign:
     1 = no thinning. The budget counts kept samples; the candidates cost about half a sample."""
     pilot_samples: int = 200_000
     """Samples of the pilot run that estimates ``p`` for the thinning."""
+    step_seconds: int = 1
+    """Decision interval [s]: the action moves the rudder window once, then the rudder is held
+    for ``step_seconds`` one-second steps of :func:`shipstudy.sim.world.step` (the other ships
+    keep steering at the destination, and stop on it); ``s'`` is the state after the last step.
+    1 is the thesis's MDP, where almost no action changes a window other than the rudder's; a
+    longer interval lets the turn show in the destination angle and the D_CPA. It does not change
+    the situations drawn, nor the thinning, which depends on the first state only."""
+
+    def __post_init__(self):
+        seconds = whole_seconds(self.step_seconds, f"sampling design {self.name!r}: ")
+        object.__setattr__(self, "step_seconds", seconds)  # a plain int in artifact params
+
+
+def whole_seconds(step_seconds, where: str = "") -> int:
+    """A decision interval as an int >= 1 [s], or an :class:`~shipstudy.errors.InputError`
+    naming ``step_seconds`` (prefixed by ``where``)."""
+    if (isinstance(step_seconds, bool) or not isinstance(step_seconds, (int, np.integer))
+            or step_seconds < 1):
+        raise InputError(f"{where}step_seconds must be a whole number of seconds >= 1, got {step_seconds!r}")
+    return int(step_seconds)
 
 
 DESIGNS = {
@@ -68,14 +95,46 @@ DESIGNS = {
 stratified towards rare states."""
 
 
+_INTERVAL_NAME = re.compile(r"^(?P<base>.+)-(?P<seconds>[0-9]+)s$")
+"""A design at a decision interval, by name: ``BASE-Ns`` (see :func:`at_interval`)."""
+
+
 def as_design(design: str | SamplingDesign) -> SamplingDesign:
-    """The design named (a key of :data:`DESIGNS`), or ``design`` itself if it is one."""
+    """The design named, or ``design`` itself if it is one.
+
+    A name is a key of :data:`DESIGNS` (``"plain"``), or such a key at a decision interval of
+    ``N`` seconds, ``"plain-5s"`` (:func:`at_interval`).
+    """
     if isinstance(design, SamplingDesign):
         return design
-    try:
+    if isinstance(design, str) and design in DESIGNS:
         return DESIGNS[design]
-    except KeyError:
-        raise InputError(f"unknown sampling design {design!r}: choose one of {sorted(DESIGNS)}") from None
+    match = _INTERVAL_NAME.match(design) if isinstance(design, str) else None
+    if match and match["base"] in DESIGNS:
+        return at_interval(DESIGNS[match["base"]], int(match["seconds"]))
+    raise InputError(f"unknown sampling design {design!r}: choose one of {sorted(DESIGNS)}, "
+                     "or one of them at N seconds, NAME-Ns")
+
+
+def at_interval(design: str | SamplingDesign, seconds: int) -> SamplingDesign:
+    """The design at a decision interval of ``seconds`` [s] (``SamplingDesign.step_seconds``).
+
+    Named ``f"{name}-{seconds}s"`` when ``seconds > 1`` (the name is used in artifact names);
+    a 1-second design is returned unchanged at 1 s. A design already at another interval is
+    first taken back to its 1-second name.
+
+    Args:
+        design: a design or its name (:func:`as_design`).
+        seconds: whole seconds >= 1.
+
+    Returns:
+        The :class:`SamplingDesign`, equal to ``design`` but for its name and ``step_seconds``.
+    """
+    design, seconds = as_design(design), whole_seconds(seconds)
+    if seconds == design.step_seconds:
+        return design
+    base = design.name.removesuffix(f"-{design.step_seconds}s") if design.step_seconds > 1 else design.name
+    return replace(design, name=f"{base}-{seconds}s" if seconds != 1 else base, step_seconds=seconds)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -10,7 +10,9 @@ Conventions, used by every function below:
 * ``P[s, a, s']`` is the probability of moving to state ``s'`` when action ``a`` is taken in state
   ``s``. Its shape is ``(n_states, n_actions, n_states)`` and every row ``P[s, a, :]`` sums to 1.
 * ``reward`` is per state, shape ``(n_states,)``, received in the state the agent is in, before it
-  acts: ``Q(s, a) = reward(s) + gamma * sum_s' P[s, a, s'] V(s')``.
+  acts: ``Q(s, a) = reward(s) + gamma * sum_s' P[s, a, s'] V(s')``; or per state and action,
+  ``(n_states, n_actions)``: ``Q(s, a) = reward(s, a) + gamma * sum_s' P[s, a, s'] V(s')`` (a cost
+  of the action itself, such as moving the rudder, needs this form). Every function takes either.
 * Hard-max (optimal) values: ``V(s) = max_a Q(s, a)``. Soft (MaxEnt) values:
   ``V(s) = log sum_a exp Q(s, a)`` and the MaxEnt policy ``policy(a | s) = exp(Q(s, a) - V(s))``.
 * ``horizon=None`` means the discounted infinite-horizon problem, iterated to convergence
@@ -196,6 +198,18 @@ def _vector(x, op: TransitionOperator, name: str) -> torch.Tensor:
     return t
 
 
+def _reward(x, op: TransitionOperator) -> torch.Tensor:
+    """A reward as a tensor: ``(n_states,)`` per state, or ``(n_actions, n_states)`` (actions first)
+    from a public ``(n_states, n_actions)`` per state and action; both broadcast against Q."""
+    r = np.asarray(x)
+    if r.shape == (op.n_states, op.n_actions) and r.ndim == 2:
+        return torch.as_tensor(r, dtype=op.dtype).t().contiguous()
+    if r.shape != (op.n_states,):
+        raise ValueError(f"reward must have shape ({op.n_states},) or ({op.n_states}, {op.n_actions}), "
+                         f"got {r.shape}")
+    return torch.as_tensor(r, dtype=op.dtype)
+
+
 def _start(start, op: TransitionOperator) -> torch.Tensor:
     """Start distribution ``(n_states,)`` from a distribution or a single state index."""
     if np.ndim(start) == 0:
@@ -290,7 +304,7 @@ def value_iteration(
 
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.
-        reward: ``(n_states,)``.
+        reward: ``(n_states,)`` or ``(n_states, n_actions)``.
         gamma: discount factor.
         horizon: None for the discounted infinite-horizon problem, else the number of steps ``T``.
         tol: infinite horizon only: stop when the values are within ``tol`` of the fixed point
@@ -302,7 +316,7 @@ def value_iteration(
         ``(T, n_states)`` and ``(T, n_states, n_actions)`` indexed by time step for a finite one.
     """
     op = as_operator(P)
-    v, q = _backup(op, _vector(reward, op, "reward"), gamma, horizon, False, tol, max_iter)
+    v, q = _backup(op, _reward(reward, op), gamma, horizon, False, tol, max_iter)
     return v.numpy(), _public(q)
 
 
@@ -315,7 +329,7 @@ def soft_value_iteration(
     Arguments and returns are those of :func:`value_iteration`.
     """
     op = as_operator(P)
-    v, q = _backup(op, _vector(reward, op, "reward"), gamma, horizon, True, tol, max_iter)
+    v, q = _backup(op, _reward(reward, op), gamma, horizon, True, tol, max_iter)
     return v.numpy(), _public(q)
 
 
@@ -338,7 +352,7 @@ def optimal_policy(P, reward, gamma: float, *, tol: float = 1e-10) -> np.ndarray
 
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.
-        reward: ``(n_states,)``.
+        reward: ``(n_states,)`` or ``(n_states, n_actions)``.
         gamma: discount factor, below 1.
 
     Returns:
@@ -356,22 +370,26 @@ def optimal_policy(P, reward, gamma: float, *, tol: float = 1e-10) -> np.ndarray
 @torch.no_grad()
 @solver_threads()
 def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, horizon: int,
-             log: bool = False) -> torch.Tensor:
+             log: bool = False, state_action: bool = False) -> torch.Tensor:
     """Expected visits ``sum_{t<T} D_t`` for an actions-first policy; see :func:`expected_svf`.
 
     With ``log``, ``policy`` holds log-probabilities, exponentiated one step at a time (floored at
     :data:`LOG_FLOOR`), which spares a pass over the whole ``(T, n_actions, n_states)`` array.
+    With ``state_action``, the visits of each (state, action), ``sum_{t<T} D_t(s) policy_t(a | s)``,
+    actions first ``(n_actions, n_states)``.
     """
     if policy.dim() == 3 and policy.shape[0] != horizon:
         raise ValueError(f"time-varying policy has {policy.shape[0]} steps, horizon is {horizon}")
     d = start.clone()
-    svf = start.clone()
-    for t in range(horizon - 1):
+    svf = torch.zeros((op.n_actions, op.n_states) if state_action else (op.n_states,), dtype=op.dtype)
+    for t in range(horizon):
         pi = policy[t] if policy.dim() == 3 else policy
         if log:
             pi = pi.clamp_min(LOG_FLOOR).exp_()
-        d = op.push(pi * d)
-        svf += d
+        flow = pi * d
+        svf += flow if state_action else d
+        if t < horizon - 1:
+            d = op.push(flow)
     return svf
 
 
@@ -394,7 +412,8 @@ def expected_svf(P, policy, start, horizon: int) -> np.ndarray:
     return _forward(op, _policy_internal(policy, op), _start(start, op), horizon).numpy()
 
 
-def maxent_forward_backward(P, reward, gamma: float, start, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+def maxent_forward_backward(P, reward, gamma: float, start, horizon: int,
+                            state_action: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """MaxEnt forward-backward: finite-horizon soft values, then the visitations of their policy.
 
     The backward pass is :func:`soft_value_iteration` over ``horizon`` steps (discounted by
@@ -403,20 +422,21 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int) -> tup
 
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.
-        reward: ``(n_states,)``.
+        reward: ``(n_states,)`` or ``(n_states, n_actions)``.
         gamma: discount factor.
         start: ``(n_states,)`` distribution, or one start state.
         horizon: the number of steps ``T``.
+        state_action: return the expected visits of each (state, action) instead of each state.
 
     Returns:
-        ``(svf, log_policy)``: expected visits ``(n_states,)`` summing to ``T``, and
-        ``log policy_t(a | s)``, shape ``(T, n_states, n_actions)``.
+        ``(svf, log_policy)``: expected visits ``(n_states,)`` (or ``(n_states, n_actions)`` with
+        ``state_action``) summing to ``T``, and ``log policy_t(a | s)``, shape ``(T, n_states, n_actions)``.
     """
     op = as_operator(P)
-    v, q = _backup(op, _vector(reward, op, "reward"), gamma, horizon, True, 0.0, 0)
+    v, q = _backup(op, _reward(reward, op), gamma, horizon, True, 0.0, 0)
     log_policy = q.sub_(v.unsqueeze(1))  # Q is not needed again: reuse its memory
-    svf = _forward(op, log_policy, _start(start, op), horizon, log=True)
-    return svf.numpy(), _public(log_policy)
+    svf = _forward(op, log_policy, _start(start, op), horizon, log=True, state_action=state_action)
+    return (_public(svf) if state_action else svf.numpy()), _public(log_policy)
 
 
 @torch.no_grad()
@@ -427,7 +447,7 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.
         policy: ``(n_states,)`` int or ``(n_states, n_actions)``.
-        reward: ``(n_states,)``.
+        reward: ``(n_states,)`` or ``(n_states, n_actions)``.
         gamma: discount factor, below 1.
         tol: stop when the values are within ``tol`` of the fixed point (relative to the
             largest ``|V|`` where that exceeds 1).
@@ -436,12 +456,12 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
         ``V_policy``, ``(n_states,)``.
     """
     op = as_operator(P)
-    pi, r = _policy_internal(policy, op), _vector(reward, op, "reward")
+    pi, r = _policy_internal(policy, op), _reward(reward, op)
     if pi.dim() != 2 or not 0.0 <= gamma < 1.0:
         raise ValueError("policy_value needs a stationary policy and 0 <= gamma < 1")
     v = torch.zeros(op.n_states, dtype=op.dtype)
     for _ in range(max_iter):
-        v_new = r + gamma * (pi * op.expect(v)).sum(dim=0)
+        v_new = (pi * (r + gamma * op.expect(v))).sum(dim=0)
         step = float((v_new - v).abs().max())
         v = v_new
         if step <= _stop(tol, gamma, v):
@@ -458,8 +478,8 @@ def expected_value_difference(P, true_reward, learned_reward, gamma: float, star
 
     Args:
         P: ``(n_states, n_actions, n_states)`` or a :class:`TransitionOperator`.
-        true_reward: ``(n_states,)``.
-        learned_reward: ``(n_states,)``.
+        true_reward: ``(n_states,)`` or ``(n_states, n_actions)``.
+        learned_reward: ``(n_states,)`` or ``(n_states, n_actions)``.
         gamma: discount factor, below 1.
         start: ``(n_states,)`` distribution or one state; None for uniform over states.
 
@@ -472,3 +492,28 @@ def expected_value_difference(P, true_reward, learned_reward, gamma: float, star
     v_best = policy_value(op, optimal_policy(op, true_reward, gamma), true_reward, gamma)
     v_learned = policy_value(op, optimal_policy(op, learned_reward, gamma), true_reward, gamma)
     return float(d @ (v_best - v_learned))
+
+
+def sample_trajectories(P, policy, start_states, rng: np.random.Generator) -> np.ndarray:
+    """Trajectories drawn from ``P`` under a time-varying stochastic policy.
+
+    Args:
+        P: ``(n_states, n_actions, n_states)`` array.
+        policy: ``(T, n_states, n_actions)`` action probabilities (e.g. ``exp`` of the log-policy of
+            :func:`maxent_forward_backward`).
+        start_states: ``(n,)`` int, the first state of each trajectory.
+        rng: the draws' generator (actions, then next states, one step at a time).
+
+    Returns:
+        ``(n, T, 2)`` int of ``(state, action)``.
+    """
+    P, policy = np.asarray(P, float), np.asarray(policy, float)
+    s = np.asarray(start_states, np.int64).copy()
+    n, horizon = s.shape[0], policy.shape[0]
+    out = np.empty((n, horizon, 2), np.int64)
+    cum_p = np.cumsum(P, axis=-1)
+    for t in range(horizon):
+        a = np.minimum((np.cumsum(policy[t, s], axis=-1) < rng.random((n, 1))).sum(axis=-1), P.shape[1] - 1)
+        out[:, t, 0], out[:, t, 1] = s, a
+        s = np.minimum((cum_p[s, a] < rng.random((n, 1))).sum(axis=-1), P.shape[0] - 1)
+    return out

@@ -1,4 +1,4 @@
-"""The transition matrix ``P[s, a, s']`` estimated from random one-second simulator steps.
+"""The transition matrix ``P[s, a, s']`` estimated from random simulator steps, at a decision interval.
 
 Thesis §4.2.4. The thesis estimated the probability of moving from state ``s`` to state ``s'``
 under action ``a`` by counting tens of millions of random one-second steps of the simulator,
@@ -7,7 +7,7 @@ sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`) and 
 per-sample reference built from the foundation's :class:`~shipstudy.sim.world.World`; how well the
 samples cover the states is audited in :mod:`shipstudy.mdp.coverage`.
 
-**Sampling design** (one sample = one situation, one action, one step):
+**Sampling design** (one sample = one situation, one action, one decision interval):
 
 * the own ship at the centre of a 10 km square, at 9.26 m/s, on a heading uniform in [0, 360);
 * its destination uniform in the square, at least 2 km away (as
@@ -18,16 +18,17 @@ samples cover the states is audited in :mod:`shipstudy.mdp.coverage`.
 * three ships uniform in the square at 6.0 m/s, each steering straight at the own ship's
   destination (so encounters happen on the way);
 * an action uniform in {port, keep, starboard}: the rudder moves one window
-  (:func:`shipstudy.states.next_rudder_index`) and is held for one step of
-  :func:`shipstudy.sim.world.step`;
+  (:func:`shipstudy.states.next_rudder_index`) and is held for ``step_seconds`` one-second steps
+  of :func:`shipstudy.sim.world.step` (the decision interval, ``SamplingDesign.step_seconds``:
+  1 s, one step, in the thesis; :func:`shipstudy.mdp.sampling.at_interval`);
 * ``s`` and ``s'`` are the states (:func:`shipstudy.states.encode_many`) of the four features
-  (:func:`shipstudy.features.observe`) before and after the step.
+  (:func:`shipstudy.features.observe`) before the first step and after the last.
 
 ``P[s, a, :]`` is the count of each ``s'`` divided by the count of ``(s, a)``. The axis order is
 the project's (see :mod:`shipstudy.mdp.solvers`). A pair ``(s, a)`` never sampled gets the
 **rudder-shift rule**: it moves with certainty to ``s`` with the rudder window moved by ``a``
 (:func:`fallback_next_state`), the physically plain guess, since in one second only the rudder
-window changes in most samples.
+window changes in most samples (:func:`rudder_shift_share` measures how often, at any interval).
 
 **Reproducibility**: samples come in fixed blocks of :data:`BLOCK_SIZE`; block ``b`` draws from
 ``np.random.SeedSequence(seed, spawn_key=(SEED_STREAM, b))``, and counts are integer sums. The
@@ -61,6 +62,7 @@ from shipstudy.mdp.sampling import (
     Situations,
     as_design,
     block_situations,
+    whole_seconds,
 )
 from shipstudy.sim import dynamics, scenario, world as W
 
@@ -80,8 +82,9 @@ UNSAMPLED_RULE = "rudder-shift"
 
 
 def transition_states(sits: Situations, n_workers: int | None = None,
-                      with_features: bool = False, accept: np.ndarray | None = None):
-    """States before and after one step of every situation, by the compiled kernel.
+                      with_features: bool = False, accept: np.ndarray | None = None,
+                      step_seconds: int = 1):
+    """States before and after the decision interval of every situation, by the compiled kernel.
 
     Args:
         sits: the situations and actions.
@@ -89,6 +92,8 @@ def transition_states(sits: Situations, n_workers: int | None = None,
         with_features: also return the continuous features.
         accept: ``(n_states,)`` keep probabilities of the thinning (:func:`acceptance_table`);
             None keeps every sample.
+        step_seconds: the decision interval [s]: one-second steps the rudder is held for
+            (``SamplingDesign.step_seconds``).
 
     Returns:
         ``(s, s_next)``, each ``(n,)`` int32, ``s_next`` -1 where thinned out; with
@@ -99,7 +104,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
 
     from shipstudy.mdp import kernel as _fast
 
-    n = len(sits)
+    n, n_steps = len(sits), whole_seconds(step_seconds)
     workers = min(n_workers or numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS)
     out = (np.empty(n, np.int32), np.empty(n, np.int32), np.empty((n if with_features else 0, 2, 4)))
     sit = (np.ascontiguousarray(sits.heading, float), np.ascontiguousarray(sits.yaw_rate, float),
@@ -111,25 +116,29 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     previous = numba.get_num_threads()
     numba.set_num_threads(workers)
     try:
-        _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, out,
+        _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, n_steps, out,
                                 max(1, min(n, 8 * workers)))
     finally:
         numba.set_num_threads(previous)
     return out if with_features else out[:2]
 
 
-def reference_states(sits: Situations) -> tuple[np.ndarray, np.ndarray]:
+def reference_states(sits: Situations, step_seconds: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """:func:`transition_states` without thinning, one situation at a time with the foundation (slow).
 
     Each situation becomes a :class:`~shipstudy.sim.world.World` of one; its state is read with
-    :func:`shipstudy.sim.world.observe`, it is stepped with :func:`shipstudy.sim.world.step`.
+    :func:`shipstudy.sim.world.observe`, it is stepped ``step_seconds`` times with
+    :func:`shipstudy.sim.world.step`, the rudder the action selects held.
     """
+    n_steps = whole_seconds(step_seconds)
     s, s_next = np.empty(len(sits), np.int32), np.empty(len(sits), np.int32)
     for i in range(len(sits)):
         one = sits.take([i])
-        world = one.to_world()
+        world, rudder = one.to_world(), one.next_rudder()
         s[i] = states.encode_observation(W.observe(world))[0]
-        s_next[i] = states.encode_observation(W.observe(W.step(world, one.next_rudder())))[0]
+        for _ in range(n_steps):
+            world = W.step(world, rudder)
+        s_next[i] = states.encode_observation(W.observe(world))[0]
     return s, s_next
 
 
@@ -143,8 +152,10 @@ def reference_situation(rng: np.random.Generator) -> Situations:
                       np.array([[v.position for v in sc.vessels]]), np.zeros(1))
 
 
-def reference_estimate(n_samples: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+def reference_estimate(n_samples: int, seed: int, step_seconds: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """The plain design estimated one sample at a time, readably (slow: about a thousand samples/s).
+
+    Args: as :func:`estimate`; ``step_seconds`` the decision interval [s].
 
     Returns:
         ``(P, counts)`` as :func:`estimate` (its random numbers differ from :func:`estimate`'s).
@@ -153,7 +164,7 @@ def reference_estimate(n_samples: int, seed: int) -> tuple[np.ndarray, np.ndarra
     counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
     for _ in range(n_samples):
         one = reference_situation(rng)
-        s, s_next = reference_states(one)
+        s, s_next = reference_states(one, step_seconds)
         counts[s[0], one.action[0], s_next[0]] += 1
     return transition_matrix(counts), counts
 
@@ -169,6 +180,9 @@ def acceptance_table(design: str | SamplingDesign, seed: int) -> np.ndarray:
     A pilot run of the design without thinning (its own random stream, :data:`PILOT_STREAM`)
     estimates the state distribution ``p``; ``accept = min(1, tau / p)`` with ``tau`` chosen so
     that the pilot would keep ``keep_rate`` of its samples; states the pilot never saw are kept.
+    ``p`` is the distribution of the *first* state, which the decision interval does not change:
+    the pilot steps one second whatever ``design.step_seconds``, and a design has the same table
+    at every interval (its samples are the same situations, :func:`~shipstudy.mdp.sampling.at_interval`).
     """
     design = as_design(design)
     if design.keep_rate >= 1.0:
@@ -204,7 +218,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
             block = blocks.stop
             sits = Situations.concatenate(
                 list(pool.map(lambda b: block_situations(seed, b, design, stream), blocks)))
-            s, s_next = transition_states(sits, n_workers, accept=accept)
+            s, s_next = transition_states(sits, n_workers, accept=accept, step_seconds=design.step_seconds)
             keep = np.flatnonzero(s_next >= 0)
             s_next[keep[n_samples - kept:]] = -1  # beyond the budget: the first ones count
             _fast.accumulate(flat, s, sits.action.astype(np.int32), s_next,
@@ -236,10 +250,12 @@ def count_transitions(n_samples: int, seed: int, design: str | SamplingDesign = 
     """Counts of ``(s, a, s')`` over the first ``n_samples`` (kept) samples of a seed.
 
     Args:
-        n_samples: samples (one-second steps) counted; with a thinning design, kept samples
-            (about ``n_samples / keep_rate`` candidates are drawn).
+        n_samples: samples (decision intervals of ``design.step_seconds`` one-second steps)
+            counted; with a thinning design, kept samples (about ``n_samples / keep_rate``
+            candidates are drawn).
         seed: the seed; each block's numbers come from ``(seed, block)`` (:func:`block_rng`).
-        design: a name in :data:`DESIGNS` or a :class:`SamplingDesign`.
+        design: a name in :data:`DESIGNS`, such a name at an interval (``"plain-5s"``), or a
+            :class:`SamplingDesign` (:func:`~shipstudy.mdp.sampling.at_interval`).
         chunk_size: samples per kernel call, rounded to whole blocks (memory, not results).
         n_workers: threads for drawing and for the kernel (default: all cores); not results.
         progress: show a tqdm bar.
@@ -287,10 +303,34 @@ def unsampled_pairs(counts: np.ndarray) -> np.ndarray:
     return np.argwhere(np.asarray(counts).sum(axis=2) == 0)
 
 
+def rudder_shift_share(counts: np.ndarray, min_samples: int = 1) -> dict:
+    """How often an action does nothing but move the rudder window: the rudder-shift rule's target.
+
+    At a one-second interval almost every sample ends in ``s`` with only its rudder window moved
+    (:func:`fallback_next_state`); a longer decision interval lets the other windows move.
+
+    Args:
+        counts: ``(n_states, n_actions, n_states)``.
+        min_samples: pairs with fewer samples are left out.
+
+    Returns:
+        dict: ``pairs`` (pairs counted), ``share_pairs`` (share of them whose most likely next
+        state is the rudder-shift target; a tie with it counts), ``share_samples`` (share of
+        their samples that end on the target).
+    """
+    counts = np.asarray(counts)
+    n = counts.sum(axis=2)
+    s, a = np.nonzero(n >= max(min_samples, 1))
+    on_target = counts[s, a, fallback_next_state()[s, a]]
+    return {"pairs": int(s.size),
+            "share_pairs": float((on_target >= counts[s, a].max(axis=1)).mean()) if s.size else np.nan,
+            "share_samples": float(on_target.sum() / max(n[s, a].sum(), 1))}
+
+
 def estimate(n_samples: int, seed: int, design: str | SamplingDesign = "plain",
              chunk_size: int = CHUNK_SIZE, n_workers: int | None = None,
              progress: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """Estimate ``P[s, a, s']`` from ``n_samples`` random one-second steps (thesis §4.2.4).
+    """Estimate ``P[s, a, s']`` from ``n_samples`` random decision intervals (thesis §4.2.4: 1 s).
 
     Args: as :func:`count_transitions`.
 
@@ -307,7 +347,10 @@ def estimate(n_samples: int, seed: int, design: str | SamplingDesign = "plain",
 
 
 def artifact_params(n_samples: int, seed: int, design: str | SamplingDesign = "plain") -> dict:
-    """Everything that determines the counts (recorded beside the artifact)."""
+    """Everything that determines the counts (recorded beside the artifact).
+
+    The design's fields hold the decision interval (``design["step_seconds"]`` [s]).
+    """
     return {
         "stage": "transitions", "sampler_version": SAMPLER_VERSION, "n_samples": int(n_samples),
         "seed": int(seed), "design": asdict(as_design(design)), "block_size": BLOCK_SIZE,
@@ -319,7 +362,9 @@ def artifact_params(n_samples: int, seed: int, design: str | SamplingDesign = "p
 
 
 def artifact_path(prof: config.Profile | None = None, design: str | SamplingDesign = "plain"):
-    """Where the counts of a profile and design are stored (``data/interim/PROFILE/...``)."""
+    """Where the counts of a profile and design are stored: ``data/interim/PROFILE/transitions-NAME.npz``,
+    ``NAME`` the design's name (``plain``, ``plain-5s`` at a 5-second interval, see
+    :func:`~shipstudy.mdp.sampling.at_interval`)."""
     return config.interim_path(f"transitions-{as_design(design).name}.npz", prof)
 
 
@@ -347,7 +392,8 @@ def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesi
     Args:
         prof: the run profile (default ``config.profile()``); its ``n_transition_samples``
             (full: 20 million, quick: 1 million) and ``seed`` are used.
-        design: sampling design (default the thesis's plain one).
+        design: sampling design (default the thesis's plain one, at 1 s); at another decision
+            interval, ``sampling.at_interval(design, seconds)`` or its name (``"plain-5s"``).
         n_samples: overrides the profile's budget.
         verbose: say when it builds, with a progress bar.
 
