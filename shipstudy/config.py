@@ -52,6 +52,8 @@ class Profile:
     """Deep MaxEnt IRL epochs."""
     irl_horizon: int = 100
     """Horizon of the expected state visitation frequencies [steps]."""
+    irl_seeds: int = 3
+    """Seeds of the network's initial weights fitted for every configuration of the reward ablation."""
     dqn_steps: int = 600_000
     """Environment steps of DQN training (all parallel environments together)."""
     dqn_validations: int = 6
@@ -60,6 +62,8 @@ class Profile:
     """Episodes per validation of a DQN (drawn like its training episodes, from other seeds)."""
     dqn_eval_episodes: int = 200
     """Held-out encounters per family (open water, one ship) a DQN is scored on after training."""
+    dqn_replicates: int = 3
+    """Trainings (on different seeds) of each replicated ship DQN (``irl-dqn``, ``irl-dqn-thesis``)."""
     channel_share: float = 0.3
     """Share of a ship DQN's training episodes that are channel situations (when the school exists)."""
     eval_episodes: int = 50
@@ -79,6 +83,8 @@ PROFILES = {
         dqn_steps=20_000,
         dqn_validation_episodes=8,
         dqn_eval_episodes=20,
+        irl_seeds=1,
+        dqn_replicates=2,
         eval_episodes=6,
     ),
 }

@@ -540,3 +540,16 @@ def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(mon
         for key in alone[n]:
             np.testing.assert_array_equal(together[key], alone[n][key], err_msg=f"{n}: {key}")
     assert registry.build_all(names, prof, workers=2, progress=False) == {}  # up to date: nothing built
+
+
+def test_replicates_train_on_their_own_seed_and_file():
+    prof = config.Profile(name="test", dqn_replicates=3, channel_share=0.0)
+    base = registry._plan("gt-dqn", prof)[0]["dqn"]["seed"]
+    again = registry._plan("gt-dqn", prof, replicate=2)[0]["dqn"]["seed"]
+    assert again == base + 2 * registry.REPLICATE_SEED_STEP
+    assert registry.artifact_path("gt-dqn", prof, 2).name == "agent-gt-dqn-r2.npz"
+    assert registry.artifact_path("gt-dqn", prof).name == "agent-gt-dqn.npz"
+    assert registry.replicate_jobs(["irl-dqn", "bc"], prof) == [("irl-dqn", 0), ("irl-dqn", 1), ("irl-dqn", 2),
+                                                               ("bc", 0)]
+    with pytest.raises(InputError, match="replicates"):
+        registry._plan("bc", prof, replicate=1)

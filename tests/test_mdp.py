@@ -11,7 +11,7 @@ import pytest
 import torch
 from mdps import branch
 
-from shipstudy.mdp import solvers as mdp
+from shipstudy.mdp import rollouts, solvers as mdp
 
 LEFT, RIGHT = 0, 1
 STAY, UP, DOWN, WEST, EAST = range(5)
@@ -346,10 +346,10 @@ def test_sample_trajectories_follows_a_deterministic_chain_and_the_policy_freque
     P = branch()
     policy = np.zeros((3, 3, 2))
     policy[:, :, 1] = 1.0  # always action 1: 0 -> 2, then 2 stays
-    out = mdp.sample_trajectories(P, policy, np.array([0, 1]), np.random.default_rng(0))
+    out = rollouts.sample_trajectories(P, policy, np.array([0, 1]), np.random.default_rng(0))
     np.testing.assert_array_equal(out[0], [[0, 1], [2, 1], [2, 1]])
     np.testing.assert_array_equal(out[1, :, 0], [1, 1, 1])
     policy = np.full((1, 3, 2), 0.5)
     policy[0, 0] = [0.25, 0.75]
-    out = mdp.sample_trajectories(P, policy, np.zeros(20_000, int), np.random.default_rng(1))
+    out = rollouts.sample_trajectories(P, policy, np.zeros(20_000, int), np.random.default_rng(1))
     assert out[:, 0, 1].mean() == pytest.approx(0.75, abs=0.01)

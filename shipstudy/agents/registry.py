@@ -37,7 +37,7 @@ the DQN's own shortcomings apart from the learned reward's.
 
 **Replicates.** ``load_or_build(prof, name, replicate=r)`` trains a ship DQN again with the
 training seed moved by :data:`REPLICATE_SEED_STEP` times ``r`` (artifact ``agent-NAME-rR.npz``);
-:data:`REPLICATED` agents are trained :data:`N_REPLICATES` times, so that the spread of a
+:data:`REPLICATED` agents are trained ``Profile.dqn_replicates`` times (3 in the full profile), so that the spread of a
 training shows beside the difference between agents.
 
 **The stage** (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build`
@@ -73,9 +73,7 @@ LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl
 SHIP_DQNS = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
 """The DQNs on a reward per state (:func:`shipstudy.agents.task.train_ship_dqn`)."""
 REPLICATED = ("irl-dqn", "irl-dqn-thesis")
-"""The agents trained :data:`N_REPLICATES` times (their seed spread is reported)."""
-N_REPLICATES = 3
-"""Trainings of each :data:`REPLICATED` agent (replicate 0 is the agent of every table)."""
+"""The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported)."""
 REPLICATE_SEED_STEP = 1000
 """Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
 PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
@@ -304,10 +302,10 @@ def _timed_build(job, prof: config.Profile, progress: bool) -> float:
     return time.perf_counter() - t0
 
 
-def replicate_jobs(names) -> list[tuple[str, int]]:
+def replicate_jobs(names, prof: config.Profile) -> list[tuple[str, int]]:
     """``(name, replicate)`` of every training of ``names``: replicate 0 of each, and the others of the
-    :data:`REPLICATED` ones."""
-    return [(n, r) for n in names for r in (range(N_REPLICATES) if n in REPLICATED else (0,))]
+    :data:`REPLICATED` ones (``prof.dqn_replicates`` in all)."""
+    return [(n, r) for n in names for r in (range(prof.dqn_replicates) if n in REPLICATED else (0,))]
 
 
 def build_all(names, prof: config.Profile | None = None, workers: int = 1, progress: bool = True,
@@ -320,7 +318,7 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     one). Each artifact is the same as when built alone: a training's randomness comes from its
     own seed only. Everything the trainings read (reward, demonstrations, the school's runs) is
     made here, before any worker starts, so that no two processes build the same artifact.
-    With ``replicates``, the :data:`REPLICATED` agents are trained :data:`N_REPLICATES` times.
+    With ``replicates``, the :data:`REPLICATED` agents are trained ``prof.dqn_replicates`` times.
 
     Returns:
         ``{name: seconds}`` of the agents built now, longest first (the ones already up to date
@@ -333,7 +331,7 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     prof = prof or config.profile()
     for name in names:
         check_name(name)
-    jobs = [(n, r) for n, r in (replicate_jobs(names) if replicates else [(n, 0) for n in names])]
+    jobs = [(n, r) for n, r in (replicate_jobs(names, prof) if replicates else [(n, 0) for n in names])]
     missing = list(dict.fromkeys(j for j in jobs if not is_fresh(j[0], prof, j[1])))  # planning builds the upstream
     missing.sort(key=lambda j: (LONGEST_FIRST.index(j[0]) if j[0] in LONGEST_FIRST else len(LONGEST_FIRST), j[1]))
     here = parallel.runs_in_process(workers, len(missing))  # a training's own bars only in this process
@@ -351,7 +349,7 @@ def replicate_scores(prof: config.Profile | None = None, names=REPLICATED):
 
     prof = prof or config.profile()
     rows = []
-    for name, replicate in replicate_jobs(names):
+    for name, replicate in replicate_jobs(names, prof):
         _, record = load_or_build(prof, name, progress=False, replicate=replicate)
         scores = record["meta"]["evaluation"]
         rows.append({"agent": name, "replicate": replicate, "seed": record["params"]["dqn"]["seed"],

@@ -22,20 +22,47 @@ One epoch of the paper method (both :func:`maxent_irl` and ``variant="wulfmeier"
 1. ``reward = f_theta(features)``, shape ``(n_states,)``;
 2. the MaxEnt forward-backward (:func:`shipstudy.mdp.solvers.maxent_forward_backward`): a finite-horizon soft
    value iteration over ``horizon`` steps, discounted by ``gamma``, gives a time-varying MaxEnt
-   policy, rolled forward from the demos' empirical start-state distribution to the expected state
-   visitation frequencies ``E[mu]``. The horizon defaults to the demo length, so that ``E[mu]`` and
-   the demos' visitation counts ``mu_demo`` count the same number of steps;
-3. ``(mu_demo - E[mu]) / horizon`` is backpropagated into ``theta`` as the gradient of the
-   reward (gradient ascent, by Adam, with weight decay ``l2``). For ``gamma = 1`` it is exactly the
-   gradient of Ziebart's MaxEnt log-likelihood per step, ``(mu_demo . r - E_start[V_0]) / horizon``
-   with ``V_0`` the soft value (``tests/test_irl.py`` checks this by finite differences). For
-   ``gamma < 1`` it is the approximation of Wulfmeier et al., who discount the backward pass but
-   count visits undiscounted.
+   policy ``pi_t(a | s) = exp(Q_t(s, a) - V_t(s))``, rolled forward from the demos' empirical
+   start-state distribution to the expected state visitation frequencies ``E[mu]``. The horizon
+   defaults to the demo length, so that ``E[mu]`` and the demos' visitation counts ``mu_demo``
+   count the same number of steps;
+3. the gradient in the reward of the objective (``objective``) is backpropagated into ``theta``
+   (gradient ascent, by Adam, with weight decay ``l2``).
 
-The training curves record the demos' action log-likelihood under each epoch's policy. It is a
-diagnostic, not the objective: the two agree for deterministic dynamics and ``gamma = 1``, but
-with stochastic dynamics (or ``gamma < 1``, or too large a step) it can fall while the visitation
-gap shrinks.
+The objective is the one both papers state, the demos' log-likelihood, here the mean action
+log-likelihood per step ``L = mean_{n, t} log pi_t(a_t | s_t)`` (Ziebart's causal likelihood, which
+conditions on the states the dynamics actually produced). Its gradient in the reward is
+:func:`likelihood_gradient`::
+
+    dL/dr = ( mu_demo + sum_t m_t ) / horizon,   m_t = src_t + gamma * push_{t-1}(m_{t-1}),
+    src_t = gamma * (1/N) sum_n P[s_{t-1}, a_{t-1}, :] - (1/N) sum_n onehot(s_t)
+
+over the ``N`` demos and ``t < horizon`` (no ``P`` term at ``t = 0``), with ``push_t`` one step of
+the model's policy ``pi_t`` through ``P`` (the forward pass of ``E[mu]``, here carrying signed mass,
+discounted). For a reward per state and action, ``mu_demo`` counts (state, action) visits and
+``m_t`` is replaced by its flow ``pi_t(a | s) m_t(s)``. For deterministic dynamics and ``gamma = 1`` the
+sources after ``t = 0`` cancel (the next state is the one the demo reached) and ``dL/dr`` is the
+familiar visitation gap ``(mu_demo - E[mu]) / horizon`` of Ziebart (2008) and Wulfmeier et al.
+(2015), Algorithm 1. With stochastic dynamics the gap is the likelihood gradient only in
+expectation over the wind: each demo's realised successor states enter ``mu_demo`` as noise that
+the sources ``src_t`` remove, and for ``gamma < 1`` the gap (discounted backward pass, visits
+counted undiscounted) is not even that. ``objective="visitation"`` keeps that update (the study's
+until the objectworld check below, and Wulfmeier et al.'s algorithm as written).
+
+Why the likelihood is the default: on Levine's objectworld (:mod:`shipstudy.irl.objectworld`;
+16 x 16, 30 % wind, 64 optimal demos of 32 steps, ``gamma = 0.9``), deep MaxEnt following the gap
+reaches an EVD of 0.37 (mean of 10 instances), against 0.78 for linear MaxEnt and 0.39 for a plain
+stationary soft-value-iteration implementation, also following the gap; following the likelihood it
+reaches 0.17 (linear stays at 0.79). On three of these instances it reaches 0.10 in 400 epochs, and no
+other change brings the gap's EVD below 0.26: learning rate (0.001 to 0.1), weight decay, no
+division by the horizon, 1000 epochs, ReLU for ELU, standardised features, a stationary soft policy,
+discounted counts; 256 demos instead of 64 bring it to 0.19, the mark of an estimate that its noise,
+not its model, limits. ``tests/test_objectworld.py`` checks :func:`likelihood_gradient` against
+finite differences and the EVDs on a seeded instance.
+
+The training curves record the demos' action log-likelihood under each epoch's policy (the
+objective) and the visitation gap ``sum_s |mu_demo - E[mu]| / horizon`` (a diagnostic: with
+stochastic dynamics it need not close when the likelihood is highest).
 """
 
 from __future__ import annotations
@@ -49,14 +76,17 @@ from tqdm.auto import tqdm
 
 from shipstudy.irl import alger, forms
 from shipstudy.irl.problem import IRLResult, Problem, demo_log_likelihood, new_history, prepare, record
-from shipstudy.mdp.solvers import maxent_forward_backward, solver_threads
+from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_forward_backward, solver_threads
 
-__all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl"]
+__all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl", "likelihood_gradient"]
 
 VARIANTS = ("wulfmeier", "alger")
 """Names of the deep MaxEnt IRL variants."""
 DEFAULT_L2 = {"wulfmeier": 1e-4, "alger": alger.L2}
 """Default ``l2`` of each variant: a light weight decay, and the Theano library's default."""
+OBJECTIVES = ("likelihood", "visitation")
+"""What the paper method's fits ascend: the demos' action log-likelihood (its exact gradient), or the
+visitation gap ``mu_demo - E[mu]`` of Wulfmeier et al.'s Algorithm 1 (see the module docstring)."""
 
 
 def _seeded(seed: int, build):
@@ -66,23 +96,96 @@ def _seeded(seed: int, build):
         return build()
 
 
-def _mlp(n_features: int, hidden: tuple[int, ...]) -> nn.Module:
-    """Reward network: ``Linear -> ELU`` per hidden layer, then a linear output, ``(n, n_features) -> (n, 1)``."""
-    layers, width = [], n_features
-    for h in hidden:
-        layers += [nn.Linear(width, h), nn.ELU()]
-        width = h
-    layers.append(nn.Linear(width, 1))
-    return nn.Sequential(*layers)
+# ---------------------------------------------------------------------------------------------
+# The gradient of the demos' log-likelihood
+# ---------------------------------------------------------------------------------------------
+
+
+@torch.no_grad()
+def _likelihood_sources(op: TransitionOperator, demos: np.ndarray, horizon: int, gamma: float) -> torch.Tensor:
+    """The sources ``src_t`` of the likelihood gradient (module docstring), ``(horizon, n_states)``.
+
+    ``src_t = gamma * mean_n P[s_{t-1}, a_{t-1}, :] - mean_n onehot(s_t)``: where the demos' chosen
+    actions lead in expectation, less where the demos are. They do not depend on the reward, so a
+    fit computes them once.
+    """
+    s = torch.from_numpy(np.ascontiguousarray(demos[:, :horizon, 0]))
+    a = torch.from_numpy(np.ascontiguousarray(demos[:, :horizon, 1]))
+    share = torch.full((s.shape[0],), 1.0 / s.shape[0], dtype=op.dtype)
+    sources = torch.zeros(horizon, op.n_states, dtype=op.dtype)
+    for t in range(horizon):
+        sources[t].index_add_(0, s[:, t], share, alpha=-1.0)
+        if t + 1 < horizon:
+            chosen = torch.zeros(op.n_actions * op.n_states, dtype=op.dtype)
+            chosen.index_add_(0, a[:, t] * op.n_states + s[:, t], share)  # actions-first layout
+            sources[t + 1].add_(op.push(chosen.view(op.n_actions, op.n_states)), alpha=gamma)
+    return sources
+
+
+@torch.no_grad()
+def _likelihood_sweep(op: TransitionOperator, log_policy: np.ndarray, sources: torch.Tensor, gamma: float,
+                      state_action: bool) -> torch.Tensor:
+    """``sum_t m_t`` (or its flow ``sum_t pi_t m_t`` with ``state_action``): the sources rolled forward.
+
+    ``m_0 = src_0``, ``m_{t+1} = src_{t+1} + gamma * sum_{s, a} m_t(s) pi_t(a | s) P[s, a, :]``;
+    ``log_policy`` is the forward-backward's ``(T, n_states, n_actions)``. Returns ``(n_states,)``,
+    or ``(n_actions, n_states)`` (actions first) with ``state_action``.
+    """
+    lp = torch.from_numpy(log_policy).transpose(1, 2)  # (T, n_actions, n_states), a view
+    horizon = lp.shape[0]
+    total = torch.zeros((op.n_actions, op.n_states) if state_action else (op.n_states,), dtype=op.dtype)
+    m = sources[0].clone()
+    for t in range(horizon):
+        flow = lp[t].clamp_min(LOG_FLOOR).exp_().mul_(m)
+        total += flow if state_action else m
+        if t + 1 < horizon:
+            m = op.push(flow).mul_(gamma).add_(sources[t + 1])
+    return total
+
+
+def likelihood_gradient(P, reward, gamma: float, demos, horizon: int | None = None) -> np.ndarray:
+    """Gradient in the reward of the demos' mean action log-likelihood per step.
+
+    The objective is :func:`shipstudy.irl.problem.demo_log_likelihood` of the finite-horizon MaxEnt
+    policy of ``reward`` (:func:`shipstudy.mdp.solvers.maxent_forward_backward`); the gradient is
+    the one the paper method's fits follow by default (the module docstring derives it).
+
+    Args:
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        reward: ``(n_states,)``, or ``(n_states, n_actions)`` for a reward per state and action.
+        gamma: discount of the backward pass.
+        demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
+        horizon: steps counted, at most the demo length (default: the length).
+
+    Returns:
+        ``d L / d reward``, the shape of ``reward``.
+    """
+    reward = np.asarray(reward, dtype=float)
+    pb = prepare(np.zeros((reward.shape[0], 1)), P, demos, horizon)  # the features play no part here
+    state_action = reward.ndim == 2
+    _, log_policy = maxent_forward_backward(pb.op, reward, gamma, pb.start, pb.horizon, state_action=state_action)
+    swept = _likelihood_sweep(pb.op, log_policy, _likelihood_sources(pb.op, pb.demos, pb.horizon, gamma), gamma,
+                              state_action)
+    mu = pb.mu_demo_sa if state_action else pb.mu_demo
+    return (mu + (swept.t().numpy() if state_action else swept.numpy())) / pb.horizon
+
+
+# ---------------------------------------------------------------------------------------------
+# The fit loop
+# ---------------------------------------------------------------------------------------------
 
 
 @solver_threads()
 def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool) -> IRLResult:
     """Gradient ascent of the demos' MaxEnt log-likelihood in the parameters of ``model``.
 
-    ``params`` holds ``gamma``, ``epochs``, ``lr`` and ``l2`` (and is kept in the result).
+    ``params`` holds ``gamma``, ``epochs``, ``lr``, ``l2`` and ``objective`` (and is kept in the result).
     """
-    pb, horizon = problem, problem.horizon
+    pb, horizon, gamma = problem, problem.horizon, params["gamma"]
+    if params["objective"] not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {OBJECTIVES}, got {params['objective']!r}")
+    likelihood = params["objective"] == "likelihood"
+    sources = _likelihood_sources(pb.op, pb.demos, horizon, gamma) if likelihood else None
     mu_demo = torch.from_numpy(pb.mu_demo / horizon)
     mu_demo_sa = torch.from_numpy(pb.mu_demo_sa / horizon)
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
@@ -92,14 +195,16 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
         reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
         per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)
         r = reward.detach().double().numpy()
-        svf, log_policy = maxent_forward_backward(pb.op, r, params["gamma"], pb.start, horizon,
-                                                  state_action=per_action)
-        # d log-likelihood per step / d reward
-        grad = (mu_demo_sa if per_action else mu_demo) - torch.from_numpy(svf) / horizon
+        svf, log_policy = maxent_forward_backward(pb.op, r, gamma, pb.start, horizon, state_action=per_action)
+        gap = (mu_demo_sa if per_action else mu_demo) - torch.from_numpy(svf) / horizon
+        grad = gap
+        if likelihood:  # d log-likelihood per step / d reward
+            swept = _likelihood_sweep(pb.op, log_policy, sources, gamma, per_action)
+            grad = (mu_demo_sa if per_action else mu_demo) + (swept.t() if per_action else swept) / horizon
         optimiser.zero_grad()
         reward.backward(-grad.to(reward.dtype))  # the optimiser descends, so hand it the negative
         optimiser.step()
-        record(history, epoch, demo_log_likelihood(log_policy, pb.demos, horizon), grad, r, began)
+        record(history, epoch, demo_log_likelihood(log_policy, pb.demos, horizon), gap, r, began)
     with torch.no_grad():
         final = model(pb.inputs)
         final = (final.squeeze(1) if final.dim() == 2 and final.shape[1] == 1 else final).double().numpy()
@@ -117,13 +222,16 @@ def maxent_irl(
     *,
     horizon: int | None = None,
     l2: float = 0.0,
+    objective: str = "likelihood",
     return_history: bool = False,
     progress: bool = False,
 ) -> np.ndarray | IRLResult:
     """Linear MaxEnt IRL (Ziebart et al. 2008): ``reward = features @ theta``.
 
-    The log-likelihood is concave in ``theta``; its gradient is ``features.T @ (mu_demo - E[mu])``
-    (per step). Each epoch runs the MaxEnt forward-backward described in the module docstring.
+    The gradient in ``theta`` is ``features.T @ dL/dr``, with ``dL/dr`` that of the module docstring
+    (for deterministic dynamics and ``gamma = 1``, ``(mu_demo - E[mu]) / horizon``, and the
+    log-likelihood is concave in ``theta``). Each epoch runs the MaxEnt forward-backward described
+    in the module docstring.
 
     Args:
         features: ``(n_states, n_features)``.
@@ -135,6 +243,8 @@ def maxent_irl(
         seed: seeds the initial ``theta``, drawn small (``N(0, 0.01^2)``).
         horizon: steps of the forward-backward, at most the demo length (default: the length).
         l2: weight decay on ``theta``.
+        objective: ``"likelihood"`` (the exact gradient of the demos' log-likelihood) or
+            ``"visitation"`` (the gap ``mu_demo - E[mu]``); see :data:`OBJECTIVES`.
         return_history: return an :class:`IRLResult` (reward, training curves) instead of the reward.
         progress: show a progress bar.
 
@@ -148,7 +258,8 @@ def maxent_irl(
         nn.init.normal_(model.weight, std=0.01)
         return model
 
-    params = dict(method="maxent", gamma=gamma, epochs=epochs, lr=lr, seed=seed, horizon=problem.horizon, l2=l2)
+    params = dict(method="maxent", gamma=gamma, epochs=epochs, lr=lr, seed=seed, horizon=problem.horizon, l2=l2,
+                  objective=objective)
     fit = _fit_maxent(_seeded(seed, build), problem, params, progress)
     return fit if return_history else fit.reward
 
@@ -169,6 +280,7 @@ def deep_maxent_irl(
     l1: float | None = None,
     vi_threshold: float = alger.VI_THRESHOLD,
     form: str = "state",
+    objective: str | None = None,
     return_history: bool = False,
     progress: bool = False,
 ) -> np.ndarray | IRLResult:
@@ -176,7 +288,9 @@ def deep_maxent_irl(
 
     ``variant="wulfmeier"`` is the method of the papers, as in the module docstring: an MLP with
     ELU hidden layers and a linear output, PyTorch's default initialisation, Adam with weight decay
-    ``l2``; it returns the reward of the final parameters.
+    ``l2``, ascending the demos' log-likelihood by its exact gradient (``objective="likelihood"``) or
+    by the visitation gap of Wulfmeier et al.'s Algorithm 1 (``"visitation"``); it returns the
+    reward of the final parameters.
 
     ``variant="alger"`` re-creates Alger's Theano library, which the thesis used, with its five
     departures from the papers (each described, with what the paper does instead, in
@@ -193,8 +307,11 @@ def deep_maxent_irl(
         gamma: discount (``"alger"`` needs ``gamma < 1``; ``"wulfmeier"`` allows 1).
         epochs: gradient steps.
         lr: step size (Adam for ``"wulfmeier"``, the sign step for ``"alger"``). On the quick
-            profile's 1715-state MDP and expert demos (99 % "keep"), 0.01 lets the reward scale grow
-            until the demos' log-likelihood falls again after ~80 epochs; 0.003 does not in 200.
+            profile's 1715-state MDP and expert demos (horizon 100, ``gamma = 0.9``), the demos'
+            log-likelihood per step rises through 200 epochs at 0.003 and at 0.01 (-1.10 to -0.47 and
+            -0.44); following the visitation gap instead it peaks (at epoch 123 and 59, at -0.63 and
+            -0.62), then falls as the reward's scale runs away (its spread over states 27 and 71 at
+            epoch 200, against 3.6 and 1.8).
         hidden: widths of the hidden layers; ``()`` makes the reward linear in the features.
         l2: weight decay (``"wulfmeier"``, default 1e-4) or the library's L2 coefficient
             (``"alger"``, default the library's 0.1).
@@ -207,6 +324,7 @@ def deep_maxent_irl(
             network over the features, a reward per state; ``"situation"``, a network over the
             situation's features plus a learned cost of the rudder and of moving it, a reward per
             state and action ``(n_states, n_actions)`` (the features must be the 4 state features).
+        objective: ``"wulfmeier"`` only: ``"likelihood"`` (default) or ``"visitation"``; see :data:`OBJECTIVES`.
         return_history: return an :class:`IRLResult` (reward, training curves) instead of the reward.
         progress: show a progress bar.
 
@@ -219,12 +337,15 @@ def deep_maxent_irl(
         raise ValueError("l1 is a parameter of the alger variant only")
     if variant != "wulfmeier" and form != "state":
         raise ValueError(f"the {form!r} reward form is fitted by the wulfmeier variant only")
+    if variant != "wulfmeier" and objective is not None:
+        raise ValueError("objective is a parameter of the wulfmeier variant only (alger follows its count gap)")
     problem = prepare(features, P, demos, horizon)
     hidden = tuple(int(h) for h in hidden)
     l2 = DEFAULT_L2[variant] if l2 is None else l2
     params = dict(method=f"deep_maxent/{variant}", gamma=gamma, epochs=epochs, lr=lr, hidden=list(hidden),
                   l2=l2, seed=seed, horizon=problem.horizon, form=form)
     if variant == "wulfmeier":
+        params.update(objective="likelihood" if objective is None else objective)
         model = _seeded(seed, lambda: forms.build(form, problem.phi.shape[1], hidden))
         fit = _fit_maxent(model, problem, params, progress)
     else:

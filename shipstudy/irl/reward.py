@@ -30,7 +30,7 @@ import pandas as pd
 from shipstudy import artifacts, config, states
 from shipstudy.demos import demonstrations
 from shipstudy.irl import forms, maxent as irl, metrics, problem
-from shipstudy.mdp import sampling, solvers as mdp, transitions
+from shipstudy.mdp import rollouts, sampling, solvers as mdp, transitions
 from shipstudy.school import groundtruth
 
 FORMAT = 2
@@ -52,6 +52,12 @@ class FitSettings:
     form: str = "state"
     """``state`` (the thesis's reward per state) or ``situation`` (a reward of the situation plus a
     learned cost of the rudder and of moving it, per state and action): :mod:`shipstudy.irl.forms`."""
+    objective: str = "likelihood"
+    """What the fit ascends (``wulfmeier`` and ``linear``; :data:`shipstudy.irl.maxent.OBJECTIVES`):
+    ``likelihood``, the exact gradient of the demos' action log-likelihood (the fix of the deep fit,
+    measured on Levine's objectworld: :mod:`shipstudy.irl.objectworld`), or ``visitation``, the
+    visitation gap ``mu_demo - E[mu]`` that the papers' algorithm follows (equal to it only in
+    expectation, for the true dynamics), as the study first fitted it (:data:`PAPER`)."""
     delta: int = 1
     """Decision interval Δ [s] of the MDP: ``P`` for Δ-second steps (:func:`shipstudy.mdp.sampling.at_interval`)
     and the demonstrations read every Δ seconds (:func:`shipstudy.demos.demonstrations.load_or_build`).
@@ -76,11 +82,13 @@ class FitSettings:
     def label(self) -> str:
         """A short readable name of the settings, for tables."""
         base = {"wulfmeier": "deep", "alger": "deep (library)", "linear": "linear"}[self.variant]
-        return f"{base}, {self.form}, Δ={self.delta} s, γ={self.gamma:g}"
+        fit = "" if self.variant == "alger" else (", gap" if self.objective == "visitation" else ", likelihood")
+        return f"{base}{fit}, {self.form}, Δ={self.delta} s, γ={self.gamma:g}, lr={self.lr:g}"
 
 
-PAPER = FitSettings()
-"""The paper method (Wulfmeier et al. 2015) in the thesis's MDP (Δ = 1 s), as the study first fitted it."""
+PAPER = FitSettings(objective="visitation")
+"""The paper method (Wulfmeier et al. 2015) in the thesis's MDP (Δ = 1 s), as the study first fitted it:
+the visitation-gap update, γ = 0.9 per one-second step."""
 THESIS = FitSettings(variant="alger", gamma=0.99, hidden=(3, 3), l2=0.1, lr=0.01)
 """The thesis's configuration (§4.1.2, §4.2.6): Deep MaxEnt IRL as Alger's library computes it
 (:mod:`shipstudy.irl.alger`), with the library's default penalties and a high discount, as §2.5.2
@@ -93,7 +101,7 @@ with its learning rate 0.01; the L2 coefficient is the library's default, 0.1.
 ``irl-dqn-thesis`` steers by this reward."""
 ALGER = THESIS
 """The library variant as the thesis ran it (the same settings as :data:`THESIS`)."""
-LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0)
+LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0, objective="visitation")
 """Linear MaxEnt (Ziebart) on the 4 features."""
 
 
@@ -132,8 +140,10 @@ def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = Non
     common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed + settings.seed,
                   horizon=prof.irl_horizon, return_history=True, progress=progress)
     if settings.variant == "linear":
-        return irl.maxent_irl(phi, op, train, settings.gamma, l2=settings.l2, **common)
+        return irl.maxent_irl(phi, op, train, settings.gamma, l2=settings.l2, objective=settings.objective, **common)
     extra = {} if settings.form == "state" else {"form": settings.form}
+    if settings.variant == "wulfmeier":
+        extra["objective"] = settings.objective
     return irl.deep_maxent_irl(phi, op, train, settings.gamma, hidden=settings.hidden, l2=settings.l2,
                                variant=settings.variant, **common, **extra)
 
@@ -305,7 +315,7 @@ def recovery_check(prof: config.Profile | None = None, settings: FitSettings | N
     true = groundtruth.reward_vector()
     _, log_policy = mdp.maxent_forward_backward(op, scale * true, settings.gamma, start, train.shape[1])
     rng = np.random.default_rng(np.random.SeedSequence([prof.seed, seed, 77]))
-    drawn = mdp.sample_trajectories(P, np.exp(log_policy), train[:, 0, 0], rng)
+    drawn = rollouts.sample_trajectories(P, np.exp(log_policy), train[:, 0, 0], rng)
     rows, rewards = {}, {}
     for form in forms.FORMS:
         fit_settings = replace(settings, form=form)
@@ -313,7 +323,8 @@ def recovery_check(prof: config.Profile | None = None, settings: FitSettings | N
         rewards[form] = irl.deep_maxent_irl(states.state_features(), op, drawn, fit_settings.gamma,
                                             epochs=prof.irl_epochs, lr=fit_settings.lr,
                                             hidden=fit_settings.hidden, l2=fit_settings.l2,
-                                            seed=prof.seed + seed, horizon=prof.irl_horizon, **extra)
+                                            seed=prof.seed + seed, horizon=prof.irl_horizon,
+                                            objective=fit_settings.objective, **extra)
         rows[form] = {"keep share of the drawn demos": float(np.mean(drawn[..., 1] == states.KEEP))}
     table = recovery(rewards, prof, settings.delta)
     out = pd.DataFrame(rows).T

@@ -1,7 +1,7 @@
 """The reward ablation and its model selection: which fit, chosen from the demonstrations alone.
 
 The thesis fitted one reward (§4.2.6) and judged it by eye (§5.2). The study fits several, each
-with 3 seeds of the network's initial weights (:data:`SEEDS`), and chooses one by a criterion
+with 3 seeds of the network's initial weights (``Profile.irl_seeds``), and chooses one by a criterion
 that reads the **held-out expert runs only** (:func:`criteria`):
 
 * ``held-out log-likelihood``: the mean log-probability per decision of the held-out experts'
@@ -19,9 +19,11 @@ table come from :func:`shipstudy.irl.reward.recovery`, added after the selection
 
 **Candidates** (:func:`candidates`) are fits at the DQN's decision interval, :data:`DECISION_INTERVAL`
 (the agent the reward is for decides every 5 s; Δ is set by the control problem, not selected):
-both reward forms (:mod:`shipstudy.irl.forms`) and two discounts per decision, a short and a
-manoeuvre-long horizon. The **rows** (:func:`configurations`) add the thesis's configuration and
-the paper method at Δ = 1 s, and both forms at Δ = 10 s, which are shown and never selected.
+both reward forms (:mod:`shipstudy.irl.forms`), two discounts per decision (a short and a
+manoeuvre-long horizon) and two step sizes, all fitted by the exact likelihood gradient. The
+**rows** (:func:`configurations`) add the thesis's configuration, the paper method at Δ = 1 s (its
+visitation-gap update, and the same with the likelihood gradient), and both forms at Δ = 10 s,
+which are shown and never selected.
 
 The fits run on the study's parallel engine (:func:`shipstudy.parallel.map_tasks`); each fit is
 an artifact of :func:`shipstudy.irl.reward.load_or_build` and depends on its settings only, so the
@@ -44,8 +46,9 @@ from shipstudy.mdp import solvers as mdp
 DECISION_INTERVAL = 5
 """Δ [s] of the candidates: the decision interval of the ship DQNs
 (:attr:`shipstudy.agents.task.ShipTask.decision_interval`; a test keeps the two equal)."""
-SEEDS = (0, 1, 2)
-"""Seeds of the network's initial weights fitted for every configuration."""
+SEEDS = None
+"""Seeds of the network's initial weights fitted for every configuration (None: ``range(prof.irl_seeds)``,
+3 in the full profile)."""
 CRITERION = "held-out log-likelihood"
 """The column :func:`select` maximises (mean over seeds)."""
 SHORT_GAMMA, LONG_GAMMA = 0.9, 0.98
@@ -53,23 +56,32 @@ SHORT_GAMMA, LONG_GAMMA = 0.9, 0.98
 (the ship's Nomoto time constant is 30 s; an evasion takes minutes)."""
 
 
+LEARNING_RATES = (0.003, 0.01)
+"""Adam step sizes of the candidates (with the likelihood objective 0.01 no longer lets the reward's
+scale run away, :mod:`shipstudy.irl.maxent`)."""
+
+
 def candidates() -> dict[str, stage.FitSettings]:
-    """The fits the selection chooses among, by name: both forms, two discounts, at :data:`DECISION_INTERVAL`."""
+    """The fits the selection chooses among, by name: both forms, two discounts and two step sizes,
+    the likelihood objective, at :data:`DECISION_INTERVAL`."""
     out = {}
     for form in ("state", "situation"):
         for gamma in (SHORT_GAMMA, LONG_GAMMA):
-            settings = stage.FitSettings(form=form, delta=DECISION_INTERVAL, gamma=gamma)
-            out[settings.label()] = settings
+            for lr in LEARNING_RATES:
+                settings = stage.FitSettings(form=form, delta=DECISION_INTERVAL, gamma=gamma, lr=lr)
+                out[settings.label()] = settings
     return out
 
 
 def configurations() -> dict[str, stage.FitSettings]:
     """Every row of the ablation: the thesis's and the paper method's at Δ = 1 s, the candidates,
     and both forms at Δ = 10 s (at the long discount's horizon in seconds)."""
-    rows = {"thesis (library variant, Δ=1 s, γ=0.99)": stage.THESIS, stage.PAPER.label(): stage.PAPER}
+    paper_likelihood = replace(stage.PAPER, objective="likelihood")
+    rows = {"thesis (library variant, Δ=1 s, γ=0.99)": stage.THESIS, stage.PAPER.label(): stage.PAPER,
+            paper_likelihood.label(): paper_likelihood}
     rows.update(candidates())
     for form in ("state", "situation"):
-        settings = stage.FitSettings(form=form, delta=10, gamma=round(LONG_GAMMA ** 2, 4))
+        settings = stage.FitSettings(form=form, delta=10, gamma=round(LONG_GAMMA ** 2, 4), lr=LEARNING_RATES[-1])
         rows[settings.label()] = settings
     return rows
 
@@ -104,7 +116,7 @@ def run(prof: config.Profile | None = None, rows: dict[str, stage.FitSettings] |
     Args:
         prof: run profile (default ``$PROFILE``).
         rows: the configurations by name (default :func:`configurations`).
-        seeds: seeds per configuration.
+        seeds: seeds per configuration (default ``range(prof.irl_seeds)``).
         workers: parallel fits (:func:`shipstudy.parallel.map_tasks`; default: in this process).
 
     Returns:
@@ -113,6 +125,7 @@ def run(prof: config.Profile | None = None, rows: dict[str, stage.FitSettings] |
     """
     prof = prof or config.profile()
     rows = configurations() if rows is None else rows
+    seeds = range(prof.irl_seeds) if seeds is None else seeds
     jobs = [(name, replace(settings, seed=seed), prof) for name, settings in rows.items() for seed in seeds]
     for delta in sorted({s.delta for _, s, _ in jobs}):  # upstream artifacts first, here, once
         stage.operator(prof, delta)

@@ -493,27 +493,3 @@ def expected_value_difference(P, true_reward, learned_reward, gamma: float, star
     v_learned = policy_value(op, optimal_policy(op, learned_reward, gamma), true_reward, gamma)
     return float(d @ (v_best - v_learned))
 
-
-def sample_trajectories(P, policy, start_states, rng: np.random.Generator) -> np.ndarray:
-    """Trajectories drawn from ``P`` under a time-varying stochastic policy.
-
-    Args:
-        P: ``(n_states, n_actions, n_states)`` array.
-        policy: ``(T, n_states, n_actions)`` action probabilities (e.g. ``exp`` of the log-policy of
-            :func:`maxent_forward_backward`).
-        start_states: ``(n,)`` int, the first state of each trajectory.
-        rng: the draws' generator (actions, then next states, one step at a time).
-
-    Returns:
-        ``(n, T, 2)`` int of ``(state, action)``.
-    """
-    P, policy = np.asarray(P, float), np.asarray(policy, float)
-    s = np.asarray(start_states, np.int64).copy()
-    n, horizon = s.shape[0], policy.shape[0]
-    out = np.empty((n, horizon, 2), np.int64)
-    cum_p = np.cumsum(P, axis=-1)
-    for t in range(horizon):
-        a = np.minimum((np.cumsum(policy[t, s], axis=-1) < rng.random((n, 1))).sum(axis=-1), P.shape[1] - 1)
-        out[:, t, 0], out[:, t, 1] = s, a
-        s = np.minimum((cum_p[s, a] < rng.random((n, 1))).sum(axis=-1), P.shape[0] - 1)
-    return out
