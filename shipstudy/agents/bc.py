@@ -27,7 +27,7 @@ from torch import nn
 from shipstudy import config, states
 from shipstudy.agents import dqn
 from shipstudy.agents.task import ShipTask
-from shipstudy.errors import InputError
+from shipstudy.errors import whole_seconds
 
 
 @dataclass(frozen=True)
@@ -49,11 +49,7 @@ class BCConfig:
     over the next Δ seconds (``expert_samples(delta=Δ)``) and the agent decides every Δ seconds."""
 
     def __post_init__(self):
-        if isinstance(self.decision_interval, bool) or not float(self.decision_interval).is_integer() \
-                or int(self.decision_interval) < 1:
-            raise InputError(f"bc.decision_interval must be a whole number of seconds >= 1, "
-                             f"got {self.decision_interval!r}")
-        object.__setattr__(self, "decision_interval", int(self.decision_interval))
+        object.__setattr__(self, "decision_interval", whole_seconds(self.decision_interval, "bc.decision_interval"))
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -293,10 +293,10 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     return _from_arrays(name, arrays, record)
 
 
-def _timed_build(job, prof: config.Profile, progress: bool) -> float:
-    """:func:`load_or_build` of ``job`` (a name, or ``(name, replicate)``), in this process or a
-    worker's; returns the seconds it took."""
-    name, replicate = (job, 0) if isinstance(job, str) else job
+def _timed_build(job: tuple[str, int], prof: config.Profile, progress: bool) -> float:
+    """:func:`load_or_build` of ``job`` = ``(name, replicate)``, in this process or a worker's;
+    returns the seconds it took."""
+    name, replicate = job
     t0 = time.perf_counter()
     load_or_build(prof, name, progress=progress, replicate=replicate)
     return time.perf_counter() - t0
@@ -331,7 +331,7 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     prof = prof or config.profile()
     for name in names:
         check_name(name)
-    jobs = [(n, r) for n, r in (replicate_jobs(names, prof) if replicates else [(n, 0) for n in names])]
+    jobs = replicate_jobs(names, prof) if replicates else [(n, 0) for n in names]
     missing = list(dict.fromkeys(j for j in jobs if not is_fresh(j[0], prof, j[1])))  # planning builds the upstream
     missing.sort(key=lambda j: (LONGEST_FIRST.index(j[0]) if j[0] in LONGEST_FIRST else len(LONGEST_FIRST), j[1]))
     here = parallel.runs_in_process(workers, len(missing))  # a training's own bars only in this process

@@ -51,7 +51,7 @@ from tqdm.auto import tqdm
 
 from shipstudy import artifacts, config, features, geo, states
 from shipstudy.demos import grading, logs
-from shipstudy.errors import InputError
+from shipstudy.errors import InputError, whole_seconds
 from shipstudy.sim.dynamics import COLLISION_DISTANCE
 
 HELD_OUT_FRACTION = 0.2
@@ -93,9 +93,7 @@ def run_features(run: logs.Run) -> np.ndarray:
 
 def check_delta(delta) -> int:
     """The decision interval Δ as an int >= 1 [s]; a clear error otherwise."""
-    if isinstance(delta, bool) or not float(delta).is_integer() or int(delta) < 1:
-        raise ValueError(f"delta (the decision interval) must be a whole number of seconds >= 1, got {delta!r}")
-    return int(delta)
+    return whole_seconds(delta, "delta (the decision interval)")
 
 
 def rudder_actions(rudder_deg: np.ndarray, delta: int = 1) -> np.ndarray:

@@ -135,16 +135,22 @@ def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = Non
     """Fit a reward on the profile's expert demonstrations (training runs only) and its ``P``."""
     prof = prof or config.profile()
     op = operator(prof, settings.delta)
-    train = demonstrations.select(demos_at(prof, settings), "train")
+    return fit_on(settings, prof, op, demonstrations.select(demos_at(prof, settings), "train"), progress)
+
+
+def fit_on(settings: FitSettings, prof: config.Profile, op: mdp.TransitionOperator, demos: np.ndarray,
+           progress: bool = False) -> irl.IRLResult:
+    """The fit of ``settings`` on given trajectories ``(k, L, 2)`` and ``P`` (the profile's epochs,
+    horizon and seed): what :func:`fit` runs on the experts and :func:`recovery_check` on drawn ones."""
     phi = _features(settings.representation)
     common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed + settings.seed,
                   horizon=prof.irl_horizon, return_history=True, progress=progress)
     if settings.variant == "linear":
-        return irl.maxent_irl(phi, op, train, settings.gamma, l2=settings.l2, objective=settings.objective, **common)
+        return irl.maxent_irl(phi, op, demos, settings.gamma, l2=settings.l2, objective=settings.objective, **common)
     extra = {} if settings.form == "state" else {"form": settings.form}
     if settings.variant == "wulfmeier":
         extra["objective"] = settings.objective
-    return irl.deep_maxent_irl(phi, op, train, settings.gamma, hidden=settings.hidden, l2=settings.l2,
+    return irl.deep_maxent_irl(phi, op, demos, settings.gamma, hidden=settings.hidden, l2=settings.l2,
                                variant=settings.variant, **common, **extra)
 
 
@@ -318,13 +324,7 @@ def recovery_check(prof: config.Profile | None = None, settings: FitSettings | N
     drawn = rollouts.sample_trajectories(P, np.exp(log_policy), train[:, 0, 0], rng)
     rows, rewards = {}, {}
     for form in forms.FORMS:
-        fit_settings = replace(settings, form=form)
-        extra = {} if form == "state" else {"form": form}
-        rewards[form] = irl.deep_maxent_irl(states.state_features(), op, drawn, fit_settings.gamma,
-                                            epochs=prof.irl_epochs, lr=fit_settings.lr,
-                                            hidden=fit_settings.hidden, l2=fit_settings.l2,
-                                            seed=prof.seed + seed, horizon=prof.irl_horizon,
-                                            objective=fit_settings.objective, **extra)
+        rewards[form] = fit_on(replace(settings, form=form, seed=seed), prof, op, drawn).reward
         rows[form] = {"keep share of the drawn demos": float(np.mean(drawn[..., 1] == states.KEEP))}
     table = recovery(rewards, prof, settings.delta)
     out = pd.DataFrame(rows).T

@@ -39,7 +39,7 @@ import pandas as pd
 
 from shipstudy import config, parallel, states
 from shipstudy.demos import demonstrations
-from shipstudy.irl import reward as stage
+from shipstudy.irl import metrics, reward as stage
 from shipstudy.irl.problem import demo_log_likelihood, start_distribution
 from shipstudy.mdp import solvers as mdp
 
@@ -95,18 +95,20 @@ def criteria(reward: np.ndarray, settings: stage.FitSettings, prof: config.Profi
     _, log_policy = mdp.maxent_forward_backward(op, reward, settings.gamma, start, horizon)
     policy = mdp.optimal_policy(op, reward, stage.EVAL_GAMMA)
     return {CRITERION: demo_log_likelihood(log_policy, held, horizon),
-            "agreement": float(np.mean(policy[held[..., 0]] == held[..., 1])),
+            "agreement": metrics.action_agreement(policy, held),
             "agreement on turns": stage.turn_agreement(policy, held)}
 
 
-def _fit_one(job) -> dict:
-    """One (configuration, seed): fit (or load) its reward and score it on the held-out runs."""
+def _fit_one(job) -> tuple[dict, np.ndarray]:
+    """One (configuration, seed): fit (or load) its reward and score it on the held-out runs;
+    returns the table's row and the reward."""
     name, settings, prof = job
     arrays, record = stage.load_or_build(prof, settings, progress=False)
     history = record["meta"]["history"]
-    return {"configuration": name, "seed": settings.seed, "delta": settings.delta, "form": settings.form,
-            "gamma": settings.gamma, "fit seconds": history["seconds"][-1],
-            **criteria(arrays["reward"], settings, prof)}
+    row = {"configuration": name, "seed": settings.seed, "delta": settings.delta, "form": settings.form,
+           "gamma": settings.gamma, "fit seconds": history["seconds"][-1],
+           **criteria(arrays["reward"], settings, prof)}
+    return row, arrays["reward"]
 
 
 def run(prof: config.Profile | None = None, rows: dict[str, stage.FitSettings] | None = None,
@@ -131,10 +133,9 @@ def run(prof: config.Profile | None = None, rows: dict[str, stage.FitSettings] |
         stage.operator(prof, delta)
         for mirror in (True, False):
             demonstrations.load_or_build(prof, mirror=mirror, delta=delta)
-    table = pd.DataFrame(parallel.map_tasks(_fit_one, jobs, workers=workers, desc="reward fits",
-                                            progress=progress))
-    rewards = {(name, s.seed): stage.load_or_build(prof, s, progress=False)[0]["reward"] for name, s, _ in jobs}
-    return table, rewards
+    done = parallel.map_tasks(_fit_one, jobs, workers=workers, desc="reward fits", progress=progress)
+    rewards = {(name, s.seed): reward for (name, s, _), (_, reward) in zip(jobs, done)}
+    return pd.DataFrame([row for row, _ in done]), rewards
 
 
 def select(table: pd.DataFrame, names=None) -> str:

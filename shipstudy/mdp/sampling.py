@@ -20,7 +20,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from shipstudy import states
+from shipstudy import errors, states
 from shipstudy.errors import InputError
 from shipstudy.geo import bearing, wrap_heading
 from shipstudy.sim import dynamics, world as W
@@ -81,10 +81,7 @@ class SamplingDesign:
 def whole_seconds(step_seconds, where: str = "") -> int:
     """A decision interval as an int >= 1 [s], or an :class:`~shipstudy.errors.InputError`
     naming ``step_seconds`` (prefixed by ``where``)."""
-    if (isinstance(step_seconds, bool) or not isinstance(step_seconds, (int, np.integer))
-            or step_seconds < 1):
-        raise InputError(f"{where}step_seconds must be a whole number of seconds >= 1, got {step_seconds!r}")
-    return int(step_seconds)
+    return errors.whole_seconds(step_seconds, f"{where}step_seconds")
 
 
 DESIGNS = {
