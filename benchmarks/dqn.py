@@ -19,7 +19,7 @@ import numpy as np
 
 import shipstudy
 from shipstudy import config
-from shipstudy.agents import dqn, task, vecenv
+from shipstudy.agents import corridor, dqn, task, vecenv
 from shipstudy.school import groundtruth
 
 REPEATS = 3
@@ -66,7 +66,7 @@ def stepping_rates(n_envs: int) -> tuple[float, float]:
 def main() -> None:
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}")
     ship = task.ShipTask()
-    dqn.train(vecenv.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up (imports)
+    dqn.train(corridor.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up (imports)
     batched = [training_rate(ship.n_envs, BATCHED_STEPS, seed) for seed in range(REPEATS)]
     single = [training_rate(1, SINGLE_STEPS, seed) for seed in range(REPEATS)]
     b, s = statistics.median(batched), statistics.median(single)

@@ -34,6 +34,7 @@ from __future__ import annotations
 import ast
 import hashlib
 import json
+import os
 from functools import lru_cache
 from pathlib import Path
 from typing import Callable, Iterable
@@ -170,12 +171,24 @@ def _canonical(params: dict) -> str:
 
 
 def save(path: Path, arrays: dict[str, np.ndarray], params: dict, meta: dict | None = None) -> None:
-    """Write ``path`` (.npz) with ``arrays`` and ``path`` .json with ``params`` and ``meta``."""
+    """Write ``path`` (.npz) with ``arrays`` and ``path`` .json with ``params`` and ``meta``.
+
+    Safe against a write cut short (a killed process): the old record goes first, each file is
+    written beside its place and moved there in one step, the record last, so an artifact is
+    either whole with its record or has none (and is rebuilt).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, **arrays)
+    side = path.with_suffix(".json")
+    side.unlink(missing_ok=True)
+    part = path.with_name(path.name + f".part-{os.getpid()}")
+    with open(part, "wb") as f:
+        np.savez_compressed(f, **arrays)
+    os.replace(part, path)
     record = {"params": json.loads(_canonical(params)), "meta": meta or {}}
-    path.with_suffix(".json").write_text(json.dumps(record, indent=2, sort_keys=True, default=str))
+    part = side.with_name(side.name + f".part-{os.getpid()}")
+    part.write_text(json.dumps(record, indent=2, sort_keys=True, default=str))
+    os.replace(part, side)
 
 
 def read_params(path: Path) -> dict | None:

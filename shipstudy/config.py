@@ -68,6 +68,14 @@ class Profile:
     """Share of a ship DQN's training episodes that are channel situations (when the school exists)."""
     eval_episodes: int = 50
     """Episodes per scenario family in the evaluation."""
+    navigation: str = "channel"
+    """What every ship's features are measured against, students, demonstrations, agents and
+    evaluation alike (:data:`shipstudy.sim.routes.NAVIGATIONS`): ``"channel"`` (routes and the
+    channel's edge in the D_CPA trace), ``"routes"``, or ``"thesis"`` (the thesis's features)."""
+    reward_selection: str | None = None
+    """The profile whose reward selection (:func:`shipstudy.irl.sweep.selected_settings`) the learned
+    agents use; None: this profile's own. A navigation variant (:func:`navigation_variant`) takes
+    its base profile's, so that the comparison of navigations holds the reward's settings fixed."""
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -97,6 +105,18 @@ def profile(name: str | None = None) -> Profile:
         return PROFILES[name]
     except KeyError:
         raise ValueError(f"unknown PROFILE {name!r}: choose one of {sorted(PROFILES)}") from None
+
+
+def navigation_variant(prof: Profile, navigation: str) -> Profile:
+    """``prof`` under another ``navigation``: its own data folders (``NAME-nav-NAVIGATION``), the
+    reward settings selected under ``prof`` (``reward_selection``); ``prof`` itself when it is
+    already under ``navigation``."""
+    from dataclasses import replace
+
+    if navigation == prof.navigation:
+        return prof
+    return replace(prof, name=f"{prof.name}-nav-{navigation}", navigation=navigation,
+                   reward_selection=prof.reward_selection or prof.name)
 
 
 def raw_dir(prof: Profile | None = None) -> Path:

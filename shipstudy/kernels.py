@@ -8,7 +8,8 @@ as numba scalar functions:
 
 * :func:`dcpa`: the D_CPA of one own ship (position, velocity) against ``n`` others, TCPA
   clipped to ``[0, TCPA_HORIZON]``, capped at ``DCPA_CAP``, padding ships ignored;
-* :func:`dcpa_trace`: that D_CPA on the 41 relative headings of ``features.TRACE_ANGLES``;
+* :func:`dcpa_trace`: that D_CPA on the 41 relative headings of ``features.TRACE_ANGLES``, with a
+  channel's edge as an obstacle (:func:`edge_trace`, ``features.edge_run``) when one is given;
 * :func:`max_dcpa_angle`: the rule of :func:`shipstudy.features.max_dcpa_angle` (end points and
   plateaus count, ``>= MAX_DCPA_SHARE`` x the highest, nearest 0 deg, starboard wins a tie);
 * :func:`destination_angle` (thesis eq. 4.1) and :func:`state_index` (the windows of
@@ -114,17 +115,72 @@ def dcpa(x: float, y: float, vx: float, vy: float, others_pos: np.ndarray, other
     return min(np.sqrt(closest), _CAP)
 
 
+@njit(cache=True)
+def inside(x: float, y: float, polygon: np.ndarray) -> bool:
+    """``geo.points_in_polygon`` of one point (even-odd ray casting, the same comparisons)."""
+    count = 0
+    m = polygon.shape[0]
+    for k in range(m):
+        x1, y1 = polygon[k, 0], polygon[k, 1]
+        x2, y2 = polygon[(k + 1) % m, 0], polygon[(k + 1) % m, 1]
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            count += 1
+    return count % 2 == 1
+
+
+@njit(cache=True)
+def edge_trace(x: float, y: float, heading: float, channel: np.ndarray, trace: np.ndarray) -> None:
+    """Lower ``trace`` ``(41,)`` [m] to ``features.edge_run`` on each trace heading (in place).
+
+    The ray's direction on each heading is ``geo.heading_vector(heading + angle)``, as the NumPy
+    path computes it; sides of the polygon farther than ``DCPA_CAP`` from the ship are skipped
+    (they cannot lower a capped value, nor let a ship outside back in within that range). A ship
+    outside the polygon keeps its trace on a heading that leads back in within ``DCPA_CAP`` and
+    gets 0 on the others.
+    """
+    m = channel.shape[0]
+    if m == 0:
+        return
+    first = np.full(N_TRACE, np.inf)
+    for k in range(m):
+        ax, ay = channel[k, 0] - x, channel[k, 1] - y
+        ex, ey = channel[(k + 1) % m, 0] - channel[k, 0], channel[(k + 1) % m, 1] - channel[k, 1]
+        ee = ex * ex + ey * ey
+        t = min(max(-(ax * ex + ay * ey) / ee, 0.0), 1.0) if ee > 0.0 else 0.0
+        gx, gy = ax + t * ex, ay + t * ey
+        if gx * gx + gy * gy > _CAP * _CAP:
+            continue
+        for j in range(N_TRACE):
+            ux, uy = ship_velocity(heading + TRACE_ANGLES[j], 1.0)
+            denom = ux * ey - uy * ex
+            if abs(denom) > 1e-12:
+                run = (ax * ey - ay * ex) / denom
+                side = (ax * uy - ay * ux) / denom
+                if side >= 0.0 and side <= 1.0 and run >= 0.0 and run < first[j]:
+                    first[j] = run
+    if inside(x, y, channel):
+        for j in range(N_TRACE):
+            trace[j] = min(trace[j], first[j])
+    else:
+        for j in range(N_TRACE):
+            if first[j] > _CAP:
+                trace[j] = 0.0
+
+
 @njit(cache=True, inline="always")
 def dcpa_trace(x: float, y: float, heading: float, speed: float, others_pos: np.ndarray,
-               others_vel: np.ndarray, valid: np.ndarray, trace: np.ndarray) -> np.ndarray:
+               others_vel: np.ndarray, valid: np.ndarray, channel: np.ndarray,
+               trace: np.ndarray) -> np.ndarray:
     """``features.dcpa_trace`` of one situation, written into ``trace`` ``(41,)`` [m] and returned.
 
     :func:`dcpa` on each trace heading, the ships in the outer loop so that the inner loop over
     the headings compiles to vector instructions. The own velocity on heading + angle is the
     velocity on the heading rotated by the angle (four products instead of a sine and a cosine per
-    angle; exact at 0 deg, see the module docstring).
+    angle; exact at 0 deg, see the module docstring). Then the channel's edge
+    (:func:`edge_trace`), when ``channel`` has vertices.
 
-    Args: as :func:`dcpa`, with the own heading [deg] and speed [m/s] instead of the velocity.
+    Args: as :func:`dcpa`, with the own heading [deg] and speed [m/s] instead of the velocity,
+        and ``channel`` ``(m, 2)`` [m] (``m = 0``: open water).
     """
     vx0, vy0 = ship_velocity(heading, speed)
     trace[:] = np.inf  # squared D_CPA so far
@@ -139,6 +195,7 @@ def dcpa_trace(x: float, y: float, heading: float, speed: float, others_pos: np.
             trace[k] = min(trace[k], _closest_squared(px, py, ox - vx, oy - vy))
     for k in range(N_TRACE):
         trace[k] = min(np.sqrt(trace[k]), _CAP)
+    edge_trace(x, y, heading, channel, trace)
     return trace
 
 
@@ -198,17 +255,18 @@ def state_index(rudder: float, dest_angle: float, dcpa_m: float, max_angle: floa
 @njit(cache=True, inline="always")
 def observe_one(rudder: float, x: float, y: float, heading: float, speed: float, dest_x: float,
                 dest_y: float, others_pos: np.ndarray, others_vel: np.ndarray, valid: np.ndarray,
-                trace: np.ndarray) -> tuple[float, float, float, int]:
+                channel: np.ndarray, trace: np.ndarray) -> tuple[float, float, float, int]:
     """The features and the state of one situation (``features.observe`` + ``states.encode``).
 
     Args:
         rudder: [deg]; x, y: own position [m]; heading [deg]; speed [m/s]; dest_x, dest_y:
-            destination [m]; others_pos, others_vel, valid: as :func:`dcpa`; trace: scratch ``(41,)``.
+            destination [m]; others_pos, others_vel, valid: as :func:`dcpa`; channel: ``(m, 2)``
+            [m], ``m = 0`` in open water; trace: scratch ``(41,)``.
 
     Returns:
         ``(dest_angle [deg], dcpa [m], max_dcpa_angle [deg], state)``.
     """
-    dcpa_trace(x, y, heading, speed, others_pos, others_vel, valid, trace)
+    dcpa_trace(x, y, heading, speed, others_pos, others_vel, valid, channel, trace)
     angle = max_dcpa_angle(trace)
     dest = destination_angle(x, y, heading, dest_x, dest_y)
     return dest, trace[_ZERO], angle, state_index(rudder, dest, trace[_ZERO], angle)
@@ -216,7 +274,7 @@ def observe_one(rudder: float, x: float, y: float, heading: float, speed: float,
 
 @njit(cache=True)
 def observe_many(rudder, own_pos, own_heading, own_speed, destination, group, others_pos,
-                 others_vel, valid, out) -> None:
+                 others_vel, valid, channel, out) -> None:
     """The four features of ``N`` situations into ``out`` ``(N, 4)``, in the order of ``features.observe``.
 
     Args:
@@ -225,6 +283,7 @@ def observe_many(rudder, own_pos, own_heading, own_speed, destination, group, ot
         group: ``(N,)`` int, the row of the other-ship arrays situation ``i`` sees (situations
             may share their other ships, as a student's candidate manoeuvres do).
         others_pos: ``(G, n, 2)`` [m]; others_vel: ``(G, n, 2)`` [m/s]; valid: ``(G, n)`` bool.
+        channel: ``(m, 2)`` [m], the polygon every situation is in (``m = 0``: open water).
         out: ``(N, 4)``: rudder, destination angle, D_CPA, max-D_CPA angle.
     """
     trace = np.empty(N_TRACE)
@@ -232,7 +291,7 @@ def observe_many(rudder, own_pos, own_heading, own_speed, destination, group, ot
         g = group[i]
         dest, d, angle, _ = observe_one(rudder[i], own_pos[i, 0], own_pos[i, 1], own_heading[i],
                                         own_speed[i], destination[i, 0], destination[i, 1],
-                                        others_pos[g], others_vel[g], valid[g], trace)
+                                        others_pos[g], others_vel[g], valid[g], channel, trace)
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = rudder[i], dest, d, angle
 
 
@@ -246,7 +305,7 @@ def _encode_rows(obs, out) -> None:
 
 
 def observe_fast(rudder, own_pos, own_heading, own_speed, destination, others_pos, others_heading,
-                 others_speed, valid=None) -> np.ndarray:
+                 others_speed, valid=None, channel=None) -> np.ndarray:
     """:func:`shipstudy.features.observe` by the compiled kernel: the same arguments and values.
 
     Args: as :func:`shipstudy.features.observe` (leading axes broadcast; the other ships on the
@@ -271,8 +330,14 @@ def observe_fast(rudder, own_pos, own_heading, own_speed, destination, others_po
     out = np.empty((N, 4))
     observe_many(flat(np.asarray(rudder, float)), flat(own_pos, (2,)), flat(np.asarray(own_heading, float)),
                  flat(np.asarray(own_speed, float)), flat(destination, (2,)), np.arange(N),
-                 flat(others_pos, (n, 2)), flat(others_vel, (n, 2)), flat(valid, (n,)), out)
+                 flat(others_pos, (n, 2)), flat(others_vel, (n, 2)), flat(valid, (n,)),
+                 channel_array(channel), out)
     return out.reshape(lead + (4,))
+
+
+def channel_array(channel) -> np.ndarray:
+    """A channel polygon as the kernels take it: ``(m, 2)`` float C array, ``(0, 2)`` for None."""
+    return np.zeros((0, 2)) if channel is None else np.ascontiguousarray(channel, float).reshape(-1, 2)
 
 
 def encode_fast(obs) -> np.ndarray:

@@ -25,6 +25,11 @@ seed (carried by its item), never from a stream shared between tasks or from whi
 it, and the results are gathered in the order the items were given, whatever the order they
 finish in. A task must therefore not rely on state left by an earlier task in the same process.
 
+**What an item carries.** Each item is pickled with its task (tens of kB cost nothing). A task
+that loads something costly by name does the load again in every task: load it once in the caller
+and put the object in the items (:func:`shipstudy.evaluation.runner.evaluate_all` sends each task
+its agent, already loaded, since loading ``irl-dqn`` runs the reward selection again, tens of seconds).
+
 **Threads.** The machine has few cores: each worker process runs torch, numba and the BLAS on
 one thread (:data:`THREAD_VARIABLES`, set before the worker process starts), so that ``n``
 workers use ``n`` cores. The parent's ``PROFILE`` and ``SHIPSTUDY_*`` variables (profile, data

@@ -28,21 +28,26 @@ def test_actions_from_hand_built_rudder_sequence():
 
 
 def test_run_features_match_per_sample_reference(dataset_dir):
+    """The thesis's features: destination the run's last position, ships alone; the study's: the
+    centreline route's active waypoint (the switch rule replayed) and the chart's channel."""
+    from shipstudy.sim import maps, routes
+
     run = logs.read_run(dataset_dir / "run_001")
-    fast = dm.run_features(run)
     own = run.own
+    thesis, channel = dm.run_features(run, "thesis"), dm.run_features(run, "channel")
+    west, east = maps.centreline(dm.EXERCISE_MAP)
+    waypoints = routes.with_start(run.own_pos[0], routes.centreline_route(west, east, run.own_pos[0], run.own_pos[-1]))
+    active = routes.replay(waypoints, run.own_pos)
+    assert active[0] == 1 and active[-1] == len(waypoints) - 1 and (np.diff(active) >= 0).all()
+    polygon = maps.channel_polygon(dm.EXERCISE_MAP)
     for t in range(0, run.n_samples, 7):
-        ref = features.observe(own["rudder_deg"].iloc[t], run.own_pos[t], own["heading_deg"].iloc[t],
-                               own["speed_ms"].iloc[t], run.own_pos[-1], run.others_pos[t],
-                               run.others_course[t], run.others_speed[t])
-        np.testing.assert_allclose(fast[t], ref, rtol=1e-12, atol=1e-9)
-    # Chunked computation gives the same as one batch.
-    old = dm.CHUNK
-    try:
-        dm.CHUNK = 17
-        np.testing.assert_array_equal(dm.run_features(run), fast)
-    finally:
-        dm.CHUNK = old
+        args = (own["rudder_deg"].iloc[t], run.own_pos[t], own["heading_deg"].iloc[t], own["speed_ms"].iloc[t])
+        others = (run.others_pos[t], run.others_course[t], run.others_speed[t])
+        ref = features.observe(*args, run.own_pos[-1], *others)
+        np.testing.assert_allclose(thesis[t], ref, rtol=1e-12, atol=1e-9)
+        ref = features.observe(*args, waypoints[active[t]], *others, channel=polygon)
+        np.testing.assert_allclose(channel[t], ref, rtol=1e-12, atol=1e-6)
+    assert (channel[:, 2] <= thesis[:, 2] + 1e-9).all()  # the edge only adds dangers
 
 
 def test_run_samples_drop_the_last_sample(dataset_dir):
@@ -76,10 +81,11 @@ def test_mirroring_twice_is_identity_and_swaps_sides():
 
 
 def test_mirrored_scene_gives_mirrored_features(tmp_path):
-    """A run reflected east-west has the mirrored rudder, destination angle and D_CPA features."""
+    """A run reflected east-west has the mirrored rudder, destination angle and D_CPA features (the
+    thesis's features: the reflected run lies elsewhere on the chart, so its channel differs)."""
     run = logs.read_run(write_run(tmp_path, "run_001", seed=4))
     twin = logs.read_run(write_run(tmp_path / "m", "run_001", seed=4, mirror=True))
-    phi, phi_m = dm.run_features(run), dm.run_features(twin)
+    phi, phi_m = dm.run_features(run, "thesis"), dm.run_features(twin, "thesis")
     expected = dm.mirror_features(phi)
     np.testing.assert_allclose(phi_m[:-2, :3], expected[:-2, :3], atol=0.2)  # cm rounding
     # The max-D_CPA angle is mirrored too, except where a tie is broken to starboard.
@@ -186,7 +192,7 @@ def test_run_metrics_with_a_given_reward(dataset_dir):
 
 def test_crossing_sample_meets_its_criteria(dataset_dir):
     run = logs.read_run(dataset_dir / "run_001")
-    phi = dm.run_features(run)
+    phi = dm.run_features(run, "thesis")  # the fixture's ships, without the channel's edge
     i = dm.crossing_sample(run, phi)
     assert 60 <= i < run.n_samples  # the vessels of the fixture cross the own ship's course
     assert phi[i, 2] < dm.DANGER_DCPA_M and phi[i, 3] != 0
@@ -232,12 +238,12 @@ def test_actions_over_a_decision_interval():
 def test_hand_built_run_read_every_three_seconds():
     run = straight_run(HAND_RUDDER)
     S = {r: states.encode(r, 0, 3750, 0) for r in (-27, -15, -6, 0, 6, 15, 27)}
-    phi, s, a = dm.run_samples(run, delta=3)
+    phi, s, a = dm.run_samples(run, delta=3, navigation="thesis")  # open water, as hand-worked
     np.testing.assert_array_equal(s, [S[r] for r in HAND_RUDDER[:11]])  # every 1-s sample but the last 3
     np.testing.assert_array_equal(a, HAND_ACTIONS_3)
     np.testing.assert_array_equal(phi[:, 0], HAND_RUDDER[:11])
     arrays, meta = dm.build(logs.Dataset(Path("hand"), [run]), 7.0, 2, mirror=True, seed=0,
-                            progress=False, delta=3)
+                            progress=False, delta=3, navigation="thesis")
     # Phase 0 decides at samples 0, 3, 6, 9; phase 1 at 1, 4, 7, 10; phase 2 at 2, 5, 8: pieces of
     # 2 decisions give 2 + 2 + 1 trajectories and leave sample 8's decision over.
     expected = [[(S[0], 2), (S[15], 0)], [(S[0], 0), (S[-27], 2)],     # phase 0: samples 0, 3 | 6, 9

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from shipstudy.agents import dqn, plots as agent_plots, replay, vecenv
+from shipstudy.agents import corridor, dqn, plots as agent_plots, replay
 
 CORRIDOR_LENGTH, STEP_COST, GAMMA = 6, 0.01, 0.9
 
@@ -32,7 +32,7 @@ def exact_corridor_q() -> np.ndarray:
 
 @pytest.mark.parametrize("n_step, exploration", [(1, "boltzmann"), (3, "epsilon")])
 def test_dqn_learns_the_corridor_optimal_policy_and_values(n_step, exploration):
-    env = vecenv.Corridor(n_envs=8, length=CORRIDOR_LENGTH, step_cost=STEP_COST)
+    env = corridor.Corridor(n_envs=8, length=CORRIDOR_LENGTH, step_cost=STEP_COST)
     result = dqn.train(env, corridor_config(n_step=n_step, exploration=exploration,
                                             epsilon_end=0.05), progress=False)
     cells = np.arange(CORRIDOR_LENGTH - 1, dtype=np.float32)[:, None]  # the last cell is terminal
@@ -46,7 +46,7 @@ def test_dqn_learns_the_corridor_optimal_policy_and_values(n_step, exploration):
 
 def test_same_seed_same_network_other_seed_differs():
     def weights(seed):
-        env = vecenv.Corridor(n_envs=4, length=CORRIDOR_LENGTH)
+        env = corridor.Corridor(n_envs=4, length=CORRIDOR_LENGTH)
         res = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, seed=seed),
                         progress=False)
         return np.concatenate([p.detach().numpy().ravel() for p in res.q_network.parameters()])
@@ -57,7 +57,7 @@ def test_same_seed_same_network_other_seed_differs():
 
 
 def test_checkpoint_round_trip_gives_the_same_q_values():
-    env = vecenv.Corridor(n_envs=4)
+    env = corridor.Corridor(n_envs=4)
     res = dqn.train(env, corridor_config(total_steps=200, n_envs=4, learning_starts=40), progress=False)
     arrays = dqn.to_arrays(res)
     net = dqn.q_network_from_arrays(arrays)
@@ -167,7 +167,7 @@ def test_validation_keeps_the_best_network():
         seen.append({k: v.clone() for k, v in net.state_dict().items()})
         return next(scores)
 
-    env = vecenv.Corridor(n_envs=4)
+    env = corridor.Corridor(n_envs=4)
     res = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, validation_interval=80),
                     progress=False, validate=validate)
     assert len(seen) == len(res.validation["score"]) == 5  # every 80 of 400 learner steps (the last at the end)

@@ -141,7 +141,7 @@ def test_compiled_trace_equals_numpy_trace(situations):
     trace = np.empty(K.N_TRACE)
     for i in range(0, N_SITUATIONS, 7):
         K.dcpa_trace(*sit["own"][i], sit["heading"][i], sit["speed"][i], sit["others"][i], vel[i],
-                     sit["valid"][i], trace)
+                     sit["valid"][i], K.channel_array(None), trace)
         # the own velocity rotated onto each heading: rounding apart, exact at 0 deg
         np.testing.assert_allclose(trace, numpy_trace[i], rtol=0, atol=ATOL, err_msg=str(i))
         assert trace[20] == numpy_trace[i, 20]

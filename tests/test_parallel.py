@@ -111,3 +111,44 @@ def test_evaluations_do_not_depend_on_the_number_of_workers(monkeypatch):
     assert json.dumps(report.json_safe(parallel_)) == json.dumps(report.json_safe(serial))
     assert [(r["agent"], r["family"]) for r in parallel_] == [("expert", "crossing-port"), ("expert", "overtaking")] * 2
     assert all(len(r["episodes"]) == 1 for r in parallel_)
+
+
+class _Counting:
+    """A stand-in agent (keeps its rudder) that notes in every reset which object sails."""
+
+    discrete, name = False, "counting"
+
+    def __init__(self):
+        self.sailed = set()
+
+    def reset(self, env):
+        self.sailed.add(id(self))
+
+    def act(self, observation, env):
+        return 0.0
+
+
+def test_evaluate_all_loads_each_named_agent_once_and_sails_a_copy_per_family(monkeypatch):
+    """A load re-plans the agent's artifact (for irl-dqn the whole reward selection, tens of seconds):
+    once per name, however many families, and each family gets its own copy of the agent."""
+    monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
+    made = []
+
+    def load(name, prof=None, train_if_missing=True):
+        made.append(_Counting())
+        return made[-1]
+
+    monkeypatch.setattr(runner, "load_agent", load)
+    sailed = []
+    real = runner.evaluate
+
+    def evaluate(agent, *args, **kwargs):
+        sailed.append(agent)
+        return real(agent, *args, **kwargs)
+
+    monkeypatch.setattr(runner, "evaluate", evaluate)
+    results = runner.evaluate_all(["counting", "counting"], ["crossing-port", "overtaking", "head-on"], 1, 3, QUICK,
+                                  progress=False, workers=1)
+    assert len(made) == 1  # one load for the name, not one per family (nor per repetition)
+    assert len(results) == 6 and len({id(a) for a in sailed}) == 6 and made[0] not in sailed
+    assert all(len(a.sailed) == 1 for a in sailed)  # every copy sailed one family only

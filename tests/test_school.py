@@ -232,7 +232,7 @@ def test_the_loader_accepts_the_school(small_school):
     assert len(dataset) == 3
 
 
-QUICK_SCHOOL_KEPT = 13
+QUICK_SCHOOL_KEPT = 14
 """Runs of the quick profile's school (24 runs, seed 0) at mean grade >= 7, as its seed gives them
 (13 of 24, 54 %; the thesis kept 68 of 135, 50 %). A change to the students, the teachers or the
 traffic moves it: check the new share is still like the thesis's, then update it."""
@@ -259,7 +259,7 @@ def fake_generator(calls: list, record):
     def generate(out, n_runs, seed, progress=True, **kw):
         calls.append(record(n_runs, seed))
         Path(out).mkdir(parents=True, exist_ok=True)
-        params = generator._params(n_runs, seed, None, None)
+        params = generator._params(n_runs, seed, None, None, kw.get("navigation", "channel"))
         (Path(out) / school.MANIFEST).write_text(json.dumps({"params": params, "runs": []}))
         return {"n_runs": n_runs, "n_students": n_runs, "rows_dynamics": 0, "rows_traffic": 0,
                 "length_s": {"mean": 0, "min": 0, "max": 0}, "grade_mean": 0.0,

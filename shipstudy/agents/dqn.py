@@ -9,7 +9,7 @@ ship-specific: it trains on any batched environment with the interface of
 :class:`shipstudy.agents.vecenv.ShipVecEnv` (``reset(seed)``, ``step(actions)`` with
 ``info["final_observation"]``, ``info["terminal"]`` and ``info["episodes"]``; ``obs_low`` /
 ``obs_high``, ``n_actions``, ``observation_size``), such as the ship environment or the tiny
-:class:`shipstudy.agents.vecenv.Corridor`.
+:class:`shipstudy.agents.corridor.Corridor`.
 
 One iteration of :func:`train`:
 

@@ -29,10 +29,15 @@ from shipstudy.sim.episode import episode_rng
 
 
 class Agent:
-    """Base class: ``act`` returns a Discrete(3) action (``discrete``) or a rudder angle [deg]."""
+    """Base class: ``act`` returns a Discrete(3) action (``discrete``) or a rudder angle [deg].
+
+    ``navigation`` says what the agent's features are measured against (the environment it is
+    sailed in, :mod:`shipstudy.sim.routes`): the navigation of the profile it was trained under.
+    """
 
     name: str = "agent"
     discrete: bool = True
+    navigation: str = "channel"
 
     def reset(self, env) -> None:
         """Called at the start of every episode (after ``env.reset``)."""

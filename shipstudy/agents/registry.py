@@ -283,14 +283,17 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     check_name(name)
     prof = prof or config.profile()
     if name == "expert":
-        return ExpertAgent(task.training_seed(prof) + 3)
-    path = artifact_path(name, prof)
-    if not train_if_missing and not is_fresh(name, prof):
-        why = "missing" if artifacts.read_params(path) is None else "stale (made with other parameters or code)"
-        raise InputError(f"{path}: the {name!r} agent's artifact is {why}; train it with "
-                         f"`python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
-    arrays, record = load_or_build(prof, name)
-    return _from_arrays(name, arrays, record)
+        agent = ExpertAgent(task.training_seed(prof) + 3)
+    else:
+        path = artifact_path(name, prof)
+        if not train_if_missing and not is_fresh(name, prof):
+            why = "missing" if artifacts.read_params(path) is None else "stale (made with other parameters or code)"
+            raise InputError(f"{path}: the {name!r} agent's artifact is {why}; train it with "
+                             f"`python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
+        arrays, record = load_or_build(prof, name)
+        agent = _from_arrays(name, arrays, record)
+    agent.navigation = prof.navigation
+    return agent
 
 
 def _timed_build(job: tuple[str, int], prof: config.Profile, progress: bool) -> float:

@@ -57,6 +57,8 @@ class ShipTask:
     """Most other ships of a random encounter."""
     n_envs: int = 32
     """Environments stepped as one batch."""
+    navigation: str = "channel"
+    """What the features are measured against (:data:`shipstudy.sim.routes.NAVIGATIONS`): the profile's."""
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -64,7 +66,7 @@ class ShipTask:
 
 def ship_task(prof: config.Profile) -> ShipTask:
     """The task of the ship DQNs under a profile (its share of channel situations from the profile)."""
-    return ShipTask(channel_share=float(prof.channel_share))
+    return ShipTask(channel_share=float(prof.channel_share), navigation=prof.navigation)
 
 
 def training_seed(prof: config.Profile) -> int:
@@ -111,7 +113,8 @@ def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = No
     ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``."""
     base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler,
                              vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
-                             n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels))
+                             n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels),
+                             navigation=task.navigation)
     return vecenv.DecisionInterval(base, task.decision_interval, task.gamma,
                                    action_reward=dqn_action_reward(table, task.decision_interval))
 
@@ -121,11 +124,11 @@ def ship_env_maker(table: np.ndarray, task: ShipTask):
     return lambda n_envs, sampler, n_slots: ship_env(table, sampler, task, n_envs=n_envs, n_slots=n_slots)
 
 
-def penttinen_env_maker(rules: penttinen.PenttinenRules):
+def penttinen_env_maker(rules: penttinen.PenttinenRules, navigation: str = "channel"):
     """``make_env(n_envs, sampler, n_slots) -> env``: the earlier agent's environment under ``rules``
     (:class:`shipstudy.agents.penttinen.PenttinenVecEnv`, autopilot outside the network's stretches)."""
     return lambda n_envs, sampler, n_slots: penttinen.PenttinenVecEnv(
-        vecenv.ShipVecEnv(n_envs, sampler, n_slots=n_slots), rules)
+        vecenv.ShipVecEnv(n_envs, sampler, n_slots=n_slots, navigation=navigation), rules)
 
 
 def channel_source(prof: config.Profile) -> dict | None:
@@ -154,7 +157,8 @@ def channel_situations(prof: config.Profile, source: dict, progress: bool = True
     dataset = logs.load_dataset(school.ensure_dataset(prof, progress=progress),
                                 trajectory_length=prof.trajectory_length, progress=progress)
     runs = [r for r in dataset.runs if r.run_id in set(source["runs"])]
-    return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source)
+    return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source,
+                                    centreline=maps.centreline(source["map"]))
 
 
 def situations_parameters(prof: config.Profile, task: ShipTask) -> dict:
@@ -319,7 +323,7 @@ def train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple
     task = ShipTask(**params["task"])
     cfg = _config(params)
     sampler, n_slots = training_sampler(prof, task, params["situations"], progress)
-    make = penttinen_env_maker(penttinen.PenttinenRules.from_dict(params["rules"]))
+    make = penttinen_env_maker(penttinen.PenttinenRules.from_dict(params["rules"]), task.navigation)
     result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=params["agent"],
                        validate=validator(make, sampler, n_slots, prof))
     return dqn.to_arrays(result), _meta(result, cfg.total_steps, make, prof)

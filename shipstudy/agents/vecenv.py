@@ -1,11 +1,10 @@
 """Batched training environments: ``B`` ship situations stepped as one NumPy computation (thesis §4.2.3).
 
-The DQN of the thesis learns from millions of one-second steps. Stepping one gymnasium
-environment at a time spends most of that time in Python overhead, so training steps ``B``
-situations together through :func:`shipstudy.sim.world.step` and
-:func:`shipstudy.sim.world.observe`, the very functions :class:`~shipstudy.sim.env.ShipNavigationEnv`
-uses: the physics, the observation, the rudder windows, the episode ends and the rewards are the
-gym environment's, which a test checks on a seeded rollout.
+The DQN of the thesis learns from millions of one-second steps; one gymnasium environment at a
+time spends most of that in Python overhead, so training steps ``B`` situations together through
+:func:`shipstudy.sim.world.step` and :func:`shipstudy.sim.world.observe`, as
+:class:`~shipstudy.sim.env.ShipNavigationEnv` does: its physics, observation, rudder windows,
+episode ends and rewards, which a test checks on a seeded rollout.
 
 :class:`ShipVecEnv` follows the (older) gymnasium vector-environment habit of *auto-reset*: an
 environment whose episode ends is reset at once to a new situation drawn by its scenario
@@ -25,7 +24,7 @@ Each ``step`` returns ``(obs, reward, terminated, truncated, info)`` with arrays
   ``return``, ``length``, ``arrived``, ``collided``, ``left_channel``, ``truncated``).
 
 This module knows nothing about learning; :mod:`shipstudy.agents.dqn` trains on any environment of this
-shape (the tiny :class:`Corridor` included).
+shape (the tiny :class:`shipstudy.agents.corridor.Corridor` included).
 """
 
 from __future__ import annotations
@@ -37,7 +36,7 @@ import numpy as np
 
 from shipstudy import states
 from shipstudy.geo import heading_vector, points_in_polygon
-from shipstudy.sim import dynamics, world as W
+from shipstudy.sim import dynamics, routes, world as W
 from shipstudy.sim.scenario import Scenario, Vessel
 
 OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
@@ -108,6 +107,7 @@ class ShipVecEnv:
             :class:`BatchEventReward`).
         n_slots: most other ships in one scenario (padding slots are ignored).
         absorbing: events that are absorbing for a learner (``info["terminal"]``).
+        navigation: what the features are measured against (as the gym env's, :mod:`shipstudy.sim.routes`).
 
     Actions of :meth:`step` are the gym environment's: 0 port, 1 keep, 2 starboard (one rudder
     window); :meth:`step_rudder` sets rudder angles [deg] directly, as the gym env's ``step_rudder``.
@@ -119,12 +119,14 @@ class ShipVecEnv:
     obs_high = OBS_HIGH
 
     def __init__(self, n_envs: int, sampler: Sampler, reward=None, n_slots: int = 3,
-                 absorbing: tuple[str, ...] = ABSORBING_EVENTS):
+                 absorbing: tuple[str, ...] = ABSORBING_EVENTS,
+                 navigation: str | routes.Navigation = routes.DEFAULT):
         self.n_envs = int(n_envs)
         self.sampler = sampler
         self.reward_fn = reward if reward is not None else BatchEventReward()
         self.n_slots = int(n_slots)
         self.absorbing = tuple(absorbing)
+        self.navigation = routes.navigation(navigation)
         self.world: W.World | None = None
 
     # --- resetting -----------------------------------------------------------------------
@@ -161,7 +163,8 @@ class ShipVecEnv:
         w.own_speed[i] = sc.agent.speed
         w.own_rudder[i] = rudder
         w.own_yaw_rate[i] = dynamics.NOMOTO_K * rudder
-        w.destination[i] = sc.agent.destination
+        routed = self.navigation.routes and sc.route is not None
+        W.set_route(w, i, sc.route if routed else sc.agent.destination[None])
         w.valid[i] = np.arange(self.n_slots) < k
         w.others_pos[i] = 0.0
         w.others_heading[i] = 0.0
@@ -233,8 +236,13 @@ class ShipVecEnv:
     # --- observations and events ------------------------------------------------------------
     def observe(self, index=None) -> np.ndarray:
         """The four features ``(B, 4)`` float32 (or of the environments at ``index``), clipped to the Box."""
-        w = self.world if index is None else self.world.take(index)
-        return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)
+        index = np.arange(self.n_envs) if index is None else np.asarray(index, int)
+        w = self.world.take(index)
+        obs = W.observe(w)
+        if self.navigation.channel_edges:  # the channel's edge in the trace, channel by channel
+            for members in _group_by_channel([self.channels[i] for i in index]).values():
+                obs[members] = W.observe(w.take(members), self.channels[index[members[0]]])
+        return np.clip(obs, OBS_LOW, OBS_HIGH).astype(np.float32)
 
     def events(self) -> dict[str, np.ndarray]:
         """Arrival, collision and channel exit of every environment, ``(B,)`` bool each."""
@@ -328,53 +336,6 @@ def _group_by_channel(channels: list) -> dict[int, np.ndarray]:
 
 
 # ---------------------------------------------------------------------------------------------
-# A tiny environment with a known optimal policy, for testing learners
-# ---------------------------------------------------------------------------------------------
-
-
-class Corridor:
-    """``B`` corridors of ``length`` cells: start in the middle, reward 1 at the right end (absorbing).
-
-    Actions: 0 left, 1 stay, 2 right; a step costs ``step_cost``. Reaching the right end ends the
-    episode with reward 1 (absorbing); the left end is a wall. The optimal policy is "right" in
-    every cell, whatever the discount. Observation: the cell index, ``(B, 1)`` float32.
-    """
-
-    n_actions = 3
-    observation_size = 1
-
-    def __init__(self, n_envs: int = 8, length: int = 7, step_cost: float = 0.01, max_steps: int = 50):
-        self.n_envs, self.length, self.step_cost, self.max_steps = n_envs, length, step_cost, max_steps
-        self.obs_low = np.array([0.0], np.float32)
-        self.obs_high = np.array([length - 1.0], np.float32)
-
-    def reset(self, seed: int | None = None) -> np.ndarray:
-        self.rng = np.random.default_rng(seed)
-        self.pos = self.rng.integers(0, self.length - 1, self.n_envs)
-        self.steps = np.zeros(self.n_envs, int)
-        self.returns = np.zeros(self.n_envs)
-        return self.pos[:, None].astype(np.float32)
-
-    def step(self, actions):
-        self.pos = np.clip(self.pos + np.asarray(actions) - 1, 0, self.length - 1)
-        self.steps += 1
-        arrived = self.pos == self.length - 1
-        reward = np.where(arrived, 1.0, -self.step_cost)
-        truncated = (self.steps >= self.max_steps) & ~arrived
-        self.returns += reward
-        final = self.pos[:, None].astype(np.float32)
-        done = np.flatnonzero(arrived | truncated)
-        info = {"terminal": arrived, "final_observation": final,
-                "episodes": {"index": done, "return": self.returns[done].copy(),
-                             "length": self.steps[done].copy(), "arrived": arrived[done],
-                             "collided": np.zeros(len(done), bool), "truncated": truncated[done]}}
-        self.pos[done] = self.rng.integers(0, self.length - 1, len(done))
-        self.steps[done] = 0
-        self.returns[done] = 0.0
-        return self.pos[:, None].astype(np.float32), reward, arrived, truncated, info
-
-
-# ---------------------------------------------------------------------------------------------
 # Training situations: random encounters and channel situations from the school's runs
 # ---------------------------------------------------------------------------------------------
 
@@ -425,7 +386,7 @@ def encounter(rng: np.random.Generator, n_vessels: int | None = None, max_vessel
             vessels.append(Vessel(start, course, speed))
     steps = int(3 * dist / dynamics.OWN_SPEED) + 300
     return Scenario(Vessel(np.zeros(2), heading, dynamics.OWN_SPEED, dest), vessels, steps, None, 0.0,
-                    f"encounter-{n}", "<random>")
+                    name=f"encounter-{n}", source="<random>")
 
 
 def encounter_sampler(n_vessels: int | None = None, max_vessels: int = 3) -> Sampler:
@@ -446,7 +407,8 @@ class ChannelSituations:
     """Starting situations in the channel taken from the school's runs (a scenario sampler).
 
     One situation per run and start second: the own ship where the student's was, on its
-    heading, bound for the student's position 2-5 km further along the run's track; the other
+    heading, bound for the student's position 2-5 km further along the run's track (by the
+    channel's centreline route when ``centreline`` is given); the other
     ships where the run's traffic was at that second, on their courses and speeds, which they keep.
     """
 
@@ -460,6 +422,10 @@ class ChannelSituations:
     """Step limit as a multiple of the straight-line time to the destination (plus 300 s)."""
     description: dict = field(default_factory=dict)
     """What the runs are (dataset, run ids), for an artifact's parameters."""
+    centreline: tuple[np.ndarray, np.ndarray] | None = None
+    """West and east centres of the channel (``shipstudy.sim.maps.centreline``): the own ship then
+    sails the centreline route to its destination (:func:`shipstudy.sim.routes.centreline_route`);
+    None: the destination alone."""
 
     @property
     def max_vessels(self) -> int:
@@ -480,7 +446,9 @@ class ChannelSituations:
                          float(run.others_speed[t0, j])) for j in range(run.others_pos.shape[1])]
         steps = int(self.step_factor * np.hypot(*(pos[t1] - pos[t0])) / dynamics.OWN_SPEED) + 300
         agent = Vessel(pos[t0].copy(), float(run.own["heading_deg"].iloc[t0]), dynamics.OWN_SPEED, pos[t1].copy())
-        return Scenario(agent, others, steps, self.channel, 0.0, f"channel-{run.run_id}", run.run_id)
+        route = None if self.centreline is None else routes.centreline_route(*self.centreline, pos[t0], pos[t1])
+        return Scenario(agent, others, steps, self.channel, 0.0, route=route, name=f"channel-{run.run_id}",
+                        source=run.run_id)
 
 
 def mixture_sampler(samplers: list[tuple[float, Sampler]]) -> Sampler:

@@ -2,10 +2,15 @@
 
 For every kept run (:mod:`shipstudy.demos.grading`):
 
-1. **Features per sample** (:func:`shipstudy.features.observe`, all samples of a run as one batch):
-   rudder, destination angle, D_CPA and max-D_CPA angle. The destination is the run's last
-   position (thesis §4.2.5); the own ship's heading is the logged one, its speed and the other
-   vessels' courses and speeds are recomputed from positions (:mod:`shipstudy.demos.logs`).
+1. **Features per sample** (:func:`shipstudy.features.observe`, by its compiled twin
+   :func:`shipstudy.kernels.observe_fast`): rudder, destination angle, D_CPA and max-D_CPA angle.
+   The destination is the run's last position (thesis §4.2.5); under a ``navigation`` with routes
+   (:mod:`shipstudy.sim.routes`, the study's default) the destination angle is measured to the
+   active waypoint of the exercise channel's centreline route from the run's start to that
+   position, the switch rule replayed along the logged track, and with the channel's edge the
+   D_CPA trace sees the exercise channel (:data:`EXERCISE_MAP`) as the students did. The own
+   ship's heading is the logged one, its speed and the other vessels' courses and speeds are
+   recomputed from positions (:mod:`shipstudy.demos.logs`).
 2. **State** of each sample: :func:`shipstudy.states.encode_many`.
 3. **Action** of each sample: the change of the rudder *window* from this sample to the one
    ``delta`` seconds later (the decision interval Δ, default 1 s, the next sample): window index
@@ -49,17 +54,18 @@ import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
 
-from shipstudy import artifacts, config, features, geo, states
+from shipstudy import artifacts, config, features, geo, kernels, states
 from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError, whole_seconds
+from shipstudy.sim import maps, routes
 from shipstudy.sim.dynamics import COLLISION_DISTANCE
 
 HELD_OUT_FRACTION = 0.2
 """Share of the kept runs held out from training, for evaluation (the rest: training)."""
 SPLIT_STREAM = 3
 """Stream number mixed with the profile seed for the train/held-out split."""
-CHUNK = 2000
-"""Samples whose features are computed in one batch (bounds the memory of the D_CPA trace)."""
+EXERCISE_MAP = "eurogeul"
+"""The map of the runs' exercise (the thesis's Rotterdam approach): its channel and centreline route."""
 FORMAT = 1
 """Version of the artifact's layout; bumped when it changes, so old files are rebuilt."""
 SPLITS = ("all", "train", "held_out")
@@ -75,20 +81,22 @@ CROSSING_SPEED = 3.0
 # One run: features, states, actions
 
 
-def run_features(run: logs.Run) -> np.ndarray:
+def run_features(run: logs.Run, navigation: str = routes.DEFAULT) -> np.ndarray:
     """The four features of every sample of a run, ``(T, 4)`` (rudder, dest angle, D_CPA, max-D_CPA angle).
 
-    Vectorised over time (in chunks of :data:`CHUNK` samples).
+    ``navigation``: what they are measured against (the module docstring, :mod:`shipstudy.sim.routes`);
+    a run that does not start in the exercise's channel is in open water (the thesis's features).
     """
-    own = run.own
-    out = []
-    for lo in range(0, run.n_samples, CHUNK):
-        sl = slice(lo, lo + CHUNK)
-        out.append(features.observe(
-            own["rudder_deg"].to_numpy()[sl], run.own_pos[sl], own["heading_deg"].to_numpy()[sl],
-            own["speed_ms"].to_numpy()[sl], run.destination, run.others_pos[sl],
-            run.others_course[sl], run.others_speed[sl], run.valid[sl]))
-    return np.concatenate(out, axis=0)
+    nav, own, polygon = routes.navigation(navigation), run.own, maps.channel_polygon(EXERCISE_MAP)
+    dest = np.broadcast_to(run.destination, run.own_pos.shape)
+    nav = nav if geo.points_in_polygon(run.own_pos[0], polygon) else routes.navigation("thesis")
+    if nav.routes:
+        west, east = maps.centreline(EXERCISE_MAP)
+        w = routes.with_start(run.own_pos[0], routes.centreline_route(west, east, run.own_pos[0], run.destination))
+        dest = w[routes.replay(w, run.own_pos)]
+    return kernels.observe_fast(
+        own["rudder_deg"].to_numpy(), run.own_pos, own["heading_deg"].to_numpy(), own["speed_ms"].to_numpy(),
+        dest, run.others_pos, run.others_course, run.others_speed, run.valid, polygon if nav.channel_edges else None)
 
 
 def check_delta(delta) -> int:
@@ -112,18 +120,20 @@ def rudder_actions(rudder_deg: np.ndarray, delta: int = 1) -> np.ndarray:
     return (np.sign(window[delta:] - window[:max(len(window) - delta, 0)]) + 1).astype(np.int64)
 
 
-def run_samples(run: logs.Run, delta: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def run_samples(run: logs.Run, delta: int = 1,
+                navigation: str = routes.DEFAULT) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(features, states, actions) of a run's samples that have an action (all but the last Δ).
 
     Args:
         run: the run.
         delta: decision interval Δ [s]; each sample's action is the window change over the next Δ s.
+        navigation: what the features are measured against (:func:`run_features`).
 
     Returns:
         ``features (T-Δ, 4)``, ``states (T-Δ,)`` int, ``actions (T-Δ,)`` int.
     """
     acts = rudder_actions(run.own["rudder_deg"].to_numpy(), delta)
-    phi = run_features(run)[:len(acts)]
+    phi = run_features(run, navigation)[:len(acts)]
     return phi, states.encode_observation(phi), acts
 
 
@@ -205,11 +215,13 @@ def split_runs(n_runs: int, seed: int, held_out_fraction: float = HELD_OUT_FRACT
 
 def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirror: bool,
           seed: int, held_out_fraction: float = HELD_OUT_FRACTION,
-          progress: bool = True, delta: int = 1) -> tuple[dict[str, np.ndarray], dict]:
+          progress: bool = True, delta: int = 1,
+          navigation: str = routes.DEFAULT) -> tuple[dict[str, np.ndarray], dict]:
     """Demonstrations of the runs kept at ``threshold``: the arrays and counts of the artifact.
 
     Args:
         delta: decision interval Δ [s] (see the module docstring); 1 reads every sample.
+        navigation: what the features are measured against (:func:`run_features`).
 
     Returns:
         ``(arrays, meta)``. Arrays: ``trajectories (n_traj, L, 2)`` int (state, action);
@@ -230,7 +242,7 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
     per_sample, trajs, remainders = [], [], {}
     for i, run_id in enumerate(tqdm(kept, desc="demonstrations", disable=not progress, leave=False)):
         run = dataset[run_id]
-        phi, s, a = run_samples(run, delta)
+        phi, s, a = run_samples(run, delta, navigation)
         per_sample.append((phi, s, a, np.full(len(s), i), run.time[:len(s)]))
         t, b, p, remainders[run_id] = phase_trajectories(s, a, trajectory_length, delta)
         trajs.append((t, np.full(len(t), i), b, p))
@@ -303,11 +315,12 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
     params = {"stage": "demonstrations", "format": FORMAT, "dataset": logs.fingerprint(dataset_dir),
               "seed": prof.seed, "threshold": threshold, "mirror": bool(mirror),
               "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION,
-              "delta": delta}
+              "delta": delta, "navigation": prof.navigation}
 
     def make():
         runs = dataset or logs.load_dataset(dataset_dir, trajectory_length=prof.trajectory_length)
-        return build(runs, threshold, prof.trajectory_length, mirror, prof.seed, delta=delta)
+        return build(runs, threshold, prof.trajectory_length, mirror, prof.seed, delta=delta,
+                     navigation=prof.navigation)
 
     return artifacts.load_or_build(path or artifact_path(prof, threshold, mirror, delta), params, make)
 
@@ -436,7 +449,7 @@ def crossing_sample(run: logs.Run, phi: np.ndarray, dcpa_below_m: float = DANGER
 
 def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESHOLD,
                 reward=None, demos: dict[str, np.ndarray] | None = None,
-                progress: bool = True) -> pd.DataFrame:
+                progress: bool = True, navigation: str = routes.DEFAULT) -> pd.DataFrame:
     """Per run: grade, kept, mean reward per sample, closest approach, collision.
 
     The reward is averaged over the samples that have an action (all but each run's last, the
@@ -449,6 +462,7 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
             (default: the school's hidden ground truth, :func:`shipstudy.school.groundtruth.reward`).
         demos: the demonstrations of this dataset (:func:`load_or_build`), whose per-sample
             features are reused for the runs they hold instead of being computed again.
+        navigation: what the other runs' features are measured against (:func:`run_features`).
 
     Returns:
         DataFrame ``run_id, grade, kept, mean_reward, closest_m, collided, n_samples``.
@@ -463,7 +477,7 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
     for run in tqdm(dataset.runs, desc="run metrics", disable=not progress, leave=False):
         phi = demos["features"][demos["sample_run"] == known[run.run_id]] if run.run_id in known else None
         if phi is None or len(phi) != run.n_samples - 1:  # not held, or demonstrations at Δ > 1
-            phi = run_features(run)[:-1]
+            phi = run_features(run, navigation)[:-1]
         gap = run.others_pos - run.own_pos[:, None, :]
         closest = float(np.hypot(gap[..., 0], gap[..., 1]).min()) if gap.shape[1] else np.inf
         rows.append({"run_id": run.run_id, "grade": table.loc[run.run_id, "grade"],

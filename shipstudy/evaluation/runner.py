@@ -14,6 +14,7 @@ Agents given by name come from :mod:`shipstudy.agents.registry` (imported only w
 
 from __future__ import annotations
 
+import copy
 import zlib
 
 import numpy as np
@@ -50,6 +51,24 @@ def sail_variant(agent, family, index: int, seed: int) -> Episode:
     ``seed``, sailed by ``agent`` in an environment seeded by :func:`env_seed`."""
     family = families.load(family)
     return run_episode(agent, family.variant(index, seed), env_seed(seed, index, family.name))
+
+
+def completed_run(agents, family, seed: int, tries: int = 10) -> tuple[Episode, str, int] | None:
+    """The first variant of ``family`` (``0 .. tries-1``) that one of ``agents`` completes (reached,
+    no collision, never left the channel), the agents tried in order on each variant in turn.
+
+    Returns:
+        ``(episode, agent name, variant index)``, or None when none of them completes any.
+    """
+    from shipstudy.evaluation.metrics import episode_record, success
+
+    family = families.load(family)
+    for agent in agents:
+        for i in range(tries):
+            run = sail_variant(agent, family, i, seed)
+            if success(episode_record(run, i)):
+                return run, agent.name, i
+    return None
 
 
 def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = None,
@@ -89,19 +108,22 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
                  progress: bool = True, workers: int = 1) -> list[dict]:
     """:func:`evaluate` every agent on every family (default: all shipped families).
 
-    An agent given by name is loaded afresh for each family, so that a family's numbers do not
+    An agent given by name is loaded once, here (trained first if missing, ``workers`` at a
+    time), and each family is sailed by a fresh copy of it, so that a family's numbers do not
     depend on which families came before (the shipped agents that draw, bc and expert, take their
     stream from each episode's environment seed, but an agent object passed in may carry state
-    from episode to episode). Missing agents are trained first, here, once (``workers`` at a
-    time); the loads for the families then only read artifacts (an artifact gone stale in the
-    meantime is an error, not a silent retraining).
+    from episode to episode). Loading once matters: a load re-plans the agent's artifact, and for
+    the agents on the selected reward (``irl-dqn``, ``irl-tabular``) that re-runs the reward
+    selection (:func:`shipstudy.irl.sweep.selected_settings`: every candidate fit read again and
+    scored, tens of seconds), which a load per family repeated 16 times in the full comparison.
 
     Args:
         agent_names: agent names (see :func:`load_agent`) or agent objects.
         workers: the (agent, family) evaluations are the tasks of
             :func:`shipstudy.parallel.map_tasks` on that many Dask worker processes (or on the
-            cluster at ``$SHIPSTUDY_SCHEDULER``); the results are the same as with one. With an
-            agent object among the agents, every evaluation runs in this process, in order.
+            cluster at ``$SHIPSTUDY_SCHEDULER``), each sent its agent (tens of kB); the results
+            are the same as with one. With an agent object among the agents, every evaluation
+            runs in this process, in order, with that object itself.
 
     Returns:
         One result per (agent, family), agents outer, in the order given.
@@ -115,16 +137,15 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
         from shipstudy.agents import registry
 
         registry.build_all(named, prof, workers=workers, progress=progress)
-    for a in named:  # (and check every name) here, once, before any worker starts
-        load_agent(a, prof)
-    jobs = [(a, f, episodes, seed, prof) for a in agent_names for f in family_list]
+    loaded = {a: load_agent(a, prof) for a in dict.fromkeys(named)}  # (and check every name) here, once
+    jobs = [(loaded[a], f, episodes, seed, prof, True) if isinstance(a, str) else (a, f, episodes, seed, prof, False)
+            for a in agent_names for f in family_list]
     return parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
                               desc="evaluations", progress=progress,
                               label=lambda job: f"{getattr(job[0], 'name', job[0])} on {job[1].name}")
 
 
-def _evaluate_job(agent, family, episodes, seed, prof) -> dict:
-    """One (agent, family) evaluation; an agent given by name is loaded for it from its artifact."""
-    if isinstance(agent, str):
-        agent = load_agent(agent, prof, train_if_missing=False)
-    return evaluate(agent, family, episodes, seed, prof, progress=False)
+def _evaluate_job(agent, family, episodes, seed, prof, fresh: bool) -> dict:
+    """One (agent, family) evaluation; with ``fresh`` (an agent loaded by name), by a copy of the
+    agent, as if loaded for it alone (in a worker the agent is already a copy, unpickled)."""
+    return evaluate(copy.deepcopy(agent) if fresh else agent, family, episodes, seed, prof, progress=False)

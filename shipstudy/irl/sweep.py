@@ -148,8 +148,14 @@ def select(table: pd.DataFrame, names=None) -> str:
 
 def selected_settings(prof: config.Profile | None = None, workers: int | None = None,
                       progress: bool = False) -> stage.FitSettings:
-    """The settings of the selected reward (its seed 0), fitting the candidates first if needed."""
+    """The settings of the selected reward (its seed 0), fitting the candidates first if needed.
+
+    A profile with a ``reward_selection`` takes that profile's selection (a navigation variant,
+    :func:`shipstudy.config.navigation_variant`, takes its base profile's).
+    """
     prof = prof or config.profile()
+    if prof.reward_selection:
+        return selected_settings(config.profile(prof.reward_selection), workers, progress)
     table, _ = run(prof, candidates(), workers=workers, progress=progress)
     return candidates()[select(table)]
 

@@ -38,6 +38,8 @@ from shipstudy.sim import dynamics
 _RUDDER = states.RUDDER_VALUES.copy()
 _N_RUDDER = len(_RUDDER)
 _DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
+_OPEN_WATER = np.zeros((0, 2))
+"""No channel: the random situations of the sampling design are in open water."""
 """Yaw-rate decay over one step, ``exp(-dt / T)``, computed by NumPy as the foundation does."""
 
 
@@ -109,7 +111,7 @@ def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, ou
     _ships_at_start(i, others, dx, dy, other_speed, pos, vel)
     rudder0 = _RUDDER[rudder_index[i]]
     dest0, dcpa0, max0, s0 = kernels.observe_one(rudder0, 0.0, 0.0, heading[i], own_speed, dx, dy,
-                                                 pos, vel, valid, trace)
+                                                 pos, vel, valid, _OPEN_WATER, trace)
     state_out[i] = s0
     if u[i] >= accept[s0]:  # rejected by the state-based thinning
         next_out[i] = -1
@@ -121,7 +123,7 @@ def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, ou
         x1, y1, heading1, yaw1 = _step_own(x1, y1, heading1, yaw1, rudder1, own_speed)
         _step_ships(dx, dy, other_speed, pos, vel)
     dest1, dcpa1, max1, s1 = kernels.observe_one(rudder1, x1, y1, heading1, own_speed, dx, dy,
-                                                 pos, vel, valid, trace)
+                                                 pos, vel, valid, _OPEN_WATER, trace)
     next_out[i] = s1
     if features_out.shape[0] > 0:
         features_out[i, 0, 0], features_out[i, 0, 1] = rudder0, dest0

@@ -4,7 +4,9 @@
 # was placed: s metres along the route from the centre of the map's west cut (bearing 82.4 deg in
 # the local frame), and metres to starboard (+, south) or port (-, north) of the centre line.
 # The channel is 1200 m wide (600 m either side of the centre line) except where a side basin
-# widens it, 17-23 km along; leaving it ends the episode.
+# widens it, 17-23 km along; leaving it ends the episode. The own ship sails the channel's
+# centreline route (waypoints every km on the line between the map's cut centres, see
+# shipstudy/sim/routes.py), the last waypoint her destination.
 family: rotterdam
 description: >-
   The complete Rotterdam channel run, 40.6 km west to east along the Eurogeul: overtake a
@@ -15,12 +17,13 @@ thesis: "§5.3.2, fig. 5.6: the Rotterdam run"
 expect: [overtaking, overtaking, overtaking, crossing-give-way, crossing-give-way,
          crossing-give-way, crossing-give-way, stationary, stationary, stationary]
 stages: {overtaking a group: [0, 1, 2], crossing a flow: [3, 4, 5, 6], passing stationary ships: [7, 8, 9]}
-episode_fraction: 0.2      # a long run: evaluated on a fifth of the profile's episode count
+episode_fraction: 0.6      # a long run: 30 episodes of the full profile's 50
 base:
   frame: latlon
   channel: {map: eurogeul}
   max_steps: 6000
-  agent: {position: [51.976848, 3.259794], heading: 82.4, speed: 9.26, destination: [52.024984, 3.845804]}
+  agent: {position: [51.976848, 3.259794], heading: 82.4, speed: 9.26, destination: [52.024984, 3.845804],
+          route: {map: eurogeul}}
   vessels:
     - {name: "group 1 (s 1900 m, +180 m)", position: [51.976710, 3.277452], heading: 82.4, speed: 4.5}
     - {name: "group 2 (s 2600 m, +30 m)", position: [51.978899, 3.287249], heading: 82.4, speed: 4.5}

@@ -32,7 +32,7 @@ from shipstudy import artifacts, config
 from shipstudy.errors import InputError
 from shipstudy.school import students as S, teachers as T, traffic, writer
 from shipstudy.school.route import Route, eurogeul
-from shipstudy.sim import dynamics, world as W
+from shipstudy.sim import dynamics, routes, world as W
 
 GENERATOR_VERSION = "1"
 """Version of the dataset's layout (the files and their columns)."""
@@ -68,8 +68,9 @@ class Recording:
     """``(B,)`` whether the run reached its destination line (else it was cut)."""
 
 
-def initial_world(plans: list[traffic.RunPlan]) -> W.World:
-    """One batch world of all runs, the other ships padded to the largest count."""
+def initial_world(plans: list[traffic.RunPlan], route: Route | None = None) -> W.World:
+    """One batch world of all runs, the other ships padded to the largest count; with ``route``,
+    each own ship sails the channel's centreline route to its destination (:mod:`shipstudy.sim.routes`)."""
     n = max((len(p.kinds) for p in plans), default=0)
     B = len(plans)
     pos, heading, speed = np.zeros((B, n, 2)), np.zeros((B, n)), np.zeros((B, n))
@@ -77,13 +78,21 @@ def initial_world(plans: list[traffic.RunPlan]) -> W.World:
     for b, p in enumerate(plans):
         k = len(p.kinds)
         pos[b, :k], heading[b, :k], speed[b, :k], valid[b, :k] = p.pos, p.heading, p.speed, True
+    waypoints = None
+    if route is not None:
+        legs = [routes.centreline_route(route.west, route.east, p.own_pos, p.destination) for p in plans]
+        waypoints = np.full((B, max(len(w) for w in legs), 2), np.nan)
+        for b, w in enumerate(legs):
+            waypoints[b, : len(w)] = w
     return W.make_world(np.array([p.own_pos for p in plans]), [p.own_heading for p in plans],
                         dynamics.OWN_SPEED, np.array([p.destination for p in plans]),
-                        others_pos=pos, others_heading=heading, others_speed=speed, valid=valid)
+                        others_pos=pos, others_heading=heading, others_speed=speed, valid=valid,
+                        route=waypoints)
 
 
 def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
-             rng: np.random.Generator, max_steps: int, progress: bool = True) -> Recording:
+             rng: np.random.Generator, max_steps: int, progress: bool = True,
+             navigation: str = routes.DEFAULT) -> Recording:
     """Sail all runs together until every one has crossed its destination line or ``max_steps``.
 
     Args:
@@ -91,11 +100,14 @@ def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
         route: the channel; rng: the decisions' random stream.
         max_steps: longest run [s].
         progress: show a tqdm bar.
+        navigation: what the students perceive (:mod:`shipstudy.sim.routes`): the centreline
+            route's active waypoint, the channel's edge (the chart's polygon) in their D_CPA traces.
     """
-    world = initial_world(plans)
+    nav = routes.navigation(navigation)
+    world = initial_world(plans, route if nav.routes else None)
     B = world.batch_size
     finish = np.array([p.finish_along for p in plans])
-    helm = S.Helm(skills, rng, route.lane(), world.own_rudder)
+    helm = S.Helm(skills, rng, route.lane(), world.own_rudder, route.polygon if nav.channel_edges else None)
     rows = {k: [] for k in ("own_pos", "own_heading", "own_rudder", "others_pos", "others_heading")}
     last = np.full(B, max_steps)
     done = np.zeros(B, bool)
@@ -144,10 +156,11 @@ def code_fingerprint() -> str:
     return artifacts.source_fingerprint(__name__, root=Path(__file__).resolve().parent.parent)
 
 
-def _params(n_runs: int, seed: int, route_length_m: float | None, max_steps: int | None) -> dict:
+def _params(n_runs: int, seed: int, route_length_m: float | None, max_steps: int | None,
+            navigation: str) -> dict:
     return {"generator": "shipstudy.school", "version": GENERATOR_VERSION, "code": code_fingerprint(),
             "n_runs": int(n_runs), "seed": int(seed), "route_length_m": route_length_m,
-            "max_steps": max_steps}
+            "max_steps": max_steps, "navigation": routes.navigation(navigation).name}
 
 
 def _clear(out_dir: Path) -> None:
@@ -183,7 +196,8 @@ def _write_runs(out_dir: Path, rec: Recording, plans, run_ids, student_ids, grad
 
 
 def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bool = True,
-             route_length_m: float | None = None, max_steps: int | None = None) -> dict:
+             route_length_m: float | None = None, max_steps: int | None = None,
+             navigation: str = routes.DEFAULT) -> dict:
     """Generate the synthetic navigation school into ``out_dir``.
 
     Args:
@@ -195,6 +209,7 @@ def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bo
         route_length_m: own-ship route length [m] (default: the whole channel section, ~41 km);
             a short route makes a small, fast school (tests).
         max_steps: cut runs after this many seconds (default: 1.6 x the straight sailing time).
+        navigation: what the students perceive (:func:`simulate`).
 
     Returns:
         The summary (also recorded in ``school.json``): runs, students, rows, run lengths,
@@ -219,7 +234,7 @@ def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bo
     longest = max(p.finish_along - route.coordinates(p.own_pos)[0] for p in plans)
     limit = max_steps or int(np.ceil(MAX_TIME_FACTOR * longest / dynamics.OWN_SPEED))
     rec = simulate(plans, S.SkillArrays.of(skills), route, np.random.default_rng(ss_helm), limit,
-                   progress)
+                   progress, navigation)
     metrics = [T.run_metrics(rec.own_pos[: rec.last[b] + 1, b], rec.own_rudder[: rec.last[b] + 1, b],
                              rec.others_pos[: rec.last[b] + 1, b, : len(p.kinds)], route.polygon)
                for b, p in enumerate(plans)]
@@ -229,7 +244,7 @@ def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bo
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = _write_runs(out_dir, rec, plans, run_ids, student_ids, grades, progress)
     summary = _summary(rec, rows, student_ids, grades, metrics)
-    manifest = {"params": _params(n_runs, seed, route_length_m, max_steps), "runs": run_ids,
+    manifest = {"params": _params(n_runs, seed, route_length_m, max_steps, navigation), "runs": run_ids,
                 "summary": summary}
     (out_dir / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     return {**summary, "out_dir": str(out_dir)}
@@ -289,11 +304,11 @@ def load_or_build(prof: config.Profile | None = None, out_dir: Path | str | None
     manifest = out_dir / MANIFEST
     if out_dir.is_dir() and any(out_dir.iterdir()) and not manifest.exists():
         return {}, {"params": {}, "meta": {"path": str(out_dir), "synthetic": False, "summary": None}}
-    want = _params(prof.n_runs, prof.seed, None, None)
+    want = _params(prof.n_runs, prof.seed, None, None, prof.navigation)
     if not (manifest.exists() and json.loads(manifest.read_text()).get("params") == want):
         why = "stale (made with other parameters or code)" if manifest.exists() else "missing"
         print(f"generating the navigation school in {out_dir}: dataset {why}")
-        print(summary_text(generate(out_dir, prof.n_runs, prof.seed, progress)))
+        print(summary_text(generate(out_dir, prof.n_runs, prof.seed, progress, navigation=prof.navigation)))
     written = json.loads(manifest.read_text())
     return {}, {"params": written["params"],
                 "meta": {"path": str(out_dir), "synthetic": True, "summary": written.get("summary")}}

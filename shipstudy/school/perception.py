@@ -24,7 +24,7 @@ from shipstudy.geo import heading_vector
 
 
 def predicted_features(own_pos, own_heading, own_speed, destination, group, others_pos,
-                       others_heading, others_speed, valid) -> np.ndarray:
+                       others_heading, others_speed, valid, channel=None) -> np.ndarray:
     """Destination angle, D_CPA and max-D_CPA angle of ``N`` situations sharing other ships.
 
     Args:
@@ -33,6 +33,8 @@ def predicted_features(own_pos, own_heading, own_speed, destination, group, othe
         group: ``(N,)`` int, the row of the other-ship arrays each situation sees.
         others_pos: ``(G, n, 2)`` [m]; others_heading, others_speed: ``(G, n)`` [deg], [m/s].
         valid: ``(G, n)`` bool, False for padding and for ships not noticed.
+        channel: polygon ``(m, 2)`` [m] whose edge enters the D_CPA trace, or None (see
+            :mod:`shipstudy.features`).
 
     Returns:
         ``(N, 3)``: destination angle [deg], D_CPA [m], max-D_CPA angle [deg]:
@@ -46,5 +48,5 @@ def predicted_features(own_pos, own_heading, own_speed, destination, group, othe
         np.ascontiguousarray(destination, float), np.ascontiguousarray(group, np.int64),
         np.ascontiguousarray(others_pos, float),
         np.ascontiguousarray(heading_vector(others_heading, others_speed), float),
-        np.ascontiguousarray(valid, np.bool_), out)
+        np.ascontiguousarray(valid, np.bool_), kernels.channel_array(channel), out)
     return out[:, 1:]

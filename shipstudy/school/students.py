@@ -205,14 +205,17 @@ def channel_penalty(points: np.ndarray, polygon: np.ndarray | None) -> np.ndarra
 
 
 def scores(world: W.World, skills: SkillArrays, channel: np.ndarray | None,
-           misjudge: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+           misjudge: np.ndarray, perceived: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Score of every candidate command for every student, and the danger each one sees.
 
     Args:
-        world: the ``B`` current situations.
+        world: the ``B`` current situations (the destination angle is measured to each one's
+            active waypoint, ``world.destination``).
         skills: the students' skills ``(B,)``.
-        channel: channel polygon ``(m, 2)`` [m] or None.
+        channel: channel polygon ``(m, 2)`` [m] of the channel penalty, or None.
         misjudge: ``(B,)`` standard normal draws of this decision's D_CPA misjudgement.
+        perceived: channel polygon ``(m, 2)`` [m] whose edge enters the predicted D_CPA traces
+            (the features the demonstrations and the agents see, :mod:`shipstudy.features`), or None.
 
     Returns:
         ``(score (B, C), danger (B,))``: the mean predicted reward of each candidate, and the
@@ -236,7 +239,7 @@ def scores(world: W.World, skills: SkillArrays, channel: np.ndarray | None,
         pos.reshape(-1, 2), heading.reshape(-1), np.repeat(world.own_speed, C * E),
         np.repeat(world.destination, C * E, axis=0), group.reshape(-1),
         o_pos.reshape(B * E, n, 2), o_heading.reshape(B * E, n), o_speed.reshape(B * E, n),
-        np.repeat(noticed, E, axis=0),
+        np.repeat(noticed, E, axis=0), perceived,
     ).reshape(B, C, E, 3)
     dcpa = feats[..., 1] * np.exp(skills.dcpa_bias + skills.dcpa_noise * misjudge)[:, None, None]
     value = groundtruth.reward(rudder, feats[..., 0], dcpa, feats[..., 2])
@@ -262,13 +265,15 @@ class Helm:
     Args:
         skills: the students' skills ``(B,)``.
         rng: random stream of the decisions (softmax draws and distance misjudgements).
-        channel: channel polygon ``(m, 2)`` [m] or None.
+        channel: channel polygon ``(m, 2)`` [m] of the channel penalty, or None.
         rudder: initial rudder ``(B,)`` [deg], also the initial command.
+        perceived: channel polygon whose edge the students see in their D_CPA traces, or None
+            (:func:`scores`).
     """
 
     def __init__(self, skills: SkillArrays, rng: np.random.Generator, channel: np.ndarray | None,
-                 rudder: np.ndarray):
-        self.skills, self.rng, self.channel = skills, rng, channel
+                 rudder: np.ndarray, perceived: np.ndarray | None = None):
+        self.skills, self.rng, self.channel, self.perceived = skills, rng, channel, perceived
         self.rudder = np.asarray(rudder, float).copy()
         self.command = self.rudder.copy()
         self.delay = skills.reaction_delay_s.astype(int)
@@ -283,7 +288,7 @@ class Helm:
         skills = self.skills.take(active)
         u, slip = self.rng.random((2, len(active)))
         misjudge = self.rng.standard_normal(len(active))
-        score, danger = scores(world, skills, self.channel, misjudge)
+        score, danger = scores(world, skills, self.channel, misjudge, self.perceived)
         best = choose(score, skills.temperature, u)
         start = (slip < skills.side_error * danger) & (self.confused_until[active] < self.t)
         self.confused_until[active[start]] = self.t + CONFUSION_S
@@ -308,7 +313,8 @@ class StudentController:
     """A student at the helm of the gymnasium environment (for the "expert" agent).
 
     ``control(env)`` reads ``env.unwrapped.world`` (and the scenario's channel) and returns the
-    rudder angle [deg] to pass to ``env.unwrapped.step_rudder``. A new episode (step 0) resets it.
+    rudder angle [deg] to pass to ``env.unwrapped.step_rudder``; the student perceives what the
+    environment's ``navigation`` says (the active waypoint, the channel's edge). A new episode (step 0) resets it.
 
     Args:
         skill: the student's skill (default :func:`best_student_skill`).
@@ -329,7 +335,8 @@ class StudentController:
         """The rudder [deg] for the environment's next step."""
         u = env.unwrapped
         if self.helm is None or u.steps == 0 or u.steps <= self._last_step:
+            edges = u.scenario.channel if u.navigation.channel_edges else None
             self.helm = Helm(SkillArrays.of([self.skill]), self.rng, u.scenario.channel,
-                             u.world.own_rudder)
+                             u.world.own_rudder, edges)
         self._last_step = u.steps
         return float(self.helm.step(u.steps, u.world)[0])

@@ -10,7 +10,7 @@ from gymnasium import spaces
 
 from shipstudy import states
 from shipstudy.geo import points_in_polygon
-from shipstudy.sim import dynamics, render as _render, world as W
+from shipstudy.sim import dynamics, render as _render, routes, world as W
 from shipstudy.sim.rewards import EventReward
 from shipstudy.sim.scenario import Scenario, load, random_encounter
 
@@ -33,6 +33,12 @@ class ShipNavigationEnv(gym.Env):
     | 2     | D_CPA             | m    | 0 ... 4200   |                    |
     | 3     | max-D_CPA angle   | deg  | -20 ... 20   | + to starboard     |
 
+    ``navigation`` (:mod:`shipstudy.sim.routes`) says what they are measured against: under
+    ``"channel"`` (the default) the destination angle is measured to the active waypoint of the
+    scenario's route and the channel's edge enters the D_CPA trace (:mod:`shipstudy.features`);
+    under ``"thesis"`` to the destination, in a trace of ships alone; ``"routes"`` is the first
+    without the second. Outside a channel and without a route all three are the same.
+
     ## Action Space
     ``Discrete(3)``: 0 = rudder one window to port, 1 = keep, 2 = one window to starboard, over
     the seven rudder windows -27, -15, -6, 0, 6, 15, 27 deg (instant transitions between them).
@@ -52,18 +58,21 @@ class ShipNavigationEnv(gym.Env):
     (:func:`~shipstudy.sim.scenario.random_encounter`).
 
     ## Episode End
-    Terminated on arrival (within 250 m of the destination), on collision (another ship within
-    150 m) or on leaving the channel polygon (a collision, as in the thesis). Truncated after the
+    Terminated on arrival (within 250 m of the destination, the route's last waypoint), on collision
+    (another ship within 150 m) or on leaving the channel polygon (a collision, as in the thesis). Truncated after the
     scenario's ``max_steps``; registration also sets ``max_episode_steps``.
 
     ## Arguments
-    ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array")``
+    ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array",
+    navigation="channel")``; ``info["waypoint"]`` is the index of the active waypoint (1: the
+    route's first).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, scenario=None, reward: Callable[[np.ndarray, dict], dict] | None = None,
-                 render_mode: str | None = None, n_vessels: int | None = None):
+                 render_mode: str | None = None, n_vessels: int | None = None,
+                 navigation: str | routes.Navigation = routes.DEFAULT):
         self.observation_space = spaces.Box(
             low=np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32),
             high=np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32),
@@ -76,6 +85,7 @@ class ShipNavigationEnv(gym.Env):
         self.default_scenario = None if scenario is None else load(scenario)
         self.reward_fn = reward if reward is not None else EventReward()
         self.n_vessels = n_vessels
+        self.navigation = routes.navigation(navigation)
         self.scenario: Scenario | None = None
         self.world: W.World | None = None
 
@@ -95,11 +105,13 @@ class ShipNavigationEnv(gym.Env):
             others_dest=[v.destination if v.destination is not None else [np.nan, np.nan]
                          for v in sc.vessels] or None,
             own_rudder=states.RUDDER_VALUES[self.rudder_index],
+            route=sc.route if (self.navigation.routes and sc.route is not None) else None,
         )
         self.steps = 0
         self._tracks = [(self.world.own_pos[0].copy(), self.world.others_pos[0].copy())]
         obs = self._observation()
-        return obs, {"state": int(states.encode_observation(obs)), "scenario": sc.name}
+        return obs, {"state": int(states.encode_observation(obs)), "scenario": sc.name,
+                     "waypoint": int(self.world.active[0])}
 
     def step(self, action):
         if self.world is None:
@@ -131,7 +143,8 @@ class ShipNavigationEnv(gym.Env):
         terminated = bool(events["arrived"] or events["collided"] or events["left_channel"])
         truncated = bool(self.steps >= self.scenario.max_steps and not terminated)
         info = {"reward_components": components, "state": int(states.encode_observation(obs)),
-                "min_distance": float(W.closest_distance(self.world)[0]), "step": self.steps, **events}
+                "min_distance": float(W.closest_distance(self.world)[0]), "step": self.steps,
+                "waypoint": int(self.world.active[0]), **events}
         return obs, float(sum(components.values())), terminated, truncated, info
 
     def render(self):
@@ -152,7 +165,8 @@ class ShipNavigationEnv(gym.Env):
                 "left_channel": left}
 
     def _observation(self) -> np.ndarray:
-        obs = W.observe(self.world)[0]
+        edges = self.scenario.channel if self.navigation.channel_edges else None
+        obs = W.observe(self.world, edges)[0]
         return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
 
     def draw(self, ax=None, scale: float = 3.0):
@@ -164,7 +178,7 @@ class ShipNavigationEnv(gym.Env):
         own = np.array([t[0] for t in self._tracks])
         others = np.array([t[1] for t in self._tracks])
         _render.draw(ax, own, self.world.own_heading[0], others, self.world.others_heading[0],
-                     self.world.destination[0], self.scenario.channel, scale,
+                     W.final_destination(self.world)[0], self.scenario.channel, scale,
                      f"{self.scenario.name}: t = {self.steps} s")
         return fig
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from shipstudy.geo import bearing
-from shipstudy.sim import dynamics
+from shipstudy.sim import dynamics, routes, world as W
 from shipstudy.sim.env import ShipNavigationEnv
 
 
@@ -179,7 +179,7 @@ def _track(moments: list[tuple], base: ShipNavigationEnv) -> Track:
     return Track(np.array(cols[0]), np.array(cols[1]), np.array(cols[2]), np.array(cols[3]),
                  np.array(cols[4]).reshape(T, n, 2), np.array(cols[5]).reshape(T, n),
                  np.array(cols[6]).reshape(T, n), base.world.valid[0].copy(),
-                 base.world.destination[0].copy(), base.scenario.channel, dynamics.DT)
+                 W.final_destination(base.world)[0].copy(), base.scenario.channel, dynamics.DT)
 
 
 def run_episode(agent, scenario=None, seed: int = 0, env=None) -> Episode:
@@ -190,13 +190,14 @@ def run_episode(agent, scenario=None, seed: int = 0, env=None) -> Episode:
         scenario: a :class:`~shipstudy.sim.scenario.Scenario`, a scenario mapping or YAML path;
             None: the environment's own (its default scenario, else a random encounter).
         seed: seeds ``env.reset`` (and so :func:`episode_rng`).
-        env: the environment to sail in (a fresh :class:`ShipNavigationEnv` by default; a
-            gymnasium-wrapped one will do); it is left at the episode's end, for drawing.
+        env: the environment to sail in (by default a fresh :class:`ShipNavigationEnv` under the
+            agent's ``navigation``, :mod:`shipstudy.sim.routes`; a gymnasium-wrapped one will do);
+            it is left at the episode's end, for drawing.
 
     Returns:
         The :class:`Episode`.
     """
-    env = ShipNavigationEnv() if env is None else env
+    env = ShipNavigationEnv(navigation=getattr(agent, "navigation", routes.DEFAULT)) if env is None else env
     base = env.unwrapped
     obs, _ = env.reset(seed=seed, options=None if scenario is None else {"scenario": scenario})
     agent.reset(env)

@@ -8,8 +8,11 @@ A map file ``shipstudy/maps/NAME.yaml`` holds::
     name: eurogeul
     source: where the outline comes from (chart, feature name, simplification)
     polygon: [[lat, lon], ...]        # WGS84 degrees, in order
+    route: {west: [lat, lon], east: [lat, lon]}   # optional: centres of the channel's end cuts
 
-:func:`channel_polygon` returns it in the local frame (see :mod:`shipstudy.geo`).
+:func:`channel_polygon` returns the polygon in the local frame (see :mod:`shipstudy.geo`),
+:func:`centreline` the two centres, the line a channel's centreline route runs on
+(:func:`shipstudy.sim.routes.centreline_route`).
 """
 
 from __future__ import annotations
@@ -40,3 +43,17 @@ def channel_polygon(name: str) -> np.ndarray:
     latlon = np.asarray(load_map(name)["polygon"], float)
     x, y = geo.to_local(latlon[:, 0], latlon[:, 1])
     return np.stack([x, y], axis=-1)
+
+
+def centreline(name: str) -> tuple[np.ndarray, np.ndarray]:
+    """The centres ``(2,)`` [m, local frame] of the map's west and east cuts (its ``route``).
+
+    Raises:
+        FileNotFoundError: no such map; KeyError: the map has no ``route``.
+    """
+    record = load_map(name)
+    if "route" not in record:
+        raise KeyError(f"map {name!r} has no 'route' (centres of its end cuts)")
+    ends = np.asarray([record["route"]["west"], record["route"]["east"]], float)
+    x, y = geo.to_local(ends[:, 0], ends[:, 1])
+    return np.array([x[0], y[0]]), np.array([x[1], y[1]])

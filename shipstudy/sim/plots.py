@@ -121,7 +121,7 @@ def plot_run(run, ax=None, channel=None, marks_every_s: float = 300.0, scale: fl
     return fig
 
 
-def plot_dcpa_situation(run, index: int):
+def plot_dcpa_situation(run, index: int, channel=None):
     """A situation of a run and its D_CPA trace with the chosen max-D_CPA angle (thesis fig. 3.8).
 
     Left: the ships at sample ``index``, their straight-line tracks up to the closest approach of
@@ -134,11 +134,14 @@ def plot_dcpa_situation(run, index: int):
             ``own["heading_deg"]``, ``own["speed_ms"]``, ``others_pos``, ``others_course``,
             ``others_speed``, ``valid``, ``run_id``, ``time``).
         index: the sample drawn, a row of ``run.own``.
+        channel: a channel polygon ``(m, 2)`` [m] whose edge enters the trace (the study's
+            navigation, :mod:`shipstudy.features`), drawn on the left; the ships-only trace is then
+            drawn beside it, dashed. None: the thesis's trace.
     """
     own_pos, heading = run.own_pos[index], float(run.own["heading_deg"].iloc[index])
     speed = float(run.own["speed_ms"].iloc[index])
     others = (run.others_pos[index], run.others_course[index], run.others_speed[index])
-    angles, trace = features.dcpa_trace(own_pos, heading, speed, *others, run.valid[index])
+    angles, trace = features.dcpa_trace(own_pos, heading, speed, *others, run.valid[index], channel=channel)
     chosen = features.max_dcpa_angle(angles, trace)
     d, tcpa = features.cpa(own_pos, heading, speed, *others)
     d = np.where((tcpa >= 0) & (tcpa <= features.TCPA_HORIZON), d, np.inf)
@@ -146,8 +149,17 @@ def plot_dcpa_situation(run, index: int):
     horizon = max(300.0, float(tcpa[danger])) if danger is not None else 600.0
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5), dpi=DPI)
     _draw_situation(left, own_pos, heading, speed, others, angles, chosen, horizon, danger)
+    if channel is not None:
+        ring = np.vstack([channel, channel[:1]])
+        view = left.axis()
+        left.plot(*ring.T / KM, color="0.35", lw=1.2, label="channel edge")
+        left.axis(view)
+        left.legend(fontsize=8, loc="best")
+        _, ships_only = features.dcpa_trace(own_pos, heading, speed, *others, run.valid[index])
+        right.plot(angles, ships_only, "--", color="0.5", lw=1, label="ships alone")
     left.set_title(f"{run.run_id} at t = {run.time[index]:.0f} s (tracks: next {horizon / 60:.0f} min)")
-    right.plot(angles, trace, "o-", ms=3, color=OWN_COLOUR)
+    name = "D_CPA trace" + (" (ships and edge)" if channel is not None else "")
+    right.plot(angles, trace, "o-", ms=3, color=OWN_COLOUR, label=name)
     right.axvline(chosen, color="green", lw=2, label=f"max-D_CPA angle {chosen:+g} deg")
     right.axhline(features.MAX_DCPA_SHARE * trace.max(), color="gray", ls=":", lw=1,
                   label=f"{features.MAX_DCPA_SHARE:g} x highest D_CPA")

@@ -13,7 +13,16 @@ A scenario in the local frame (metres, x east, y north; headings in degrees cloc
     max_steps: 3000
 
 ``rudder`` (agent) and ``destination`` (vessels) are optional; a vessel with a destination
-steers straight at it (its heading may then be left out). Loading validates everything before
+steers straight at it (its heading may then be left out). The agent may sail a **route**::
+
+    agent: {position: [x, y], heading: 82, speed: 9.26, route: [[x, y], ..., [x, y]]}
+    agent: {position: [x, y], heading: 82, speed: 9.26, destination: [x, y], route: {map: eurogeul}}
+
+a list of waypoints whose last one is the destination (``destination`` may then be left out; if
+given it must be the last waypoint), or ``{map: NAME}``: the map's centreline route from ahead of
+the start to ``destination`` (:func:`shipstudy.sim.routes.centreline_route`). With a channel,
+every waypoint must lie inside it. The switch rule is :mod:`shipstudy.sim.routes`'s. Files
+without a route read as before (the destination alone). Loading validates everything before
 any use: an unknown key, a missing field or a wrong type raises :class:`ScenarioError` naming
 the file and the key.
 """
@@ -29,7 +38,7 @@ import yaml
 
 from shipstudy import geo
 from shipstudy.errors import InputError
-from shipstudy.sim import dynamics
+from shipstudy.sim import dynamics, routes
 
 
 class ScenarioError(InputError):
@@ -59,6 +68,8 @@ class Scenario:
     """Optional channel polygon ``(n, 2)`` [m]; leaving it ends the episode."""
     rudder: float = 0.0
     """Initial rudder of the agent [deg]."""
+    route: np.ndarray | None = None
+    """The agent's waypoints ``(k, 2)`` [m], the last one its destination, or None (the destination alone)."""
     name: str = "scenario"
     source: str = "<dict>"
     extra: dict = field(default_factory=dict)
@@ -67,7 +78,7 @@ class Scenario:
 _TOP = {"name": str, "description": str, "frame": str, "agent": dict, "vessels": list,
         "channel": (list, dict), "max_steps": int, "family": str, "tags": list}
 _AGENT = {"position": list, "heading": (int, float), "speed": (int, float),
-          "destination": list, "rudder": (int, float)}
+          "destination": list, "rudder": (int, float), "route": (list, dict)}
 _VESSEL = {"position": list, "heading": (int, float), "speed": (int, float), "destination": list,
            "name": str, "id": (str, int)}
 _TYPE_NAMES = {dict: "a mapping", list: "a list", str: "a string", int: "an integer"}
@@ -108,7 +119,9 @@ def _point(value, where: str, source: str, frame: str) -> np.ndarray:
 
 
 def _vessel(obj: dict, where: str, source: str, frame: str, schema: dict, agent: bool) -> Vessel:
-    required = {"position", "speed", "destination", "heading"} if agent else {"position", "speed"}
+    required = {"position", "speed", "heading"} if agent else {"position", "speed"}
+    if agent and not isinstance(obj.get("route"), list):
+        required.add("destination")
     if not agent and "destination" not in obj:
         required.add("heading")
     _check_keys(obj, schema, required, where, source)
@@ -121,6 +134,34 @@ def _vessel(obj: dict, where: str, source: str, frame: str, schema: dict, agent:
     if obj["speed"] < 0:
         raise ScenarioError(f"{source}: {where}'speed' must be >= 0, got {obj['speed']!r}")
     return Vessel(pos, float(heading) % 360.0, float(obj["speed"]), dest)
+
+
+def _route(obj: dict, agent: Vessel, channel: np.ndarray | None, source: str, frame: str) -> np.ndarray | None:
+    """The agent's route (the last point its destination), checked; sets ``agent.destination``."""
+    value = obj.get("route")
+    if value is None:
+        return None
+    where = "agent.'route'"
+    if isinstance(value, dict):
+        if set(value) != {"map"} or not isinstance(value["map"], str):
+            raise ScenarioError(f"{source}: {where} as a mapping must be {{map: NAME}}, got {value!r}")
+        from shipstudy.sim import maps
+
+        try:
+            west, east = maps.centreline(value["map"])
+        except (FileNotFoundError, KeyError) as err:
+            raise ScenarioError(f"{source}: {where}: {err}") from None
+        pts = routes.centreline_route(west, east, agent.position, agent.destination)
+    else:
+        if len(value) < 1:
+            raise ScenarioError(f"{source}: {where} needs at least one point [x, y], got none")
+        pts = np.array([_point(p, f"{where}[{i}]", source, frame) for i, p in enumerate(value)])
+    pts = routes.check_route(pts, where, source, channel)
+    if agent.destination is not None and np.hypot(*(agent.destination - pts[-1])) > 1.0:
+        raise ScenarioError(f"{source}: agent.'destination' must be the route's last point (or be left "
+                            f"out), but they are {np.hypot(*(agent.destination - pts[-1])):.0f} m apart")
+    agent.destination = pts[-1].copy()
+    return pts
 
 
 def _channel(value, source: str, frame: str) -> np.ndarray:
@@ -154,17 +195,20 @@ def parse(obj: Any, source: str = "<dict>") -> Scenario:
     if obj["max_steps"] <= 0:
         raise ScenarioError(f"{source}: 'max_steps' must be positive, got {obj['max_steps']!r}")
     agent = _vessel(obj["agent"], "agent.", source, frame, _AGENT, agent=True)
+    if isinstance(obj["agent"].get("route"), dict) and "destination" not in obj["agent"]:
+        raise ScenarioError(f"{source}: agent.'route' {{map: ...}} needs agent.'destination'")
     vessels = []
     for i, v in enumerate(obj["vessels"]):
         if not isinstance(v, dict):
             raise ScenarioError(f"{source}: vessels[{i}] must be a mapping, got {v!r}")
         vessels.append(_vessel(v, f"vessels[{i}].", source, frame, _VESSEL, agent=False))
     channel = _channel(obj["channel"], source, frame) if "channel" in obj else None
+    route = _route(obj["agent"], agent, channel, source, frame)
     rudder = float(obj["agent"].get("rudder", 0.0))
     if abs(rudder) > dynamics.RUDDER_LIMIT:
         raise ScenarioError(f"{source}: agent.'rudder' must be within ±{dynamics.RUDDER_LIMIT:g} deg")
     extra = {k: obj[k] for k in ("description", "family", "tags") if k in obj}
-    return Scenario(agent, vessels, int(obj["max_steps"]), channel, rudder,
+    return Scenario(agent, vessels, int(obj["max_steps"]), channel, rudder, route,
                     obj.get("name", Path(source).stem if source != "<dict>" else "scenario"),
                     source, extra)
 
@@ -206,4 +250,4 @@ def random_encounter(rng: np.random.Generator, n_vessels: int | None = None,
         pos = rng.uniform(-half_width, half_width, 2)
         vessels.append(Vessel(pos, float(geo.bearing(*(dest - pos))), dynamics.OTHER_SPEED, dest.copy()))
     steps = int(3 * 2 * half_width / dynamics.OWN_SPEED)
-    return Scenario(agent, vessels, steps, None, 0.0, "random-encounter", "<random>")
+    return Scenario(agent, vessels, steps, None, 0.0, None, "random-encounter", "<random>")

@@ -14,7 +14,7 @@ import numpy as np
 
 from shipstudy import features
 from shipstudy.geo import bearing, heading_vector, wrap_heading
-from shipstudy.sim import dynamics
+from shipstudy.sim import dynamics, routes
 
 
 @dataclass
@@ -32,7 +32,8 @@ class World:
     own_speed: np.ndarray
     """Own-ship speeds ``(B,)`` [m/s]."""
     destination: np.ndarray
-    """Own-ship destinations ``(B, 2)`` [m]."""
+    """Own-ship destinations ``(B, 2)`` [m]: the active waypoint of each route (the last one is the
+    destination proper), which the destination angle is measured to."""
     others_pos: np.ndarray
     """Other ships' positions ``(B, n, 2)`` [m]."""
     others_heading: np.ndarray
@@ -43,6 +44,11 @@ class World:
     """Other ships' destinations ``(B, n, 2)`` [m]; NaN where a ship has none."""
     valid: np.ndarray
     """Which of the ``n`` slots hold a ship ``(B, n)`` (False: padding, ignored everywhere)."""
+    waypoints: np.ndarray
+    """Each own ship's start then route ``(B, m, 2)`` [m], NaN-padded (:mod:`shipstudy.sim.routes`);
+    a ship without a route has its start and its destination."""
+    active: np.ndarray
+    """Index into ``waypoints`` of each ship's active waypoint ``(B,)`` (``>= 1``)."""
 
     @property
     def batch_size(self) -> int:
@@ -58,8 +64,13 @@ class World:
 
 def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, others_heading=None,
                others_speed=None, others_dest=None, own_rudder=0.0, own_yaw_rate=None,
-               valid=None) -> World:
-    """A world from arrays, broadcasting scalars; the yaw rate defaults to the rudder's steady rate."""
+               valid=None, route=None) -> World:
+    """A world from arrays, broadcasting scalars; the yaw rate defaults to the rudder's steady rate.
+
+    ``route``: ``(B, k, 2)`` or ``(k, 2)`` [m] waypoints ending at the destination, NaN-padded
+    (default: the destination alone). The switch rule is applied at the start position, so a
+    ship that starts past a waypoint's switch line is bound for the next one.
+    """
     own_pos = np.atleast_2d(np.asarray(own_pos, float))
     B = own_pos.shape[0]
     vec = lambda x: np.broadcast_to(np.asarray(x, float), (B,)).copy()  # noqa: E731
@@ -69,20 +80,42 @@ def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, ot
     n = others_pos.shape[1]
     mat = lambda x: np.broadcast_to(np.asarray(x, float), (B, n)).copy()  # noqa: E731
     rudder = vec(own_rudder)
+    final = np.broadcast_to(np.asarray(destination, float), (B, 2))
+    route = final[:, None, :] if route is None else np.broadcast_to(
+        np.asarray(route, float).reshape(-1, 2) if np.ndim(route) == 2 else np.asarray(route, float),
+        (B,) + np.shape(route)[-2:])
+    waypoints = np.concatenate([own_pos[:, None, :], route], axis=1)
+    active = routes.advance(waypoints, np.ones(B, int), own_pos)
     return World(
         own_pos=own_pos.copy(),
         own_heading=vec(own_heading),
         own_yaw_rate=dynamics.NOMOTO_K * rudder if own_yaw_rate is None else vec(own_yaw_rate),
         own_rudder=rudder,
         own_speed=vec(own_speed),
-        destination=np.broadcast_to(np.asarray(destination, float), (B, 2)).copy(),
+        destination=waypoints[np.arange(B), active].copy(),
         others_pos=others_pos.copy(),
         others_heading=mat(0.0 if others_heading is None else others_heading),
         others_speed=mat(0.0 if others_speed is None else others_speed),
         others_dest=(np.full((B, n, 2), np.nan) if others_dest is None
                      else np.broadcast_to(np.asarray(others_dest, float), (B, n, 2)).copy()),
         valid=np.ones((B, n), bool) if valid is None else np.broadcast_to(valid, (B, n)).copy(),
+        waypoints=waypoints,
+        active=active,
     )
+
+
+def set_route(world: World, i: int, route) -> None:
+    """Put situation ``i`` on ``route`` ``(k, 2)`` [m] from its position now (in place; the padding
+    of ``world.waypoints`` widens when the route is longer than any before)."""
+    route = np.asarray(route, float).reshape(-1, 2)
+    grow = len(route) + 1 - world.waypoints.shape[1]
+    if grow > 0:
+        pad = np.full((world.batch_size, grow, 2), np.nan)
+        world.waypoints = np.concatenate([world.waypoints, pad], axis=1)
+    world.waypoints[i] = np.nan
+    world.waypoints[i, : len(route) + 1] = routes.with_start(world.own_pos[i], route)
+    world.active[i] = routes.advance(world.waypoints[i: i + 1], np.ones(1, int), world.own_pos[i][None])[0]
+    world.destination[i] = world.waypoints[i, world.active[i]]
 
 
 def step(world: World, rudder, dt: float = dynamics.DT) -> World:
@@ -110,9 +143,12 @@ def step(world: World, rudder, dt: float = dynamics.DT) -> World:
     o_speed = np.where(arriving, 0.0, world.others_speed)
     moved = world.others_pos + heading_vector(o_heading, o_speed) * dt
     o_pos = np.where(arriving[..., None], world.others_dest, moved)
+    active = routes.advance(world.waypoints, world.active, own_pos)
     return replace(
         world,
         own_pos=own_pos,
+        active=active,
+        destination=world.waypoints[np.arange(world.batch_size), active],
         own_heading=wrap_heading(heading),
         own_yaw_rate=yaw_rate,
         own_rudder=rudder.copy(),
@@ -122,11 +158,19 @@ def step(world: World, rudder, dt: float = dynamics.DT) -> World:
     )
 
 
-def observe(world: World) -> np.ndarray:
-    """The four features ``(B, 4)`` of every situation (see :func:`shipstudy.features.observe`)."""
+def observe(world: World, channel: np.ndarray | None = None) -> np.ndarray:
+    """The four features ``(B, 4)`` of every situation (see :func:`shipstudy.features.observe`), the
+    destination angle to the active waypoint; ``channel``: a polygon ``(m, 2)`` [m] whose edge enters
+    every situation's D_CPA trace, or None."""
     return features.observe(world.own_rudder, world.own_pos, world.own_heading, world.own_speed,
                             world.destination, world.others_pos, world.others_heading,
-                            world.others_speed, world.valid)
+                            world.others_speed, world.valid, channel)
+
+
+def final_destination(world: World) -> np.ndarray:
+    """The last waypoint of each route ``(B, 2)`` [m]: the destination proper."""
+    last = np.sum(~np.isnan(world.waypoints[..., 0]), axis=1) - 1
+    return world.waypoints[np.arange(world.batch_size), last]
 
 
 def closest_distance(world: World) -> np.ndarray:
@@ -142,6 +186,8 @@ def collided(world: World, distance: float = dynamics.COLLISION_DISTANCE) -> np.
 
 
 def arrived(world: World, radius: float = dynamics.ARRIVAL_RADIUS) -> np.ndarray:
-    """Whether the own ship is within ``radius`` [m] of its destination ``(B,)``."""
+    """Whether the own ship is within ``radius`` [m] of its destination ``(B,)`` (the last waypoint,
+    once it is the active one)."""
     delta = world.destination - world.own_pos
-    return np.hypot(delta[:, 0], delta[:, 1]) < radius
+    on_last = world.active == np.sum(~np.isnan(world.waypoints[..., 0]), axis=1) - 1
+    return on_last & (np.hypot(delta[:, 0], delta[:, 1]) < radius)
