@@ -5,7 +5,9 @@ Commands (each lives in its stage's command-line module, which provides ``add_ar
 * ``generate-data``: write the synthetic navigation school's CSV logs (:mod:`shipstudy.school`);
 * ``validate``: check a folder of logs and print a summary (:mod:`shipstudy.demos.validate`);
 * ``train``: train an agent by name (:mod:`shipstudy.agents.cli`);
-* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.cli`).
+* ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.cli`);
+* ``ais-encounters``: write the real close-quarters situations of an AIS file as a scenario family
+  (:mod:`shipstudy.evaluation.real_encounters`).
 
 Bad input (:class:`shipstudy.errors.InputError`) prints one line and exits with status 2.
 """
@@ -23,6 +25,7 @@ COMMANDS = {
     "validate": ("shipstudy.demos.validate", "validate a folder of logs and print a summary"),
     "train": ("shipstudy.agents.cli", "train an agent by name"),
     "evaluate": ("shipstudy.evaluation.cli", "evaluate an agent on scenarios"),
+    "ais-encounters": ("shipstudy.evaluation.real_encounters", "write an AIS file's encounters as a scenario family"),
 }
 
 

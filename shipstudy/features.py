@@ -10,11 +10,12 @@
 edge enters the D_CPA trace as an obstacle: on each relative heading of the trace, the value is
 the smaller of the ships' D_CPA and the **run to the edge**, the distance the ship would sail on
 that heading before leaving the channel polygon (:func:`edge_run`, ``DCPA_CAP`` at most; outside
-the channel, 0 on a heading that does not lead back in). A heading that leaves the channel within a minute (556 m at 9.26 m/s) thus
-reads as a pass at that range, one that leaves within 16 s as a collision (150 m); a heading
-along the channel reads as open water. So the D_CPA feature (the trace at relative heading 0)
-warns of an edge ahead as of a ship, and the max-D_CPA angle points to a heading that is safe
-from both. With no channel (``channel=None``) every feature is the thesis's, unchanged.
+the channel, 0 on a heading that does not lead back in). A heading that leaves the channel
+within a minute (556 m at 9.26 m/s) thus reads as a pass at that range, one that leaves within
+16 s as a collision (150 m); a heading along the channel reads as open water. So the D_CPA
+feature (the trace at relative heading 0) warns of an edge ahead as of a ship, and the max-D_CPA
+angle points to a heading that is safe from both. With no channel (``channel=None``) every
+feature is the thesis's, unchanged.
 
 Positions are ``(..., 2)`` in the local frame [m], headings in degrees clockwise from north,
 speeds in m/s, relative angles positive to starboard (see :mod:`shipstudy.geo`). Every function

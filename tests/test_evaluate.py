@@ -137,7 +137,11 @@ def test_bootstrap_interval_is_seeded_and_near_the_normal_one():
 
 # --- scenario families ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", families.names())
+DRAWN = [n for n in families.names() if not families.load(n).cases]
+"""The shipped families whose variants are drawn (families of fixed cases: test_real_encounters.py)."""
+
+
+@pytest.mark.parametrize("name", DRAWN)
 def test_family_loads_and_its_variants_are_deterministic(name):
     fam = families.load(name)
     first, again = fam.sample(4, seed=7), families.load(name).sample(4, seed=7)
@@ -151,7 +155,7 @@ def test_family_loads_and_its_variants_are_deterministic(name):
     assert any(moved), "another seed should give another variant"
 
 
-@pytest.mark.parametrize("name", families.names())
+@pytest.mark.parametrize("name", DRAWN)
 def test_family_variants_hold_the_encounters_they_promise(name):
     fam = families.load(name)
     assert fam.expect is not None and len(fam.expect) == len(fam.base.vessels)

@@ -152,6 +152,9 @@ class ShipVecEnv:
 
     def start(self, i: int, sc: Scenario) -> None:
         """Put environment ``i`` at the start of scenario ``sc`` (as the gym env's ``reset``)."""
+        if any(v.track is not None for v in sc.vessels):
+            raise ValueError(f"scenario {sc.name!r} replays recorded vessels; the batched environment "
+                             "moves other ships on straight lines only (use the gymnasium environment)")
         if len(sc.vessels) > self.n_slots:
             raise ValueError(f"scenario {sc.name!r} has {len(sc.vessels)} vessels, more than "
                              f"n_slots={self.n_slots}")
@@ -177,6 +180,7 @@ class ShipVecEnv:
             if v.destination is not None:
                 w.others_dest[i, j] = v.destination
         self.steps[i] = 0
+        w.clock[i] = 0
         self.returns[i] = 0.0
         self.max_steps[i] = sc.max_steps
         self.channels[i] = sc.channel

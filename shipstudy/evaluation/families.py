@@ -46,6 +46,16 @@ given a ``destination`` steers for it whatever ``turn`` did to her initial headi
 straight-line closest approach between own ship and any vessel, at the start, is below ``D``
 metres, so that every variant holds a risk of collision.
 
+A family may instead be a list of fixed **cases** (real encounters,
+:mod:`shipstudy.evaluation.real_encounters`)::
+
+    family: solent-ais
+    description: ...
+    cases: [<scenario>, <scenario>, ...]    # each a scenario exactly as shipstudy.sim.scenario reads it
+
+variant ``i`` is case ``i`` (the seed draws nothing), and a profile's ``n`` episodes sail the
+first ``min(n, cases)`` of them.
+
 Variant ``i`` of a family under seed ``s`` is drawn from its own stream
 ``numpy.random.default_rng([s, i, crc32(name)])``: the same for every run, whatever the number of
 episodes asked for. A plain scenario file (no ``base``) is a family of one fixed scenario, so
@@ -71,7 +81,7 @@ from shipstudy.sim.scenario import Scenario, ScenarioError, Vessel
 OPS = ("turn", "speed", "advance", "lateral", "rotate")
 """The variant operations (see the module docstring)."""
 _FAMILY_KEYS = {"family", "description", "thesis", "expect", "stages", "episode_fraction", "base",
-                "variants", "require"}
+                "variants", "require", "cases"}
 MAX_DRAWS = 500
 """Most redraws of one variant before ``require`` is declared impossible."""
 
@@ -96,6 +106,8 @@ class Family:
     episode_fraction: float = 1.0
     """Share of a profile's episode count this family is evaluated on (long runs take fewer)."""
     source: str = "<dict>"
+    cases: list[Scenario] = field(default_factory=list)
+    """Fixed scenarios, variant ``i`` being case ``i`` (no base, no variants); empty for a drawn family."""
 
     def nominal(self) -> Scenario:
         """A copy of the base scenario, named ``NAME#nominal``."""
@@ -104,7 +116,13 @@ class Family:
         return out
 
     def variant(self, index: int, seed: int = 0) -> Scenario:
-        """Variant ``index`` under ``seed`` (the base itself when the family has no variants)."""
+        """Variant ``index`` under ``seed`` (the base itself when the family has no variants; case
+        ``index`` of a family of cases)."""
+        if self.cases:
+            out = _copy(self.cases[index % len(self.cases)])
+            out.extra = {**out.extra, "family": self.name, "variant": int(index), "case": out.name}
+            out.name = f"{self.name}#{index}"
+            return out
         if not self.variants:
             out = _copy(self.base)
             out.name = f"{self.name}#{index}"
@@ -126,7 +144,10 @@ class Family:
         return [self.variant(i, seed) for i in range(n)]
 
     def n_episodes(self, n: int) -> int:
-        """Episodes this family gets out of a profile's ``n`` (at least one)."""
+        """Episodes this family gets out of a profile's ``n`` (at least one; a family of cases: each
+        case once, at most ``n``)."""
+        if self.cases:
+            return max(1, min(len(self.cases), int(n)))
         return max(1, int(round(n * self.episode_fraction)))
 
 
@@ -272,6 +293,8 @@ def parse(obj, source: str = "<dict>") -> Family:
         raise ScenarioError(f"{source}: a scenario or family file must be a mapping of keys, "
                             f"got {type(obj).__name__}")
     stem = Path(source).stem if source != "<dict>" else "scenario"
+    if "cases" in obj:
+        return _cases(obj, source, stem)
     if "base" not in obj:
         single = sc.parse(obj, source)
         return Family(single.name, single, description=single.extra.get("description", ""),
@@ -294,15 +317,35 @@ def parse(obj, source: str = "<dict>") -> Family:
                   source=source, **_optional_fields(obj, base, source))
 
 
+def _cases(obj: dict, source: str, stem: str) -> Family:
+    """A family of fixed cases (see the module docstring)."""
+    unknown = set(obj) - {"family", "description", "thesis", "cases"}
+    if unknown:
+        raise ScenarioError(f"{source}: a family of cases takes family, description, thesis and cases; "
+                            f"drop {sorted(unknown)}")
+    cases = obj["cases"]
+    if not isinstance(cases, list) or not cases:
+        raise ScenarioError(f"{source}: 'cases' must be a non-empty list of scenarios")
+    for key in ("family", "description", "thesis"):
+        if key in obj and not isinstance(obj[key], str):
+            raise ScenarioError(f"{source}: {key!r} must be a string, got {obj[key]!r}")
+    parsed = [sc.parse(c, f"{source} (cases[{i}])") for i, c in enumerate(cases)]
+    name = obj.get("family", stem)
+    return Family(name, parsed[0], description=obj.get("description", ""), thesis=obj.get("thesis", ""),
+                  source=source, cases=parsed)
+
+
 THESIS_FAMILIES = ("open-water", "overtaking", "overtaken", "head-on", "crossing-starboard",
                    "rotterdam")
 """The thesis's own situations, in its order: reaching the destination, overtaking, being
 overtaken, head-on and crossing from starboard (§5.3.1, fig. 5.5 a-d; overtaking and being
 overtaken share panel b), then the Rotterdam channel run (§5.3.2, fig. 5.6). Their ``thesis:``
 field cites the figure."""
-ADDED_FAMILIES = ("crossing-port", "multi-ship")
+ADDED_FAMILIES = ("crossing-port", "multi-ship", "solent-ais")
 """Situations this study adds (their ``thesis:`` field starts with :data:`ADDED_MARK`): crossing
-from port, own ship stand-on, and three encounters in turn away from the channel."""
+from port, own ship stand-on, three encounters in turn away from the channel, and real close-quarters
+situations of the Solent's AIS recording, every other vessel replayed
+(:mod:`shipstudy.evaluation.real_encounters`)."""
 ADDED_MARK = "added by this study"
 """How the ``thesis:`` field of an added family begins."""
 ORDER = THESIS_FAMILIES + ADDED_FAMILIES

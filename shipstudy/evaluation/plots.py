@@ -4,7 +4,9 @@
 moment, zoomed on own ship or not; :func:`situations_figure` sails an agent through the nominal
 scenarios of the four simple families and draws them (fig. 5.5); :func:`rotterdam_figure` draws
 a channel run whole and each of its stages at two moments, :func:`stage_moments` before and after
-own ship is nearest the stage's ships (fig. 5.6). No stage module imports this one.
+own ship is nearest the stage's ships (fig. 5.6). For notebook 07, :func:`ais_picture` draws a
+recording's tracks and :func:`traffic_figure` the synthetic traffic against the real one. No
+stage module imports this one.
 """
 
 from __future__ import annotations
@@ -131,5 +133,70 @@ def rotterdam_figure(episode: Episode, family, lead_s: float = 180.0, half_width
             draw_moment(ax, episode.track, t, f"{stage}: t = {t * episode.track.dt:.0f} s",
                         half_width_m, scale=2.0)
             ax.title.set_fontsize(9)
+    fig.tight_layout()
+    return fig
+
+
+# --- real traffic (notebook 07) --------------------------------------------------------------------
+
+def ais_picture(tracks: dict, found=None, title: str = "", km: float = 1000.0):
+    """Every vessel's recorded track, coloured by speed, moored ones grey; the encounters' first
+    detections (``found``: a list of :class:`shipstudy.evaluation.real_encounters.Encounter`) marked."""
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    from shipstudy.sim import ais
+
+    fig, ax = plt.subplots(figsize=(9, 7), dpi=100)
+    segments, speeds = [], []
+    for tr in tracks.values():
+        p = tr.pos[::10] / km
+        if len(p) < 2:
+            continue
+        segments += list(np.stack([p[:-1], p[1:]], axis=1))
+        speeds += list(tr.speed[::10][:-1] / ais.KNOT)
+    lines = LineCollection(segments, array=np.asarray(speeds), cmap="viridis", linewidths=1.2)
+    lines.set_clim(0.0, 25.0)
+    ax.add_collection(lines)
+    fig.colorbar(lines, ax=ax, label="speed over ground [kn]")
+    for e in found or []:
+        p = tracks[e.own].at(np.array([e.t0]))[0][0] / km
+        ax.plot(*p, "o", mfc="none", mec="crimson", ms=7)
+    if found:
+        ax.plot([], [], "o", mfc="none", mec="crimson", label="an encounter found (first detection)")
+        ax.legend(loc="upper right", fontsize=8)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east [km]")
+    ax.set_ylabel("y north [km]")
+    ax.set_title(title)
+    return fig
+
+
+def traffic_figure(motions, found):
+    """Speed, turn rate, encounter types, CPA and TCPA at first detection, one colour per source
+    (:mod:`shipstudy.evaluation.traffic`)."""
+    import matplotlib.pyplot as plt
+
+    from shipstudy.evaluation.traffic import GROUPS
+
+    fig, axes = plt.subplots(1, 5, figsize=(17, 3.6), dpi=100)
+    sources = list(dict.fromkeys(motions["source"]))
+    for k, source in enumerate(sources):
+        m, e = motions[motions["source"] == source], found[found["source"] == source]
+        style = dict(histtype="step", density=True, lw=1.6, label=source)
+        axes[0].hist(m["speed_kn"], bins=np.arange(0, 31, 1.0), **style)
+        axes[1].hist(np.log10(m["turn_deg_s"] + 1e-3), bins=np.linspace(-3, 1, 41), **style)
+        shares = e["type"].map(GROUPS).value_counts(normalize=True)
+        kinds = ["head-on", "crossing", "overtaking"]
+        axes[2].bar(np.arange(3) + 0.4 * k, [shares.get(x, 0.0) for x in kinds], width=0.4, label=source)
+        axes[2].set_xticks(np.arange(3) + 0.2, kinds)
+        axes[3].hist(e["dcpa_m"], bins=np.linspace(0, 1000, 21), **style)
+        axes[4].hist(e["tcpa_s"], bins=np.linspace(0, 600, 21), **style)
+    for ax, label in zip(axes, ["speed [kn]", "log10 turn rate [deg/s]", "encounter type (share)",
+                                "CPA at first detection [m]", "TCPA at first detection [s]"]):
+        ax.set_xlabel(label)
+    axes[0].set_ylabel("density")
+    axes[0].legend(fontsize=8)
     fig.tight_layout()
     return fig

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import copy
 import zlib
+from pathlib import Path
 
 import numpy as np
 from tqdm.auto import tqdm
@@ -138,11 +139,18 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
 
         registry.build_all(named, prof, workers=workers, progress=progress)
     loaded = {a: load_agent(a, prof) for a in dict.fromkeys(named)}  # (and check every name) here, once
-    jobs = [(loaded[a], f, episodes, seed, prof, True) if isinstance(a, str) else (a, f, episodes, seed, prof, False)
-            for a in agent_names for f in family_list]
+    # A family read from a file travels as its path (a family of replayed vessels carries megabytes
+    # of recorded tracks), and is read again where the job runs.
+    specs = [f.source if Path(f.source).is_file() else f for f in family_list]
+    jobs = [(loaded[a], spec, episodes, seed, prof, True) if isinstance(a, str)
+            else (a, spec, episodes, seed, prof, False) for a in agent_names for spec in specs]
     return parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
                               desc="evaluations", progress=progress,
-                              label=lambda job: f"{getattr(job[0], 'name', job[0])} on {job[1].name}")
+                              label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")
+
+
+def _family_name(spec) -> str:
+    return spec.name if isinstance(spec, families.Family) else Path(spec).stem
 
 
 def _evaluate_job(agent, family, episodes, seed, prof, fresh: bool) -> dict:

@@ -106,6 +106,7 @@ class ShipNavigationEnv(gym.Env):
                          for v in sc.vessels] or None,
             own_rudder=states.RUDDER_VALUES[self.rudder_index],
             route=sc.route if (self.navigation.routes and sc.route is not None) else None,
+            replay=replay_arrays(sc),
         )
         self.steps = 0
         self._tracks = [(self.world.own_pos[0].copy(), self.world.others_pos[0].copy())]
@@ -181,6 +182,20 @@ class ShipNavigationEnv(gym.Env):
                      W.final_destination(self.world)[0], self.scenario.channel, scale,
                      f"{self.scenario.name}: t = {self.steps} s")
         return fig
+
+
+def replay_arrays(sc: Scenario):
+    """The recordings of a scenario's replayed vessels, as :func:`shipstudy.sim.world.make_world`'s
+    ``replay`` (``max_steps + 1`` seconds from each one's ``track_start``), or None without any."""
+    if not any(v.track is not None for v in sc.vessels):
+        return None
+    n, T = len(sc.vessels), sc.max_steps + 1
+    replayed = np.array([v.track is not None for v in sc.vessels])
+    pos, course, speed = np.zeros((n, T, 2)), np.zeros((n, T)), np.zeros((n, T))
+    for j, v in enumerate(sc.vessels):
+        if v.track is not None:
+            pos[j], course[j], speed[j] = v.replay(T)
+    return replayed[None], pos[None], course[None], speed[None]
 
 
 def rollout(env, policy: Callable[[np.ndarray], int], seed: int | None = None,

@@ -38,15 +38,15 @@ def load_map(name: str) -> dict:
     return yaml.safe_load(path.read_text())
 
 
-def channel_polygon(name: str) -> np.ndarray:
-    """The map's polygon ``(n, 2)`` in the local frame [m]."""
+def channel_polygon(name: str, frame: geo.Frame = geo.ROTTERDAM) -> np.ndarray:
+    """The map's polygon ``(n, 2)`` in a local frame [m] (default the study's)."""
     latlon = np.asarray(load_map(name)["polygon"], float)
-    x, y = geo.to_local(latlon[:, 0], latlon[:, 1])
+    x, y = frame.to_local(latlon[:, 0], latlon[:, 1])
     return np.stack([x, y], axis=-1)
 
 
-def centreline(name: str) -> tuple[np.ndarray, np.ndarray]:
-    """The centres ``(2,)`` [m, local frame] of the map's west and east cuts (its ``route``).
+def centreline(name: str, frame: geo.Frame = geo.ROTTERDAM) -> tuple[np.ndarray, np.ndarray]:
+    """The centres ``(2,)`` [m, a local frame, default the study's] of the map's west and east cuts (its ``route``).
 
     Raises:
         FileNotFoundError: no such map; KeyError: the map has no ``route``.
@@ -55,5 +55,5 @@ def centreline(name: str) -> tuple[np.ndarray, np.ndarray]:
     if "route" not in record:
         raise KeyError(f"map {name!r} has no 'route' (centres of its end cuts)")
     ends = np.asarray([record["route"]["west"], record["route"]["east"]], float)
-    x, y = geo.to_local(ends[:, 0], ends[:, 1])
+    x, y = frame.to_local(ends[:, 0], ends[:, 1])
     return np.array([x[0], y[0]]), np.array([x[1], y[1]])

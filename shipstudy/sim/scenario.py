@@ -7,13 +7,34 @@ A scenario in the local frame (metres, x east, y north; headings in degrees cloc
 
     name: crossing-from-starboard          # optional
     frame: local                           # or latlon: positions are then [lat, lon]
+    centre: [lat, lon]                     # optional: the local frame's centre (see below)
     agent:   {position: [x, y], heading: 0, speed: 9.26, destination: [x, y], rudder: 0}
     vessels: [{position: [x, y], heading: 270, speed: 6.0, destination: [x, y]}]  # destination optional
     channel: [[x, y], ...]                 # optional polygon; or {map: eurogeul}
     max_steps: 3000
 
 ``rudder`` (agent) and ``destination`` (vessels) are optional; a vessel with a destination
-steers straight at it (its heading may then be left out). The agent may sail a **route**::
+steers straight at it (its heading may then be left out).
+
+**Frames.** Positions are turned into a local transverse Mercator frame (:class:`shipstudy.geo.Frame`):
+the one centred on ``centre`` when given; else, for ``frame: local``, the study's frame (off
+Rotterdam: local coordinates are in it), and for ``frame: latlon`` the frame centred on the
+agent's start (rounded to 0.01 deg), so that a scenario in the Solent or the Baltic is drawn where
+the grid is true. In ``frame: latlon`` headings and courses are **true** and are turned into the
+frame's grid (the meridian convergence, :meth:`shipstudy.geo.Frame.grid_heading`); maps are
+projected into the same frame.
+
+**Replayed vessels.** A vessel may follow a recorded AIS track instead of a straight line::
+
+    vessels: [{track: {ais: FILE, mmsi: 235013375, start: 1200}}]
+
+moved along the recording of ``mmsi`` in ``FILE`` (:mod:`shipstudy.sim.ais`; a relative path is
+read beside the scenario file, else under ``../shared/data``), from ``start`` seconds after the
+recording's first report; its position, course and speed at every second are the recorded ones
+(position, heading and speed are then left out). The recording must cover the scenario's
+``max_steps`` seconds from ``start``.
+
+The agent may sail a **route**::
 
     agent: {position: [x, y], heading: 82, speed: 9.26, route: [[x, y], ..., [x, y]]}
     agent: {position: [x, y], heading: 82, speed: 9.26, destination: [x, y], route: {map: eurogeul}}
@@ -38,7 +59,7 @@ import yaml
 
 from shipstudy import geo
 from shipstudy.errors import InputError
-from shipstudy.sim import dynamics, routes
+from shipstudy.sim import ais, dynamics, routes
 
 
 class ScenarioError(InputError):
@@ -55,6 +76,17 @@ class Vessel:
     """Speed [m/s]."""
     destination: np.ndarray | None = None
     """Optional destination ``(2,)`` [m]; the vessel steers straight at it and stops there."""
+    track: object | None = None
+    """A recorded track (:class:`shipstudy.sim.ais.VesselTrack`, in the scenario's frame) the vessel
+    is replayed along, or None (straight lines)."""
+    track_start: int = 0
+    """Second of the recording at the scenario's start [s]."""
+
+    def replay(self, seconds: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The recorded ``(pos (seconds, 2), course, speed)`` from the start, for ``seconds`` seconds."""
+        t = self.track_start + np.arange(seconds)
+        pos, course, speed, _ = self.track.at(t)
+        return pos, course, speed
 
 
 @dataclass
@@ -73,14 +105,16 @@ class Scenario:
     name: str = "scenario"
     source: str = "<dict>"
     extra: dict = field(default_factory=dict)
+    frame: geo.Frame = geo.ROTTERDAM
+    """The local frame the scenario's positions are in."""
 
 
-_TOP = {"name": str, "description": str, "frame": str, "agent": dict, "vessels": list,
+_TOP = {"name": str, "description": str, "frame": str, "centre": list, "agent": dict, "vessels": list,
         "channel": (list, dict), "max_steps": int, "family": str, "tags": list}
 _AGENT = {"position": list, "heading": (int, float), "speed": (int, float),
           "destination": list, "rudder": (int, float), "route": (list, dict)}
 _VESSEL = {"position": list, "heading": (int, float), "speed": (int, float), "destination": list,
-           "name": str, "id": (str, int)}
+           "name": str, "id": (str, int), "track": dict}
 _TYPE_NAMES = {dict: "a mapping", list: "a list", str: "a string", int: "an integer"}
 
 
@@ -105,20 +139,51 @@ def _check_keys(obj: dict, schema: dict, required: set, where: str, source: str)
                                 f"got {value!r}")
 
 
-def _point(value, where: str, source: str, frame: str) -> np.ndarray:
+@dataclass(frozen=True)
+class _Frame:
+    """How a scenario file's positions and headings are read: ``kind`` local or latlon, into ``grid``."""
+
+    kind: str
+    grid: geo.Frame
+
+
+def _pair(value, where: str, source: str) -> tuple[float, float]:
     if (not isinstance(value, list) or len(value) != 2
             or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
         raise ScenarioError(f"{source}: {where} must be a pair of numbers, got {value!r}")
-    if frame == "local":
-        return np.array(value, float)
-    lat, lon = value
+    return float(value[0]), float(value[1])
+
+
+def _latlon(value, where: str, source: str) -> tuple[float, float]:
+    lat, lon = _pair(value, where, source)
     if not (-90 <= lat <= 90 and -180 <= lon <= 180):
         raise ScenarioError(f"{source}: {where} = {value!r} is not a [lat, lon] in range")
-    x, y = geo.to_local(lat, lon)
+    return lat, lon
+
+
+def _point(value, where: str, source: str, frame: _Frame) -> np.ndarray:
+    if frame.kind == "local":
+        return np.array(_pair(value, where, source))
+    x, y = frame.grid.to_local(*_latlon(value, where, source))
     return np.array([float(x), float(y)])
 
 
-def _vessel(obj: dict, where: str, source: str, frame: str, schema: dict, agent: bool) -> Vessel:
+def _frame(obj: dict, source: str) -> _Frame:
+    kind = obj.get("frame", "local")
+    if kind not in ("local", "latlon"):
+        raise ScenarioError(f"{source}: 'frame' must be 'local' or 'latlon', got {kind!r}")
+    if "centre" in obj:
+        return _Frame(kind, geo.Frame(*_latlon(obj["centre"], "'centre'", source)))
+    start = obj.get("agent", {}).get("position") if isinstance(obj.get("agent"), dict) else None
+    if kind == "local" or start is None:
+        return _Frame(kind, geo.ROTTERDAM)
+    lat, lon = _latlon(start, "agent.'position'", source)
+    return _Frame(kind, geo.Frame(round(lat, 2), round(lon, 2)))
+
+
+def _vessel(obj: dict, where: str, source: str, frame: _Frame, schema: dict, agent: bool) -> Vessel:
+    if not agent and "track" in obj:
+        return _replayed(obj, where, source, frame)
     required = {"position", "speed", "heading"} if agent else {"position", "speed"}
     if agent and not isinstance(obj.get("route"), list):
         required.add("destination")
@@ -131,12 +196,37 @@ def _vessel(obj: dict, where: str, source: str, frame: str, schema: dict, agent:
     heading = obj.get("heading")
     if heading is None:
         heading = float(geo.bearing(*(dest - pos)))
+    elif frame.kind == "latlon":  # a true heading, turned into the frame's grid
+        lat, lon = frame.grid.to_latlon(*pos)
+        heading = float(frame.grid.grid_heading(lat, lon, heading))
     if obj["speed"] < 0:
         raise ScenarioError(f"{source}: {where}'speed' must be >= 0, got {obj['speed']!r}")
     return Vessel(pos, float(heading) % 360.0, float(obj["speed"]), dest)
 
 
-def _route(obj: dict, agent: Vessel, channel: np.ndarray | None, source: str, frame: str) -> np.ndarray | None:
+def _replayed(obj: dict, where: str, source: str, frame: _Frame) -> Vessel:
+    """A vessel replayed along a recorded AIS track (see the module docstring)."""
+    _check_keys(obj, _VESSEL, {"track"}, where, source)
+    if set(obj) - {"track", "name", "id"}:
+        raise ScenarioError(f"{source}: {where}'track': a replayed vessel takes its position, heading and "
+                            f"speed from the recording; drop {sorted(set(obj) - {'track', 'name', 'id'})}")
+    track = obj["track"]
+    keys = {"ais": str, "mmsi": int, "start": (int, float)}
+    _check_keys(track, keys, {"ais", "mmsi"}, f"{where}'track'.", source)
+    path = ais.resolve(track["ais"], source)
+    tracks = ais.load_tracks(path, frame.grid)
+    if track["mmsi"] not in tracks:
+        raise ScenarioError(f"{source}: {where}'track': MMSI {track['mmsi']} is not in {path}")
+    vt = tracks[track["mmsi"]]
+    start = int(round(track.get("start", vt.t[0])))
+    if not vt.t[0] <= start <= vt.t[-1]:
+        raise ScenarioError(f"{source}: {where}'track'.'start' = {start} s is outside MMSI {track['mmsi']}'s "
+                            f"recording ({vt.t[0]}-{vt.t[-1]} s)")
+    pos, course, speed, _ = vt.at(np.array([start]))
+    return Vessel(pos[0].copy(), float(course[0]), float(speed[0]), None, vt, start)
+
+
+def _route(obj: dict, agent: Vessel, channel: np.ndarray | None, source: str, frame: _Frame) -> np.ndarray | None:
     """The agent's route (the last point its destination), checked; sets ``agent.destination``."""
     value = obj.get("route")
     if value is None:
@@ -148,7 +238,7 @@ def _route(obj: dict, agent: Vessel, channel: np.ndarray | None, source: str, fr
         from shipstudy.sim import maps
 
         try:
-            west, east = maps.centreline(value["map"])
+            west, east = maps.centreline(value["map"], frame.grid)
         except (FileNotFoundError, KeyError) as err:
             raise ScenarioError(f"{source}: {where}: {err}") from None
         pts = routes.centreline_route(west, east, agent.position, agent.destination)
@@ -164,14 +254,14 @@ def _route(obj: dict, agent: Vessel, channel: np.ndarray | None, source: str, fr
     return pts
 
 
-def _channel(value, source: str, frame: str) -> np.ndarray:
+def _channel(value, source: str, frame: _Frame) -> np.ndarray:
     if isinstance(value, dict):
         if set(value) != {"map"} or not isinstance(value["map"], str):
             raise ScenarioError(f"{source}: 'channel' as a mapping must be {{map: NAME}}, got {value!r}")
         from shipstudy.sim import maps
 
         try:
-            return maps.channel_polygon(value["map"])
+            return maps.channel_polygon(value["map"], frame.grid)
         except (FileNotFoundError, KeyError) as err:
             raise ScenarioError(f"{source}: 'channel': {err}") from None
     pts = [_point(p, f"'channel'[{i}]", source, frame) for i, p in enumerate(value)]
@@ -189,9 +279,7 @@ def parse(obj: Any, source: str = "<dict>") -> Scenario:
     if not isinstance(obj, dict):
         raise ScenarioError(f"{source}: a scenario must be a mapping of keys, got {type(obj).__name__}")
     _check_keys(obj, _TOP, {"agent", "vessels", "max_steps"}, "", source)
-    frame = obj.get("frame", "local")
-    if frame not in ("local", "latlon"):
-        raise ScenarioError(f"{source}: 'frame' must be 'local' or 'latlon', got {frame!r}")
+    frame = _frame(obj, source)
     if obj["max_steps"] <= 0:
         raise ScenarioError(f"{source}: 'max_steps' must be positive, got {obj['max_steps']!r}")
     agent = _vessel(obj["agent"], "agent.", source, frame, _AGENT, agent=True)
@@ -208,9 +296,13 @@ def parse(obj: Any, source: str = "<dict>") -> Scenario:
     if abs(rudder) > dynamics.RUDDER_LIMIT:
         raise ScenarioError(f"{source}: agent.'rudder' must be within ±{dynamics.RUDDER_LIMIT:g} deg")
     extra = {k: obj[k] for k in ("description", "family", "tags") if k in obj}
+    for i, v in enumerate(vessels):
+        if v.track is not None and v.track_start + int(obj["max_steps"]) > v.track.t[-1]:
+            raise ScenarioError(f"{source}: vessels[{i}].'track': the recording ends {v.track.t[-1] - v.track_start}"
+                                f" s after 'start', before 'max_steps' = {obj['max_steps']}")
     return Scenario(agent, vessels, int(obj["max_steps"]), channel, rudder, route,
                     obj.get("name", Path(source).stem if source != "<dict>" else "scenario"),
-                    source, extra)
+                    source, extra, frame.grid)
 
 
 def load(path_or_dict) -> Scenario:

@@ -1,9 +1,11 @@
 """Batched world state and stepping: many independent situations advanced by one NumPy computation.
 
 A :class:`World` holds ``B`` independent situations, each with one own ship and up to
-``n_ships`` other ships (padded, with a ``valid`` mask). The gymnasium environment steps a
-world with ``B = 1``; the transition sampling and the school step large batches. Both use
-:func:`step`, so the physics are the same everywhere.
+``n_ships`` other ships (padded, with a ``valid`` mask). An other ship either keeps her course (or
+steers straight at her destination), or is **replayed**: moved along a recorded track, second by
+second, not by physics (:mod:`shipstudy.sim.ais`), her course and speed the recorded ones.
+The gymnasium environment steps a world with ``B = 1``; the transition sampling and the school
+step large batches. Both use :func:`step`, so the physics are the same everywhere.
 """
 
 from __future__ import annotations
@@ -49,6 +51,17 @@ class World:
     a ship without a route has its start and its destination."""
     active: np.ndarray
     """Index into ``waypoints`` of each ship's active waypoint ``(B,)`` (``>= 1``)."""
+    clock: np.ndarray
+    """Seconds since the start of each situation ``(B,)`` (int)."""
+    replayed: np.ndarray
+    """Which other ships are replayed ``(B, n)`` (False: moved by :func:`step`'s straight lines)."""
+    replay_pos: np.ndarray
+    """Recorded positions of the replayed ships at seconds ``0 .. T-1`` ``(B, n, T, 2)`` [m]
+    (``T = 0`` when none is; past the recording a ship stays at its last position)."""
+    replay_heading: np.ndarray
+    """Recorded courses ``(B, n, T)`` [deg]."""
+    replay_speed: np.ndarray
+    """Recorded speeds ``(B, n, T)`` [m/s]."""
 
     @property
     def batch_size(self) -> int:
@@ -64,12 +77,14 @@ class World:
 
 def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, others_heading=None,
                others_speed=None, others_dest=None, own_rudder=0.0, own_yaw_rate=None,
-               valid=None, route=None) -> World:
+               valid=None, route=None, replay=None) -> World:
     """A world from arrays, broadcasting scalars; the yaw rate defaults to the rudder's steady rate.
 
     ``route``: ``(B, k, 2)`` or ``(k, 2)`` [m] waypoints ending at the destination, NaN-padded
     (default: the destination alone). The switch rule is applied at the start position, so a
     ship that starts past a waypoint's switch line is bound for the next one.
+    ``replay``: ``(replayed (B, n), pos (B, n, T, 2), heading (B, n, T), speed (B, n, T))`` of the
+    replayed ships (see :class:`World`); they start at their second 0.
     """
     own_pos = np.atleast_2d(np.asarray(own_pos, float))
     B = own_pos.shape[0]
@@ -86,7 +101,7 @@ def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, ot
         (B,) + np.shape(route)[-2:])
     waypoints = np.concatenate([own_pos[:, None, :], route], axis=1)
     active = routes.advance(waypoints, np.ones(B, int), own_pos)
-    return World(
+    world = World(
         own_pos=own_pos.copy(),
         own_heading=vec(own_heading),
         own_yaw_rate=dynamics.NOMOTO_K * rudder if own_yaw_rate is None else vec(own_yaw_rate),
@@ -101,7 +116,36 @@ def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, ot
         valid=np.ones((B, n), bool) if valid is None else np.broadcast_to(valid, (B, n)).copy(),
         waypoints=waypoints,
         active=active,
+        clock=np.zeros(B, int),
+        **_replay_fields(B, n, replay),
     )
+    if replay is not None:
+        _place_replayed(world)
+    return world
+
+
+def _replay_fields(B: int, n: int, replay) -> dict:
+    if replay is None:
+        return {"replayed": np.zeros((B, n), bool), "replay_pos": np.zeros((B, n, 0, 2)),
+                "replay_heading": np.zeros((B, n, 0)), "replay_speed": np.zeros((B, n, 0))}
+    replayed, pos, heading, speed = replay
+    T = np.shape(pos)[-2]
+    return {"replayed": np.broadcast_to(np.asarray(replayed, bool), (B, n)).copy(),
+            "replay_pos": np.broadcast_to(np.asarray(pos, float), (B, n, T, 2)).copy(),
+            "replay_heading": np.broadcast_to(np.asarray(heading, float), (B, n, T)).copy(),
+            "replay_speed": np.broadcast_to(np.asarray(speed, float), (B, n, T)).copy()}
+
+
+def _place_replayed(world: World) -> None:
+    """Put the replayed ships where their recordings are at each situation's clock (in place)."""
+    T = world.replay_pos.shape[2]
+    if T == 0 or not world.replayed.any():
+        return
+    b, j = np.nonzero(world.replayed)
+    k = np.minimum(world.clock[b], T - 1)
+    world.others_pos[b, j] = world.replay_pos[b, j, k]
+    world.others_heading[b, j] = world.replay_heading[b, j, k]
+    world.others_speed[b, j] = world.replay_speed[b, j, k]
 
 
 def set_route(world: World, i: int, route) -> None:
@@ -144,7 +188,7 @@ def step(world: World, rudder, dt: float = dynamics.DT) -> World:
     moved = world.others_pos + heading_vector(o_heading, o_speed) * dt
     o_pos = np.where(arriving[..., None], world.others_dest, moved)
     active = routes.advance(world.waypoints, world.active, own_pos)
-    return replace(
+    out = replace(
         world,
         own_pos=own_pos,
         active=active,
@@ -155,7 +199,10 @@ def step(world: World, rudder, dt: float = dynamics.DT) -> World:
         others_pos=o_pos,
         others_heading=o_heading,
         others_speed=o_speed,
+        clock=world.clock + int(round(dt)),
     )
+    _place_replayed(out)
+    return out
 
 
 def observe(world: World, channel: np.ndarray | None = None) -> np.ndarray:
