@@ -242,10 +242,16 @@ class ShipVecEnv:
         """The four features ``(B, 4)`` float32 (or of the environments at ``index``), clipped to the Box."""
         index = np.arange(self.n_envs) if index is None else np.asarray(index, int)
         w = self.world.take(index)
-        obs = W.observe(w)
-        if self.navigation.channel_edges:  # the channel's edge in the trace, channel by channel
-            for members in _group_by_channel([self.channels[i] for i in index]).values():
-                obs[members] = W.observe(w.take(members), self.channels[index[members[0]]])
+        if not self.navigation.channel_edges:
+            return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)
+        obs = np.empty((len(index), self.observation_size))
+        groups = _group_by_channel([self.channels[i] for i in index])
+        in_channel = np.concatenate(list(groups.values())) if groups else np.zeros(0, int)
+        open_water = np.setdiff1d(np.arange(len(index)), in_channel)
+        if len(open_water):
+            obs[open_water] = W.observe(w.take(open_water))
+        for members in groups.values():  # the channel's edge in the trace, channel by channel
+            obs[members] = W.observe(w.take(members), self.channels[index[members[0]]])
         return np.clip(obs, OBS_LOW, OBS_HIGH).astype(np.float32)
 
     def events(self) -> dict[str, np.ndarray]:
