@@ -180,3 +180,39 @@ def test_validation_keeps_the_best_network():
     again = dqn.train(env, corridor_config(total_steps=400, n_envs=4, learning_starts=40, validation_interval=80),
                       progress=False, validate=lambda net: 1.0)  # every one ties: the last is kept
     assert again.last_network is None and again.validation["score"].tolist() == [1.0] * 5
+
+
+def joint_pass_td_update(q_net, target, optimizer, batch, config):
+    """The textbook update: Q(s, .) and Q(s', .) in one pass with gradients, the plain Adam and clipping."""
+    obs, actions, rewards, next_obs, terminal, discount = batch
+    n = len(actions)
+    q_both = q_net(torch.cat([obs, next_obs]))
+    with torch.no_grad():
+        next_value = target(next_obs).gather(1, q_both[n:].argmax(dim=1, keepdim=True)).squeeze(1)
+        next_value = torch.where(terminal > 0, torch.full_like(next_value, config.terminal_value), next_value)
+        td_target = rewards + discount * next_value
+    q = q_both[:n].gather(1, actions.unsqueeze(1)).squeeze(1)
+    loss = torch.nn.functional.smooth_l1_loss(q, td_target)
+    optimizer.zero_grad()
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(q_net.parameters(), config.max_grad_norm, foreach=False)
+    optimizer.step()
+
+
+def test_td_update_is_the_joint_pass_bit_for_bit():
+    cfg = dqn.DQNConfig(max_grad_norm=0.5)  # small enough that clipping acts
+    nets = []
+    for update, foreach in ((dqn.td_update, True), (joint_pass_td_update, False)):
+        torch.manual_seed(0)
+        q = dqn.QNetwork(4, 3, (64, 64), np.zeros(4, np.float32), np.ones(4, np.float32))
+        target = dqn.QNetwork(4, 3, (64, 64), np.zeros(4, np.float32), np.ones(4, np.float32))
+        opt = torch.optim.Adam(q.parameters(), lr=1e-2, foreach=foreach)
+        g = torch.Generator().manual_seed(1)
+        for _ in range(100):
+            batch = (torch.rand(128, 4, generator=g), torch.randint(0, 3, (128,), generator=g),
+                     torch.randn(128, generator=g), torch.rand(128, 4, generator=g),
+                     (torch.rand(128, generator=g) < 0.1).float(), torch.full((128,), 0.95))
+            update(q, target, opt, batch, cfg)
+        nets.append(torch.cat([p.detach().flatten() for p in q.parameters()]))
+    assert not torch.equal(nets[0], torch.cat([p.detach().flatten() for p in target.parameters()]))
+    assert torch.equal(nets[0], nets[1])

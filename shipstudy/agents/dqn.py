@@ -206,24 +206,27 @@ class TrainResult:
 
 
 def td_update(q_net: QNetwork, target: QNetwork, optimizer, batch, config: DQNConfig) -> tuple[float, float]:
-    """One gradient step on the Huber loss of the TD error; returns ``(loss, mean Q)``."""
+    """One gradient step on the Huber loss of the TD error; returns ``(loss, mean Q)``.
+
+    Only ``Q(s, .)`` is computed with gradients: the double-Q choice ``argmax Q(s', .)`` carries
+    none, so it is a forward pass without the autograd graph (half the backward pass of one
+    pass over ``s`` and ``s'`` together, the same numbers bit for bit, tested).
+    """
     obs, actions, rewards, next_obs, terminal, discount = batch
-    n = len(actions)
-    q_both = q_net(torch.cat([obs, next_obs]))  # one forward pass for Q(s, .) and Q(s', .)
     with torch.no_grad():
         next_q = target(next_obs)
         if config.double_q:
-            best = q_both[n:].argmax(dim=1, keepdim=True)
+            best = q_net(next_obs).argmax(dim=1, keepdim=True)
             next_value = next_q.gather(1, best).squeeze(1)
         else:
             next_value = next_q.max(dim=1).values
         next_value = torch.where(terminal > 0, torch.full_like(next_value, config.terminal_value), next_value)
         td_target = rewards + discount * next_value
-    q = q_both[:n].gather(1, actions.unsqueeze(1)).squeeze(1)
+    q = q_net(obs).gather(1, actions.unsqueeze(1)).squeeze(1)
     loss = F.smooth_l1_loss(q, td_target)
     optimizer.zero_grad()
     loss.backward()
-    nn.utils.clip_grad_norm_(q_net.parameters(), config.max_grad_norm)
+    nn.utils.clip_grad_norm_(q_net.parameters(), config.max_grad_norm, foreach=True)
     optimizer.step()
     return float(loss.detach()), float(q.detach().mean())
 
@@ -251,7 +254,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     q_net = QNetwork(env.observation_size, env.n_actions, config.hidden, env.obs_low, env.obs_high)
     target = QNetwork(env.observation_size, env.n_actions, config.hidden, env.obs_low, env.obs_high)
     target.load_state_dict(q_net.state_dict())
-    optimizer = torch.optim.Adam(q_net.parameters(), lr=config.learning_rate)
+    optimizer = torch.optim.Adam(q_net.parameters(), lr=config.learning_rate, foreach=True)
     buffer = ReplayBuffer(config.buffer_size, env.observation_size)
     B = env.n_envs
     k = getattr(env, "steps_per_action", 1)  # simulator steps per learner step, for the curves

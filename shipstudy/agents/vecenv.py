@@ -2,9 +2,10 @@
 
 The DQN of the thesis learns from millions of one-second steps; one gymnasium environment at a
 time spends most of that in Python overhead, so training steps ``B`` situations together through
-:func:`shipstudy.sim.world.step` and :func:`shipstudy.sim.world.observe`, as
-:class:`~shipstudy.sim.env.ShipNavigationEnv` does: its physics, observation, rudder windows,
-episode ends and rewards, which a test checks on a seeded rollout.
+the compiled world (:mod:`shipstudy.sim.compiled`), as :class:`~shipstudy.sim.env.ShipNavigationEnv`
+does: its physics, observation, rudder windows, episode ends and rewards, which a test checks on a
+seeded rollout. ``compiled=False`` steps the NumPy reference (:func:`shipstudy.sim.world.step`,
+:func:`shipstudy.sim.world.observe`) instead, with the same results.
 
 :class:`ShipVecEnv` follows the (older) gymnasium vector-environment habit of *auto-reset*: an
 environment whose episode ends is reset at once to a new situation drawn by its scenario
@@ -34,9 +35,9 @@ from typing import Callable
 
 import numpy as np
 
-from shipstudy import states
+from shipstudy import kernels, states
 from shipstudy.geo import heading_vector, points_in_polygon
-from shipstudy.sim import dynamics, routes, world as W
+from shipstudy.sim import compiled as C, dynamics, routes, world as W
 from shipstudy.sim.scenario import Scenario, Vessel
 
 OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
@@ -73,7 +74,7 @@ class BatchStateReward:
 
     def __call__(self, obs: np.ndarray, events: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Components ``{"state", "channel"}``, each ``(B,)``, of observations ``(B, 4)``."""
-        return {"state": np.asarray(self.table, float)[states.encode_observation(obs)],
+        return {"state": np.asarray(self.table, float)[kernels.encode_fast(obs)],
                 "channel": np.where(events["left_channel"], self.channel, 0.0)}
 
 
@@ -108,6 +109,7 @@ class ShipVecEnv:
         n_slots: most other ships in one scenario (padding slots are ignored).
         absorbing: events that are absorbing for a learner (``info["terminal"]``).
         navigation: what the features are measured against (as the gym env's, :mod:`shipstudy.sim.routes`).
+        compiled: step through :mod:`shipstudy.sim.compiled` (False: the NumPy reference).
 
     Actions of :meth:`step` are the gym environment's: 0 port, 1 keep, 2 starboard (one rudder
     window); :meth:`step_rudder` sets rudder angles [deg] directly, as the gym env's ``step_rudder``.
@@ -120,8 +122,9 @@ class ShipVecEnv:
 
     def __init__(self, n_envs: int, sampler: Sampler, reward=None, n_slots: int = 3,
                  absorbing: tuple[str, ...] = ABSORBING_EVENTS,
-                 navigation: str | routes.Navigation = routes.DEFAULT):
+                 navigation: str | routes.Navigation = routes.DEFAULT, compiled: bool = True):
         self.n_envs = int(n_envs)
+        self.compiled = bool(compiled)
         self.sampler = sampler
         self.reward_fn = reward if reward is not None else BatchEventReward()
         self.n_slots = int(n_slots)
@@ -145,6 +148,7 @@ class ShipVecEnv:
         self.max_steps = np.zeros(B, int)
         self.returns = np.zeros(B)
         self.channels: list[np.ndarray | None] = [None] * B
+        self.channel_rows = C.Channels(B)
         self.scenarios: list[Scenario | None] = [None] * B
         for i in range(B):
             self.start(i, self.sampler(self.rngs[i]))
@@ -184,6 +188,7 @@ class ShipVecEnv:
         self.returns[i] = 0.0
         self.max_steps[i] = sc.max_steps
         self.channels[i] = sc.channel
+        self.channel_rows.set(i, sc.channel)
         self.scenarios[i] = sc
 
     # --- stepping ------------------------------------------------------------------------
@@ -214,10 +219,14 @@ class ShipVecEnv:
         return self.observe(index)
 
     def _advance(self, rudder: np.ndarray, auto_reset: bool = True) -> StepResult:
-        self.world = W.step(self.world, rudder)
+        if self.compiled:
+            self.world = C.step(self.world, rudder)
+            features, events, _ = C.observe_events(self.world, self.channel_rows, self.navigation.channel_edges)
+            obs = np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
+        else:
+            self.world = W.step(self.world, rudder)
+            obs, events = self.observe(), self.events()
         self.steps += 1
-        obs = self.observe()
-        events = self.events()
         components = self.reward_fn(obs, events)
         reward = np.sum([np.asarray(c, float) for c in components.values()], axis=0)
         terminated = events["arrived"] | events["collided"] | events["left_channel"]
@@ -242,6 +251,9 @@ class ShipVecEnv:
         """The four features ``(B, 4)`` float32 (or of the environments at ``index``), clipped to the Box."""
         index = np.arange(self.n_envs) if index is None else np.asarray(index, int)
         w = self.world.take(index)
+        if self.compiled:
+            features = C.observe_events(w, self.channel_rows, self.navigation.channel_edges, index)[0]
+            return np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
         if not self.navigation.channel_edges:
             return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)
         obs = np.empty((len(index), self.observation_size))

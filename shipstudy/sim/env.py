@@ -8,9 +8,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from shipstudy import states
+from shipstudy import kernels, states
 from shipstudy.geo import points_in_polygon
-from shipstudy.sim import dynamics, render as _render, routes, world as W
+from shipstudy.sim import compiled as C, dynamics, render as _render, routes, world as W
 from shipstudy.sim.rewards import EventReward
 from shipstudy.sim.scenario import Scenario, load, random_encounter
 
@@ -64,15 +64,17 @@ class ShipNavigationEnv(gym.Env):
 
     ## Arguments
     ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array",
-    navigation="channel")``; ``info["waypoint"]`` is the index of the active waypoint (1: the
-    route's first).
+    navigation="channel", compiled=True)``; ``info["waypoint"]`` is the index of the active waypoint
+    (1: the route's first). ``compiled`` steps the world by :mod:`shipstudy.sim.compiled`; False
+    takes the NumPy reference (:mod:`shipstudy.sim.world`), with the same observations, rewards and
+    events.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, scenario=None, reward: Callable[[np.ndarray, dict], dict] | None = None,
                  render_mode: str | None = None, n_vessels: int | None = None,
-                 navigation: str | routes.Navigation = routes.DEFAULT):
+                 navigation: str | routes.Navigation = routes.DEFAULT, compiled: bool = True):
         self.observation_space = spaces.Box(
             low=np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32),
             high=np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32),
@@ -86,6 +88,8 @@ class ShipNavigationEnv(gym.Env):
         self.reward_fn = reward if reward is not None else EventReward()
         self.n_vessels = n_vessels
         self.navigation = routes.navigation(navigation)
+        self.compiled = bool(compiled)
+        self._channels = C.Channels(1)
         self.scenario: Scenario | None = None
         self.world: W.World | None = None
 
@@ -110,8 +114,9 @@ class ShipNavigationEnv(gym.Env):
         )
         self.steps = 0
         self._tracks = [(self.world.own_pos[0].copy(), self.world.others_pos[0].copy())]
+        self._channels.set(0, sc.channel)
         obs = self._observation()
-        return obs, {"state": int(states.encode_observation(obs)), "scenario": sc.name,
+        return obs, {"state": int(kernels.encode_fast(obs)), "scenario": sc.name,
                      "waypoint": int(self.world.active[0])}
 
     def step(self, action):
@@ -135,17 +140,23 @@ class ShipNavigationEnv(gym.Env):
         return self._advance(rudder)
 
     def _advance(self, rudder: float):
-        self.world = W.step(self.world, rudder)
+        if self.compiled:
+            self.world = C.step(self.world, rudder)
+            features, flags, closest = C.observe_events(self.world, self._channels, self.navigation.channel_edges)
+            obs = self._clip(features[0])
+            events = {k: bool(v[0]) for k, v in flags.items()}
+            closest = float(closest[0])
+        else:
+            self.world = W.step(self.world, rudder)
+            obs, events = self._observation(), self.events()
+            closest = float(W.closest_distance(self.world)[0])
         self.steps += 1
         self._tracks.append((self.world.own_pos[0].copy(), self.world.others_pos[0].copy()))
-        obs = self._observation()
-        events = self.events()
         components = self.reward_fn(obs, events)
         terminated = bool(events["arrived"] or events["collided"] or events["left_channel"])
         truncated = bool(self.steps >= self.scenario.max_steps and not terminated)
-        info = {"reward_components": components, "state": int(states.encode_observation(obs)),
-                "min_distance": float(W.closest_distance(self.world)[0]), "step": self.steps,
-                "waypoint": int(self.world.active[0]), **events}
+        info = {"reward_components": components, "state": int(kernels.encode_fast(obs)),
+                "min_distance": closest, "step": self.steps, "waypoint": int(self.world.active[0]), **events}
         return obs, float(sum(components.values())), terminated, truncated, info
 
     def render(self):
@@ -166,9 +177,13 @@ class ShipNavigationEnv(gym.Env):
                 "left_channel": left}
 
     def _observation(self) -> np.ndarray:
+        if self.compiled:
+            return self._clip(C.observe_events(self.world, self._channels, self.navigation.channel_edges)[0][0])
         edges = self.scenario.channel if self.navigation.channel_edges else None
-        obs = W.observe(self.world, edges)[0]
-        return np.clip(obs, self.observation_space.low, self.observation_space.high).astype(np.float32)
+        return self._clip(W.observe(self.world, edges)[0])
+
+    def _clip(self, features: np.ndarray) -> np.ndarray:
+        return np.clip(features, self.observation_space.low, self.observation_space.high).astype(np.float32)
 
     def draw(self, ax=None, scale: float = 3.0):
         """Draw the episode so far on ``ax`` (a new figure when None); returns the figure."""

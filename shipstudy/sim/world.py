@@ -120,7 +120,7 @@ def make_world(own_pos, own_heading, own_speed, destination, others_pos=None, ot
         **_replay_fields(B, n, replay),
     )
     if replay is not None:
-        _place_replayed(world)
+        place_replayed(world)
     return world
 
 
@@ -136,7 +136,7 @@ def _replay_fields(B: int, n: int, replay) -> dict:
             "replay_speed": np.broadcast_to(np.asarray(speed, float), (B, n, T)).copy()}
 
 
-def _place_replayed(world: World) -> None:
+def place_replayed(world: World) -> None:
     """Put the replayed ships where their recordings are at each situation's clock (in place)."""
     T = world.replay_pos.shape[2]
     if T == 0 or not world.replayed.any():
@@ -201,7 +201,7 @@ def step(world: World, rudder, dt: float = dynamics.DT) -> World:
         others_speed=o_speed,
         clock=world.clock + int(round(dt)),
     )
-    _place_replayed(out)
+    place_replayed(out)
     return out
 
 

@@ -1,0 +1,220 @@
+"""The world's step, observation and events, compiled: the fast twin of :mod:`shipstudy.sim.world`.
+
+:func:`shipstudy.sim.world.step`, :func:`shipstudy.sim.world.observe` and the events of the
+environments (arrival, collision, channel exit) are the readable NumPy reference; the gymnasium
+environment and the batched training environment step through the functions here instead
+(``compiled=True``, their default), which do the same arithmetic one situation at a time in numba,
+without NumPy's temporaries and per-call overhead:
+
+* :func:`step`: the own ship's exact Nomoto step and the mean-heading advance
+  (:mod:`shipstudy.sim.dynamics`), the other ships' straight lines (steering at a destination
+  and stopping on it), the route's switch rule (:func:`shipstudy.sim.routes.advance`) and the
+  clock; replayed ships are then placed by the NumPy code (``world.place_replayed``);
+* :func:`observe_events`: the four features of every situation by :func:`shipstudy.kernels.observe_one`
+  (with the channel's edge in the D_CPA trace when asked), and the events.
+
+**Exactness.** The physics repeat the reference's operations in its order (the same ``exp``,
+``sin`` and ``cos``), so positions, headings, yaw rates, the
+active waypoints and the events are the reference's bit for bit; so are the features: the D_CPA
+trace of :mod:`shipstudy.kernels` gives the reference's D_CPA and max-D_CPA angle, and the two
+bearings that need ``arctan2`` (an other ship's to her destination, the own ship's to hers) are
+taken by NumPy before the kernel runs, since NumPy's ``arctan2`` differs from libm's in the last
+bit. ``tests/test_compiled.py`` checks seeded
+rollouts of both environments against the NumPy path: the same observations, rewards and events.
+
+Channels: each situation may have its own polygon; :class:`Channels` concatenates the polygons
+the situations use into one vertex array, with each situation's ``[start, stop)`` rows.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+from numba import njit
+
+from shipstudy import geo, kernels
+from shipstudy.sim import dynamics, routes, world as W
+
+_DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
+"""Yaw-rate decay over one step, ``exp(-dt / T)``, as ``dynamics.nomoto_step`` computes it."""
+
+
+# --- one step of the physics -------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _step_world(dt, decay, rudder, own_pos, own_heading, own_yaw, own_speed, others_pos, others_heading,
+                others_speed, others_dest, dest_bearing, waypoints, n_waypoints, active,
+                new_own_pos, new_heading, new_yaw, new_others_pos, new_others_heading, new_others_speed,
+                new_active, new_destination) -> None:
+    """``world.step`` of ``B`` situations into the ``new_*`` arrays (see the module docstring);
+    ``dest_bearing`` ``(B, n)`` [deg]: each other ship's bearing to her destination (NaN: none)."""
+    for i in range(own_pos.shape[0]):
+        # own ship: dynamics.nomoto_step, then dynamics.advance along the mean heading
+        r = min(max(rudder[i], -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
+        steady = dynamics.NOMOTO_K * r
+        excess = own_yaw[i] - steady
+        heading = own_heading[i] + steady * dt + excess * dynamics.NOMOTO_T * (1.0 - decay)
+        new_yaw[i] = steady + excess * decay
+        mean = np.radians((own_heading[i] + heading) / 2.0)
+        step = own_speed[i] * dt
+        x, y = own_pos[i, 0] + step * np.sin(mean), own_pos[i, 1] + step * np.cos(mean)
+        new_own_pos[i, 0], new_own_pos[i, 1] = x, y
+        new_heading[i] = np.mod(heading, 360.0)
+        # other ships: straight on, or straight at the destination and stop on it
+        for j in range(others_pos.shape[1]):
+            px, py, h, v = others_pos[i, j, 0], others_pos[i, j, 1], others_heading[i, j], others_speed[i, j]
+            has_dest = not np.isnan(others_dest[i, j, 0])
+            arriving = False
+            if has_dest:
+                dx, dy = others_dest[i, j, 0] - px, others_dest[i, j, 1] - py
+                dist = np.hypot(dx, dy)
+                if dist > 1e-9:
+                    h = dest_bearing[i, j]
+                arriving = dist <= v * dt
+            if arriving:
+                v = 0.0
+                new_others_pos[i, j, 0], new_others_pos[i, j, 1] = others_dest[i, j, 0], others_dest[i, j, 1]
+            else:
+                hr = np.radians(h)
+                new_others_pos[i, j, 0] = px + v * np.sin(hr) * dt
+                new_others_pos[i, j, 1] = py + v * np.cos(hr) * dt
+            new_others_heading[i, j], new_others_speed[i, j] = h, v
+        # the route: routes.advance at the new position
+        last = n_waypoints[i] - 1
+        k = min(active[i], last)
+        lx, ly = waypoints[i, k, 0] - waypoints[i, k - 1, 0], waypoints[i, k, 1] - waypoints[i, k - 1, 1]
+        length = np.hypot(lx, ly)
+        ahead = min(routes.SWITCH_AHEAD_M, 0.5 * length)
+        progress = ((x - waypoints[i, k, 0]) * lx + (y - waypoints[i, k, 1]) * ly) / (length if length > 0 else 1.0)
+        if k < last and progress >= -ahead:
+            k += 1
+        new_active[i] = k
+        new_destination[i, 0], new_destination[i, 1] = waypoints[i, k, 0], waypoints[i, k, 1]
+
+
+def step(world: W.World, rudder, dt: float = dynamics.DT) -> W.World:
+    """:func:`shipstudy.sim.world.step`, compiled: a new world, ``world`` left unchanged.
+
+    Args:
+        world: the situations.
+        rudder: ``(B,)`` or scalar rudder angle [deg] held over the step (clipped to ±35).
+        dt: the step [s].
+    """
+    B, n = world.batch_size, world.others_pos.shape[1]
+    rudder = np.ascontiguousarray(np.broadcast_to(np.asarray(rudder, float), (B,)))
+    decay = _DECAY if dt == dynamics.DT else float(np.exp(-dt / dynamics.NOMOTO_T))
+    out = dict(own_pos=np.empty((B, 2)), own_heading=np.empty(B), own_yaw_rate=np.empty(B),
+               others_pos=np.empty((B, n, 2)), others_heading=np.empty((B, n)), others_speed=np.empty((B, n)),
+               active=np.empty(B, np.int64), destination=np.empty((B, 2)))
+    n_waypoints = np.sum(~np.isnan(world.waypoints[..., 0]), axis=1)
+    delta = world.others_dest - world.others_pos
+    with np.errstate(invalid="ignore"):  # NumPy's arctan2, not libm's: the reference's last bits
+        dest_bearing = geo.bearing(delta[..., 0], delta[..., 1])
+    _step_world(float(dt), decay, rudder, world.own_pos, world.own_heading, world.own_yaw_rate, world.own_speed,
+                world.others_pos, world.others_heading, world.others_speed, world.others_dest, dest_bearing,
+                world.waypoints, n_waypoints, np.asarray(world.active, np.int64), *out.values())
+    new = replace(world, own_rudder=np.clip(rudder, -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT),
+                  clock=world.clock + int(round(dt)), **out)
+    W.place_replayed(new)
+    return new
+
+
+# --- observation and events ------------------------------------------------------------------
+
+
+class Channels:
+    """The channel polygons of ``B`` situations as the kernel takes them (one vertex array, rows per situation).
+
+    ``set(i, polygon)`` gives situation ``i`` its polygon (None: open water); polygons are told
+    apart by identity, so situations sharing one array share its rows.
+    """
+
+    def __init__(self, n: int):
+        self.vertices = np.zeros((0, 2))
+        self.start = np.zeros(n, np.int64)
+        self.stop = np.zeros(n, np.int64)
+        self._rows: dict[int, tuple[int, int, np.ndarray]] = {}
+
+    def set(self, i: int, polygon) -> None:
+        if polygon is None:
+            self.start[i] = self.stop[i] = 0
+            return
+        key = id(polygon)
+        if key not in self._rows or self._rows[key][2] is not polygon:
+            poly = kernels.channel_array(polygon)
+            self._rows[key] = (len(self.vertices), len(self.vertices) + len(poly), polygon)
+            self.vertices = np.concatenate([self.vertices, poly])
+        self.start[i], self.stop[i] = self._rows[key][:2]
+
+    def take(self, index) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(vertices, start, stop)`` of the situations at ``index`` (all: None)."""
+        if index is None:
+            return self.vertices, self.start, self.stop
+        return self.vertices, self.start[index], self.stop[index]
+
+
+@njit(cache=True)
+def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearing, others_pos, others_heading,
+                    others_speed, valid, vertices, start, stop, edges, at_last, collision, radius,
+                    obs, arrived, collided, left, closest) -> None:
+    """Features ``obs (B, 4)`` and events of ``B`` situations (see :func:`observe_events`);
+    ``bearing`` ``(B,)`` [deg]: of each destination from the own ship."""
+    n = others_pos.shape[1]
+    vel = np.empty((n, 2))
+    trace = np.empty(kernels.N_TRACE)
+    no_channel = vertices[:0]
+    for i in range(own_pos.shape[0]):
+        x, y = own_pos[i, 0], own_pos[i, 1]
+        for j in range(n):
+            vel[j, 0], vel[j, 1] = kernels.ship_velocity(others_heading[i, j], others_speed[i, j])
+        polygon = vertices[start[i]:stop[i]]
+        kernels.dcpa_trace(x, y, own_heading[i], own_speed[i], others_pos[i], vel, valid[i],
+                           polygon if edges else no_channel, trace)
+        rel = np.mod(bearing[i] - own_heading[i], 360.0)  # geo.wrap_relative
+        obs[i, 0], obs[i, 1] = rudder[i], rel - 360.0 if rel > 180.0 else rel
+        obs[i, 2], obs[i, 3] = trace[kernels.N_TRACE // 2], kernels.max_dcpa_angle(trace)
+        near = np.inf
+        for j in range(n):
+            if valid[i, j]:
+                near = min(near, np.hypot(others_pos[i, j, 0] - x, others_pos[i, j, 1] - y))
+        closest[i] = near
+        collided[i] = near < collision
+        arrived[i] = at_last[i] and np.hypot(destination[i, 0] - x, destination[i, 1] - y) < radius
+        left[i] = stop[i] > start[i] and not kernels.inside(x, y, polygon)
+
+
+def observe_events(world: W.World, channels: Channels, edges: bool, index=None
+                   ) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray]:
+    """The features and events of the situations of ``world`` (a batch taken at ``index`` of ``channels``).
+
+    Args:
+        world: the situations.
+        channels: their channel polygons (for the events; for the features too when ``edges``).
+        edges: whether the channel's edge enters the D_CPA trace (``navigation.channel_edges``).
+        index: which of ``channels``' situations ``world`` holds (None: all).
+
+    Returns:
+        ``(obs (B, 4) float64, events, closest (B,) [m])``: the features of
+        :func:`shipstudy.sim.world.observe`; ``events`` ``arrived``, ``collided``, ``left_channel``
+        ``(B,)`` bool, as :func:`~shipstudy.sim.world.arrived`, :func:`~shipstudy.sim.world.collided`
+        and leaving the polygon; ``closest`` as :func:`~shipstudy.sim.world.closest_distance`.
+    """
+    B = world.batch_size
+    vertices, start, stop = channels.take(index)
+    at_last = world.active == np.sum(~np.isnan(world.waypoints[..., 0]), axis=1) - 1
+    obs, closest = np.empty((B, 4)), np.empty(B)
+    delta = world.destination - world.own_pos
+    bearing = geo.bearing(delta[:, 0], delta[:, 1])  # NumPy's arctan2, as features.destination_angle
+    arrived, collided, left = np.empty(B, np.bool_), np.empty(B, np.bool_), np.empty(B, np.bool_)
+    _observe_events(world.own_rudder, world.own_pos, world.own_heading, world.own_speed, world.destination,
+                    bearing, world.others_pos, world.others_heading, world.others_speed, world.valid, vertices,
+                    start, stop, bool(edges), at_last, dynamics.COLLISION_DISTANCE, dynamics.ARRIVAL_RADIUS,
+                    obs, arrived, collided, left, closest)
+    return obs, {"arrived": arrived, "collided": collided, "left_channel": left}, closest
+
+
+kernels.refresh_caches(globals(), kernels.fingerprint(
+    kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT,
+    routes.SWITCH_AHEAD_M))
