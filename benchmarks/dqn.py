@@ -1,21 +1,30 @@
-"""Benchmark: DQN training throughput, batched environments against a single one, in one run.
+"""Benchmark: DQN training and environment stepping, the compiled world against the NumPy reference, in one run.
 
-Prints simulator steps per second of :func:`shipstudy.agents.dqn.train` on the ship task
-(:func:`shipstudy.agents.task.ship_env`, ground-truth reward, random encounters) with the task's
-``n_envs`` environments stepped as one batch and with one environment, the same hyper-parameters
-otherwise (the same gradient steps per transition), medians of a few repeats; also the raw stepping
-rate of the batched environment against the gymnasium environment (no learning), and the time the
-full profile's budget would take at the measured rate. Run: ``.venv/bin/python benchmarks/dqn.py``.
+Prints, medians of a few repeats, each against its reference in the same run:
+
+* stepping only (random actions, no learning): the batched environment (:class:`shipstudy.agents.vecenv.ShipVecEnv`,
+  32 environments) and the gymnasium environment (``gym.make``, one environment), each compiled
+  (:mod:`shipstudy.sim.compiled`, the default) and on the NumPy reference (``compiled=False``);
+* DQN training (:func:`shipstudy.agents.dqn.train` on the ship task, ground-truth reward, random
+  encounters): simulator steps per second with the compiled and the NumPy world, and with one environment;
+* the learner alone: the time of one gradient step (:func:`shipstudy.agents.dqn.td_update` at the task's
+  batch size and network) and the training rate it allows at the task's gradient steps per simulator step
+  (the bound no faster simulator can lift);
+* the time the profiles' budgets take at the measured rate.
+
+Run: ``.venv/bin/python benchmarks/dqn.py``.
 """
 
 from __future__ import annotations
 
+import copy
 import os
 import statistics
 import time
 
 import gymnasium as gym
 import numpy as np
+import torch
 
 import shipstudy
 from shipstudy import config
@@ -27,15 +36,18 @@ BATCHED_STEPS = 40_000
 """Simulator steps per batched training run."""
 SINGLE_STEPS = 4_000
 """Simulator steps per single-environment training run."""
-RAW_STEPS = 3_000
-"""Simulator steps of the stepping-only comparison."""
+RAW_STEPS = 20_000
+"""Simulator steps of the stepping-only comparison (compiled; the NumPy reference takes a fifth)."""
+FLOOR_TRAINING, FLOOR_GYM = 15_000, 10_000
+"""The issue's floors: DQN training and gymnasium env steps per second on the study machine."""
 
 
-def training_rate(n_envs: int, steps: int, seed: int) -> float:
+def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> float:
     """Simulator steps per second of one short DQN training run with ``n_envs`` environments."""
     ship = task.ShipTask(n_envs=n_envs)
     table = groundtruth.reward_vector()
-    env = task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
+    env = task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels,
+                        compiled=compiled)
     prof = config.Profile(name="bench", dqn_steps=steps)
     cfg = task.dqn_config(prof, ship, seed=seed, learning_starts=0)
     start = time.perf_counter()
@@ -43,46 +55,90 @@ def training_rate(n_envs: int, steps: int, seed: int) -> float:
     return cfg.total_steps * ship.decision_interval / (time.perf_counter() - start)
 
 
-def stepping_rates(n_envs: int) -> tuple[float, float]:
-    """Raw simulator steps per second (random actions, no learning): batched env, gymnasium env."""
+def batched_rate(compiled: bool, steps: int, n_envs: int = 32) -> float:
+    """Raw simulator steps per second of the batched environment (random actions, no learning)."""
     rng = np.random.default_rng(0)
-    venv = vecenv.ShipVecEnv(n_envs, vecenv.encounter_sampler(None, 3), n_slots=3)
+    venv = vecenv.ShipVecEnv(n_envs, vecenv.encounter_sampler(None, 3), n_slots=3, compiled=compiled)
     venv.reset(seed=0)
-    n = RAW_STEPS // n_envs
+    n = steps // n_envs
     start = time.perf_counter()
     for _ in range(n):
         venv.step(rng.integers(0, 3, n_envs))
-    batched = n * n_envs / (time.perf_counter() - start)
-    env = gym.make(shipstudy.ENV_ID).unwrapped
+    return n * n_envs / (time.perf_counter() - start)
+
+
+def gym_rate(compiled: bool, steps: int) -> float:
+    """Steps per second of ``gym.make(ENV_ID)`` (wrappers included) with random actions."""
+    rng = np.random.default_rng(0)
+    env = gym.make(shipstudy.ENV_ID, compiled=compiled)
     env.reset(seed=0)
     start = time.perf_counter()
-    for _ in range(RAW_STEPS):
+    for _ in range(steps):
         _, _, term, trunc, _ = env.step(int(rng.integers(0, 3)))
         if term or trunc:
             env.reset()
-    return batched, RAW_STEPS / (time.perf_counter() - start)
+    return steps / (time.perf_counter() - start)
+
+
+def update_seconds(ship: task.ShipTask, n: int = 300) -> float:
+    """Seconds of one gradient step of the ship DQN (its batch size and network, one torch thread)."""
+    cfg = task.dqn_config(config.profile("full"), ship)
+    torch.set_num_threads(cfg.torch_threads)
+    q = dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    target = copy.deepcopy(q)
+    opt = torch.optim.Adam(q.parameters(), lr=cfg.learning_rate, foreach=True)
+    g = torch.Generator().manual_seed(0)
+    m = cfg.batch_size
+    batch = (torch.rand(m, 4, generator=g), torch.randint(0, 3, (m,), generator=g), torch.rand(m, generator=g),
+             torch.rand(m, 4, generator=g), torch.zeros(m), torch.full((m,), cfg.gamma))
+    for _ in range(20):
+        dqn.td_update(q, target, opt, batch, cfg)
+    start = time.perf_counter()
+    for _ in range(n):
+        dqn.td_update(q, target, opt, batch, cfg)
+    return (time.perf_counter() - start) / n
+
+
+def median_line(label: str, values: list[float], unit: str = "steps/s") -> float:
+    m = statistics.median(values)
+    print(f"{label}: {m:,.0f} {unit} (median of {len(values)}: {', '.join(f'{x:,.0f}' for x in values)})")
+    return m
 
 
 def main() -> None:
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}")
     ship = task.ShipTask()
-    dqn.train(corridor.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up (imports)
-    batched = [training_rate(ship.n_envs, BATCHED_STEPS, seed) for seed in range(REPEATS)]
-    single = [training_rate(1, SINGLE_STEPS, seed) for seed in range(REPEATS)]
-    b, s = statistics.median(batched), statistics.median(single)
-    print(f"DQN training, {ship.n_envs} environments as one batch: {b:,.0f} simulator steps/s "
-          f"(median of {REPEATS}: {', '.join(f'{x:,.0f}' for x in batched)})")
-    print(f"DQN training, one environment:            {s:,.0f} simulator steps/s "
-          f"(median of {REPEATS}: {', '.join(f'{x:,.0f}' for x in single)})")
-    print(f"batched / single: {b / s:.1f}x   (decision every {ship.decision_interval} s: one learner step = "
-          f"{ship.decision_interval} simulator steps)")
-    raw = [stepping_rates(ship.n_envs) for _ in range(REPEATS)]
-    rb, rg = statistics.median(r[0] for r in raw), statistics.median(r[1] for r in raw)
-    print(f"stepping only (no learning): batched env {rb:,.0f} steps/s, gymnasium env {rg:,.0f} steps/s, "
-          f"{rb / rg:.1f}x")
+    dqn.train(corridor.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up
+    batched_rate(True, 640), gym_rate(True, 200)  # warm-up (numba's cache)
+
+    print("\n-- stepping only, random actions")
+    vb = median_line("batched env (32), compiled", [batched_rate(True, RAW_STEPS) for _ in range(REPEATS)])
+    vn = median_line("batched env (32), NumPy   ", [batched_rate(False, RAW_STEPS // 5) for _ in range(REPEATS)])
+    gb = median_line("gym.make env, compiled    ", [gym_rate(True, RAW_STEPS // 2) for _ in range(REPEATS)])
+    gn = median_line("gym.make env, NumPy       ", [gym_rate(False, RAW_STEPS // 10) for _ in range(REPEATS)])
+    print(f"compiled / NumPy: batched {vb / vn:.1f}x, gym {gb / gn:.1f}x; "
+          f"gym env floor {FLOOR_GYM:,}: {'met' if gb >= FLOOR_GYM else 'NOT met'}")
+
+    print("\n-- DQN training (ground-truth reward, random encounters)")
+    tc = median_line(f"{ship.n_envs} envs, compiled world", [training_rate(ship.n_envs, BATCHED_STEPS, s)
+                                                           for s in range(REPEATS)])
+    tn = median_line(f"{ship.n_envs} envs, NumPy world   ", [training_rate(ship.n_envs, BATCHED_STEPS, s, False)
+                                                           for s in range(REPEATS)])
+    t1 = median_line("1 env, compiled world    ", [training_rate(1, SINGLE_STEPS, s) for s in range(REPEATS)])
+    print(f"compiled / NumPy: {tc / tn:.2f}x; batched / single: {tc / t1:.1f}x; "
+          f"floor {FLOOR_TRAINING:,}: {'met' if tc >= FLOOR_TRAINING else 'NOT met'}")
+
+    cfg = task.dqn_config(config.profile("full"), ship)
+    per_step = 1.0 / (cfg.train_frequency * ship.decision_interval)  # gradient steps per simulator step
+    u = statistics.median(update_seconds(ship) for _ in range(REPEATS))
+    bound = 1.0 / (u * per_step + 1.0 / vb)
+    print(f"\n-- the learner: one gradient step (batch {cfg.batch_size}, hidden {cfg.hidden}) takes {u * 1e3:.2f} ms; "
+          f"at {per_step:.2f} gradient steps per simulator step (one per {cfg.train_frequency} decisions of "
+          f"{ship.decision_interval} s) training cannot pass {bound:,.0f} steps/s with this learner, "
+          f"{1.0 / (u * per_step):,.0f} with an infinitely fast simulator")
     for name in ("full", "quick"):
         prof = config.profile(name)
-        print(f"profile {name}: dqn_steps = {prof.dqn_steps:,} -> about {prof.dqn_steps / b / 60:.1f} min "
+        print(f"profile {name}: dqn_steps = {prof.dqn_steps:,} -> about {prof.dqn_steps / tc / 60:.1f} min "
               f"of irl-dqn training at this rate")
 
 

@@ -122,6 +122,36 @@ def test_prediction_follows_the_simulator_dynamics():
     assert pred["rudder"][9, 0, c] == 15.0 and pred["rudder"][3, 0, c] == 12.0  # 2.5 deg/s
 
 
+def numpy_predict(world, n_steps, hold_steps, dt):
+    """The look-ahead as the NumPy functions compose it (the reference of the compiled one)."""
+    C = len(S.CANDIDATES_DEG)
+    pos = np.repeat(world.own_pos[:, None, :], C, axis=1)
+    heading = np.repeat(world.own_heading[:, None], C, axis=1)
+    yaw = np.repeat(world.own_yaw_rate[:, None], C, axis=1)
+    rudder = np.repeat(world.own_rudder[:, None], C, axis=1)
+    out = {"pos": [], "heading": [], "rudder": []}
+    for k in range(n_steps):
+        rudder = S.rate_limit(rudder, np.where((k < hold_steps)[:, None], S.CANDIDATES_DEG, 0.0), dt)
+        new_heading, yaw = dynamics.nomoto_step(heading, yaw, rudder, dt)
+        pos = dynamics.advance(pos, heading, new_heading, world.own_speed[:, None], dt)
+        heading = new_heading
+        for name, x in (("pos", pos), ("heading", heading), ("rudder", rudder)):
+            out[name].append(x)
+    return {k: np.stack(v) for k, v in out.items()}
+
+
+@pytest.mark.parametrize("dt", [1.0, S.PLAN_DT_S])
+def test_compiled_prediction_is_the_numpy_composition_bit_for_bit(dt):
+    rng = np.random.default_rng(3)
+    B = 50
+    world = W.make_world(rng.uniform(-1e4, 1e4, (B, 2)), rng.uniform(0, 360, B), rng.uniform(3, 10, B),
+                         np.zeros((B, 2)), own_rudder=rng.uniform(-35, 35, B), own_yaw_rate=rng.normal(0, 1, B))
+    hold = rng.integers(0, 20, B)
+    got, want = S.predict(world, 36, hold, dt), numpy_predict(world, 36, hold, dt)
+    for name in ("pos", "heading", "rudder"):
+        np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+
+
 def test_choose_is_greedy_at_low_temperature_and_spreads_at_high():
     score = np.array([[0.0, 0.5, 0.2]] * 4000)
     u = np.random.default_rng(0).random(4000)

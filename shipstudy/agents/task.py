@@ -108,13 +108,13 @@ def dqn_action_reward(table: np.ndarray, decision_interval: int) -> np.ndarray:
 
 
 def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = None,
-             n_slots: int | None = None) -> vecenv.DecisionInterval:
+             n_slots: int | None = None, compiled: bool = True) -> vecenv.DecisionInterval:
     """The batched training (or evaluation) environment of a ship DQN on a learned reward,
-    ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``."""
+    ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``; ``compiled=False`` steps the NumPy reference."""
     base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler,
                              vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
                              n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels),
-                             navigation=task.navigation)
+                             navigation=task.navigation, compiled=compiled)
     return vecenv.DecisionInterval(base, task.decision_interval, task.gamma,
                                    action_reward=dqn_action_reward(table, task.decision_interval))
 

@@ -30,8 +30,9 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 import numpy as np
+from numba import njit
 
-from shipstudy import geo
+from shipstudy import geo, kernels
 from shipstudy.school import groundtruth
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
@@ -137,8 +138,10 @@ def predict(world: W.World, n_steps: int, hold_steps: np.ndarray,
 
     A manoeuvre is the candidate rudder command held for ``hold_steps`` steps, then midships:
     a change of heading of about ``K * command * hold`` (the Nomoto model's yaw integral). The
-    rudder turns towards the order at the rudder rate; heading and position follow the
-    simulator's dynamics (:func:`shipstudy.sim.dynamics.nomoto_step`, ``advance``).
+    rudder turns towards the order at the rudder rate (:func:`rate_limit`); heading and position
+    follow the simulator's dynamics (:func:`shipstudy.sim.dynamics.nomoto_step`, ``advance``),
+    their operations in their order, compiled (``tests/test_school.py`` checks the NumPy
+    composition of those functions gives the same numbers, bit for bit).
 
     Args:
         world: ``B`` situations; n_steps: steps to predict; hold_steps: ``(B,)`` steps of the
@@ -148,23 +151,33 @@ def predict(world: W.World, n_steps: int, hold_steps: np.ndarray,
         Arrays over steps ``1..n_steps`` (axis 0): ``pos (K, B, C, 2)``, ``heading`` and
         ``rudder`` ``(K, B, C)``.
     """
-    C = len(CANDIDATES_DEG)
-    pos = np.repeat(world.own_pos[:, None, :], C, axis=1)
-    heading = np.repeat(world.own_heading[:, None], C, axis=1)
-    yaw = np.repeat(world.own_yaw_rate[:, None], C, axis=1)
-    rudder = np.repeat(world.own_rudder[:, None], C, axis=1)
-    speed = world.own_speed[:, None]
-    out = {"pos": [], "heading": [], "rudder": []}
-    for k in range(n_steps):
-        order = np.where((k < hold_steps)[:, None], CANDIDATES_DEG, 0.0)
-        rudder = rate_limit(rudder, order, dt)
-        new_heading, yaw = dynamics.nomoto_step(heading, yaw, rudder, dt)
-        pos = dynamics.advance(pos, heading, new_heading, speed, dt)
-        heading = new_heading
-        out["pos"].append(pos)
-        out["heading"].append(heading)
-        out["rudder"].append(rudder)
-    return {k: np.stack(v) for k, v in out.items()}
+    B, C = world.batch_size, len(CANDIDATES_DEG)
+    out = {"pos": np.empty((n_steps, B, C, 2)), "heading": np.empty((n_steps, B, C)),
+           "rudder": np.empty((n_steps, B, C))}
+    _predict_steps(world.own_pos, world.own_heading, world.own_yaw_rate, world.own_rudder, world.own_speed,
+                   np.asarray(hold_steps, np.int64), CANDIDATES_DEG, float(dt), float(np.exp(-dt / dynamics.NOMOTO_T)),
+                   RUDDER_RATE_DEG_S * dt, out["pos"], out["heading"], out["rudder"])
+    return out
+
+
+@njit(cache=True)
+def _predict_steps(pos0, heading0, yaw0, rudder0, speed, hold, candidates, dt, decay, rate, pos, heading, rudder):
+    """:func:`predict` into ``pos``, ``heading``, ``rudder`` ``(K, B, C[, 2])``; ``rate`` = the rudder's
+    turn in one step [deg], ``decay`` = ``exp(-dt / T)``."""
+    for b in range(pos0.shape[0]):
+        step = speed[b] * dt
+        for c in range(candidates.shape[0]):
+            x, y, h, yaw, r = pos0[b, 0], pos0[b, 1], heading0[b], yaw0[b], rudder0[b]
+            for k in range(pos.shape[0]):
+                order = candidates[c] if k < hold[b] else 0.0
+                r = r + min(max(order - r, -rate), rate)  # rate_limit
+                steady = dynamics.NOMOTO_K * min(max(r, -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
+                excess = yaw - steady  # dynamics.nomoto_step
+                h1 = h + steady * dt + excess * dynamics.NOMOTO_T * (1.0 - decay)
+                yaw = steady + excess * decay
+                mean = np.radians((h + h1) / 2.0)  # dynamics.advance
+                x, y, h = x + step * np.sin(mean), y + step * np.cos(mean), h1
+                pos[k, b, c, 0], pos[k, b, c, 1], heading[k, b, c], rudder[k, b, c] = x, y, h, r
 
 
 def others_at(world: W.World, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -340,3 +353,7 @@ class StudentController:
                              u.world.own_rudder, edges)
         self._last_step = u.steps
         return float(self.helm.step(u.steps, u.world)[0])
+
+
+kernels.refresh_caches(globals(), kernels.fingerprint(
+    dynamics.NOMOTO_K, dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT, "school.students._predict_steps"))
