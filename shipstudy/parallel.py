@@ -7,8 +7,10 @@ computes the same list as the loop it stands for, on several processes. The agen
 
 **Why Dask** (``dask.distributed``): it is an existing, well-kept engine rather than a process
 pool of our own, and the same code runs on a laptop and on a cluster. With ``workers > 1`` the
-tasks run on a :class:`distributed.LocalCluster` of that many processes made for the call (one
-thread each, no dashboard, quiet logs), closed when the last task is done. When the environment
+tasks run on a :class:`distributed.LocalCluster` of that many processes (one thread each, no
+dashboard, quiet logs), made by the first call that needs it and kept for the later calls of the
+same process (a notebook maps tasks several times), closed when the process exits or when a call
+needs more workers than it has. When the environment
 variable ``SHIPSTUDY_SCHEDULER`` holds a scheduler's address (``tcp://host:8786``), they run on
 that cluster instead; its workers must import the same ``shipstudy`` and see the same data folder
 (a shared file system). With ``workers <= 1`` (the default) and no scheduler address the tasks run
@@ -18,7 +20,7 @@ that worker, too. A script that starts workers needs the ``if __name__ == "__mai
 workers are spawned, and import the script's module). A local cluster costs seconds: about 1.5 s
 (one worker) to 3.5 s (two) to start on the study's two busy cores, up to 4 s to close once its
 workers have loaded torch, and each worker imports what its tasks need (torch: several seconds);
-it pays for tasks of tens of seconds or more.
+kept from call to call, these are paid once per process.
 
 **Results do not depend on the number of workers**: every task's randomness comes from its own
 seed (carried by its item), never from a stream shared between tasks or from which process runs
@@ -44,6 +46,7 @@ cancelled.
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import logging
 import os
@@ -182,8 +185,22 @@ def _run_on(client, fn, items, labels, desc, bar) -> list:
 
 
 def _call(fn, item, env: dict[str, str]):
-    """A task, on a worker: the caller's environment first (for a remote worker), then ``fn(item)``."""
+    """A task, on a worker: the caller's environment first (for a remote worker), then ``fn(item)``.
+
+    numba and torch read their thread counts when imported: in a worker that imported them before
+    (unpickling a task whose module imports them, on a cluster started without
+    :data:`THREAD_VARIABLES`), the counts are set here too.
+    """
+    import sys
+
     os.environ.update(env)
+    threads = int(env.get("NUMBA_NUM_THREADS", "0") or 0)
+    if threads > 0 and "numba" in sys.modules:
+        import numba
+
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    if threads > 0 and "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(threads)
     return fn(item)
 
 
@@ -214,10 +231,14 @@ def _in_dask_worker() -> bool:
 
 # --- the cluster ----------------------------------------------------------------------------------
 
+_LOCAL: dict = {}
+"""The local cluster kept for this process's calls: ``{"cluster", "client", "workers"}`` (empty: none yet)."""
+
+
 @contextlib.contextmanager
 def _client(n_workers: int):
-    """A Dask client: on ``$SHIPSTUDY_SCHEDULER``'s cluster if set, else on a new local cluster of
-    ``n_workers`` processes (closed on exit)."""
+    """A Dask client: on ``$SHIPSTUDY_SCHEDULER``'s cluster if set, else on this process's local
+    cluster of at least ``n_workers`` processes (made, or made again larger, when needed)."""
     from distributed import Client
 
     address = scheduler_address()
@@ -229,11 +250,36 @@ def _client(n_workers: int):
         with client:
             yield client
         return
-    with _local_cluster(n_workers) as cluster, Client(cluster, set_as_default=False) as client:
-        yield client
+    yield _local_client(n_workers)
 
 
-@contextlib.contextmanager
+def _local_client(n_workers: int):
+    """The client of the kept local cluster, started (again) when there is none, it has fewer than
+    ``n_workers`` workers, or it no longer runs."""
+    from distributed import Client
+
+    kept = _LOCAL
+    if kept and (kept["workers"] < n_workers or kept["client"].status != "running"):
+        close_local_cluster()
+    if not kept:
+        cluster = _local_cluster(n_workers)
+        kept.update(cluster=cluster, client=Client(cluster, set_as_default=False), workers=n_workers)
+    return kept["client"]
+
+
+@atexit.register
+def close_local_cluster() -> None:
+    """Close the kept local cluster, if any (at exit; a call needing more workers does it too)."""
+    if not _LOCAL:
+        return
+    client, cluster = _LOCAL.pop("client"), _LOCAL.pop("cluster")
+    _LOCAL.clear()
+    with contextlib.suppress(Exception):
+        client.close()
+    with contextlib.suppress(Exception):
+        cluster.close()
+
+
 def _local_cluster(n_workers: int):
     """A :class:`distributed.LocalCluster` of ``n_workers`` single-threaded processes.
 
@@ -256,5 +302,4 @@ def _local_cluster(n_workers: int):
         for key in set(os.environ) - set(before):
             del os.environ[key]
         os.environ.update(before)
-    with cluster:
-        yield cluster
+    return cluster

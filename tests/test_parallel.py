@@ -29,7 +29,7 @@ def seeded_task(seed: int) -> dict:
 
     return {"draws": np.random.default_rng(seed).normal(size=4).tolist(), "pid": os.getpid(),
             "mark": os.environ.get(MARK), "omp": os.environ.get("OMP_NUM_THREADS"),
-            "numba_threads": numba.config.NUMBA_NUM_THREADS}
+            "numba_threads": numba.get_num_threads()}
 
 
 def failing_task(item: int) -> int:

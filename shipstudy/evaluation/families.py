@@ -396,7 +396,7 @@ def load(name_or_path) -> Family:
         raise ScenarioError(f"{name_or_path}: no such scenario file or family (shipped families: "
                             f"{', '.join(names())})")
     try:
-        obj = yaml.safe_load(path.read_text())
+        obj = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml when built
     except (yaml.YAMLError, UnicodeDecodeError) as err:
         reason = str(err).replace("\n", " ")
         raise ScenarioError(f"{path}: not valid YAML: {reason}") from None

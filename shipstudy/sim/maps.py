@@ -35,7 +35,7 @@ def load_map(name: str) -> dict:
     if not path.exists():
         known = sorted(p.stem for p in MAPS.glob("*.yaml"))
         raise FileNotFoundError(f"no map named {name!r} (known maps: {', '.join(known) or 'none'})")
-    return yaml.safe_load(path.read_text())
+    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml when built
 
 
 def channel_polygon(name: str, frame: geo.Frame = geo.ROTTERDAM) -> np.ndarray:

@@ -315,7 +315,7 @@ def load(path_or_dict) -> Scenario:
     if not path.exists():
         raise ScenarioError(f"{path}: no such scenario file")
     try:
-        obj = yaml.safe_load(path.read_text())
+        obj = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml when built
     except yaml.YAMLError as err:
         raise ScenarioError(f"{path}: not valid YAML: {err}") from None
     return parse(obj, str(path))
