@@ -27,6 +27,8 @@ Actions (thesis §3.3.1, Table 3.2): 0 = rudder one window to port, 1 = keep, 2 
 
 from __future__ import annotations
 
+import bisect
+
 import numpy as np
 
 RUDDER_VALUES = np.array([-27.0, -15.0, -6.0, 0.0, 6.0, 15.0, 27.0])
@@ -67,6 +69,10 @@ def window_edges(values: np.ndarray, symmetric: bool = False) -> np.ndarray:
     return (values[1:] + values[:-1]) / 2.0
 
 
+_RUDDER_EDGES = window_edges(RUDDER_VALUES, symmetric=True).tolist()
+"""Inner edges of the rudder windows' non-negative half [deg] (the rudder is binned on its magnitude)."""
+
+
 def _window_index(values: np.ndarray, x: np.ndarray, symmetric: bool) -> np.ndarray:
     """Index of the window holding each ``x``; windows bounded by midpoints of ``values``."""
     x = np.asarray(x, dtype=float)
@@ -88,6 +94,17 @@ def feature_windows(rudder, dest_angle, dcpa, max_dcpa_angle) -> np.ndarray:
         for vals, x, sym in zip(FEATURE_VALUES, (rudder, dest_angle, dcpa, max_dcpa_angle), _SYMMETRIC)
     ]
     return np.stack(np.broadcast_arrays(*cols), axis=-1)
+
+
+def rudder_window(rudder: float) -> int:
+    """The rudder window of one angle [deg]: ``feature_windows(rudder, 0, 0, 0)[0]`` without NumPy's
+    per-call cost (the gymnasium environment's ``step_rudder`` asks it every second)."""
+    x = float(rudder)
+    if x != x:
+        raise ValueError("cannot encode NaN into a state window")
+    k = bisect.bisect_left(_RUDDER_EDGES, abs(x))  # searchsorted(side="left"), as _window_index
+    centre = len(RUDDER_VALUES) // 2
+    return centre - k if x < 0 else centre + k
 
 
 def encode_many(rudder, dest_angle, dcpa, max_dcpa_angle) -> np.ndarray:

@@ -96,3 +96,12 @@ def test_bad_input():
         S.encode(np.nan, 0, 0, 0)
     with pytest.raises(ValueError, match="out of range"):
         S.decode(1715)
+
+
+def test_rudder_window_is_the_feature_window_of_one_angle():
+    angles = np.concatenate([np.linspace(-40, 40, 8001), S.window_edges(S.RUDDER_VALUES),
+                             -S.window_edges(S.RUDDER_VALUES), S.RUDDER_VALUES, [-0.0, 0.0]])
+    expected = S.feature_windows(angles, 0, 0, 0)[..., 0]
+    assert [S.rudder_window(a) for a in angles] == expected.tolist()
+    with pytest.raises(ValueError, match="NaN"):
+        S.rudder_window(float("nan"))

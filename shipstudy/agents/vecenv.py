@@ -163,7 +163,7 @@ class ShipVecEnv:
             raise ValueError(f"scenario {sc.name!r} has {len(sc.vessels)} vessels, more than "
                              f"n_slots={self.n_slots}")
         w, k = self.world, len(sc.vessels)
-        self.rudder_index[i] = int(states.feature_windows(sc.rudder, 0, 0, 0)[0])
+        self.rudder_index[i] = states.rudder_window(sc.rudder)
         rudder = states.RUDDER_VALUES[self.rudder_index[i]]
         w.own_pos[i] = sc.agent.position
         w.own_heading[i] = sc.agent.heading

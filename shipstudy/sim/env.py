@@ -100,7 +100,7 @@ class ShipNavigationEnv(gym.Env):
         self.scenario = load(given) if given is not None else random_encounter(
             self.np_random, self.n_vessels)
         sc = self.scenario
-        self.rudder_index = int(states.feature_windows(sc.rudder, 0, 0, 0)[0])
+        self.rudder_index = states.rudder_window(sc.rudder)
         self.world = W.make_world(
             sc.agent.position, sc.agent.heading, sc.agent.speed, sc.agent.destination,
             others_pos=[v.position for v in sc.vessels] or None,
@@ -136,7 +136,7 @@ class ShipNavigationEnv(gym.Env):
         if self.world is None:
             raise RuntimeError("call reset() before step_rudder()")
         rudder = float(np.clip(rudder_deg, -dynamics.RUDDER_LIMIT, dynamics.RUDDER_LIMIT))
-        self.rudder_index = int(states.feature_windows(rudder, 0, 0, 0)[0])
+        self.rudder_index = states.rudder_window(rudder)
         return self._advance(rudder)
 
     def _advance(self, rudder: float):
