@@ -1,4 +1,11 @@
-"""The compiled world (shipstudy.sim.compiled) against the NumPy reference: the same numbers, bit for bit."""
+"""The compiled world (shipstudy.sim.compiled) against the NumPy reference: the same numbers, bit for bit.
+
+Bit for bit where NumPy's ``sin`` and ``cos`` are the platform's libm (as numba's are): on a CPU
+where NumPy takes its own vector code for them (AVX-512 builds), the two paths differ in the last
+bits, and the floats are compared to 1e-9 relative instead.
+"""
+
+import math
 
 import gymnasium as gym
 import numpy as np
@@ -13,6 +20,17 @@ from shipstudy.sim import compiled as C, maps, scenario as SC, world as W
 from shipstudy.sim.rewards import StateReward
 
 RUDDERS = np.array([-27.0, -15, -6, 0, 6, 15, 27])
+_PROBE = np.random.default_rng(0).uniform(-10, 10, 10_000)
+LIBM = bool((np.sin(_PROBE) == [math.sin(x) for x in _PROBE]).all()
+            and (np.cos(_PROBE) == [math.cos(x) for x in _PROBE]).all())
+"""Whether NumPy's sine and cosine are libm's here (then the two paths agree bit for bit)."""
+
+
+def assert_same(actual, expected, err_msg=""):
+    if LIBM or not np.issubdtype(np.asarray(expected).dtype, np.floating):
+        np.testing.assert_array_equal(actual, expected, err_msg=err_msg)
+    else:
+        np.testing.assert_allclose(actual, expected, rtol=1e-9, atol=1e-9, err_msg=err_msg)
 WORLD_FIELDS = ("own_pos", "own_heading", "own_yaw_rate", "own_rudder", "others_pos", "others_heading",
                 "others_speed", "active", "destination", "clock")
 
@@ -35,7 +53,7 @@ def test_step_is_the_reference_bit_for_bit_over_many_steps():
         r = rng.choice(RUDDERS, a.batch_size) + rng.normal(0, 1, a.batch_size)
         a, b = W.step(a, r), C.step(b, r)
     for name in WORLD_FIELDS:
-        np.testing.assert_array_equal(getattr(b, name), getattr(a, name), err_msg=name)
+        assert_same(getattr(b, name), getattr(a, name), err_msg=name)
     assert (a.active > 1).any() and (a.others_speed == 0).any()  # waypoints passed, ships arrived
 
 
@@ -50,9 +68,9 @@ def test_step_leaves_the_world_alone_and_replays_recorded_ships():
     before = w.copy()
     a, b = W.step(w, 6.0), C.step(w, 6.0)
     for name in WORLD_FIELDS:
-        np.testing.assert_array_equal(getattr(w, name), getattr(before, name))
-        np.testing.assert_array_equal(getattr(b, name), getattr(a, name), err_msg=name)
-    np.testing.assert_array_equal(b.others_pos[:, 0], replay[1][:, 0, 1])  # the recording's second 1
+        assert_same(getattr(w, name), getattr(before, name))
+        assert_same(getattr(b, name), getattr(a, name), err_msg=name)
+    assert_same(b.others_pos[:, 0], replay[1][:, 0, 1])  # the recording's second 1
 
 
 @pytest.mark.parametrize("edges", [False, True])
@@ -72,13 +90,13 @@ def test_observation_and_events_are_the_reference(edges):
     expected = np.empty_like(obs)
     expected[1::2] = W.observe(w.take(np.arange(1, w.batch_size, 2)))
     expected[::2] = W.observe(w.take(np.arange(0, w.batch_size, 2)), channel if edges else None)
-    np.testing.assert_array_equal(obs, expected)
-    np.testing.assert_array_equal(events["arrived"], W.arrived(w))
-    np.testing.assert_array_equal(events["collided"], W.collided(w))
-    np.testing.assert_array_equal(closest, W.closest_distance(w))
+    assert_same(obs, expected)
+    assert_same(events["arrived"], W.arrived(w))
+    assert_same(events["collided"], W.collided(w))
+    assert_same(closest, W.closest_distance(w))
     left = np.zeros(w.batch_size, bool)
     left[::2] = ~inside
-    np.testing.assert_array_equal(events["left_channel"], left)
+    assert_same(events["left_channel"], left)
     assert not np.array_equal(obs[::2, 2], features.observe(
         w.own_rudder, w.own_pos, w.own_heading, w.own_speed, w.destination, w.others_pos, w.others_heading,
         w.others_speed, w.valid)[::2, 2]) or not edges  # the edge does enter the trace
@@ -108,8 +126,9 @@ def test_gym_env_rollouts_are_the_reference(family, navigation):
         a, b = gym_rollout(True, scenario, navigation, seed), gym_rollout(False, scenario, navigation, seed)
         assert len(a) == len(b) > 1
         for x, y in zip(a, b):
-            np.testing.assert_array_equal(x[0], y[0])
-            assert x[1:] == y[1:]
+            assert_same(x[0], y[0])
+            assert x[1:] == y[1:] or not LIBM and np.allclose(np.array(x[1:], float), np.array(y[1:], float),
+                                                               rtol=1e-9)
 
 
 def test_batched_env_rollouts_are_the_reference():
@@ -119,7 +138,7 @@ def test_batched_env_rollouts_are_the_reference():
     slots = max(3, len(rotterdam.vessels))
     envs = [vecenv.ShipVecEnv(16, sampler, reward, n_slots=slots, compiled=c) for c in (True, False)]
     first = [e.reset(seed=4) for e in envs]
-    np.testing.assert_array_equal(*first)
+    assert_same(*first)
     rng = np.random.default_rng(4)
     ended = 0
     for _ in range(600):
@@ -127,6 +146,6 @@ def test_batched_env_rollouts_are_the_reference():
         (o1, r1, t1, u1, i1), (o2, r2, t2, u2, i2) = (e.step(a) for e in envs)
         for x, y in ((o1, o2), (r1, r2), (t1, t2), (u1, u2), (i1["final_observation"], i2["final_observation"]),
                      *((i1[k], i2[k]) for k in ("arrived", "collided", "left_channel", "terminal"))):
-            np.testing.assert_array_equal(x, y)
+            assert_same(x, y)
         ended += len(i1["episodes"]["index"])
     assert ended > 10 and rotterdam.channel is not None and rotterdam.route is not None

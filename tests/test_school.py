@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shutil
 from pathlib import Path
 
@@ -148,8 +149,13 @@ def test_compiled_prediction_is_the_numpy_composition_bit_for_bit(dt):
                          np.zeros((B, 2)), own_rudder=rng.uniform(-35, 35, B), own_yaw_rate=rng.normal(0, 1, B))
     hold = rng.integers(0, 20, B)
     got, want = S.predict(world, 36, hold, dt), numpy_predict(world, 36, hold, dt)
+    probe = world.own_heading  # where NumPy's sine is not libm's (AVX-512 builds): to rounding
+    libm = all(np.sin(probe) == [math.sin(x) for x in probe])
     for name in ("pos", "heading", "rudder"):
-        np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+        if libm:
+            np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+        else:
+            np.testing.assert_allclose(got[name], want[name], rtol=1e-9, err_msg=name)
 
 
 def test_choose_is_greedy_at_low_temperature_and_spreads_at_high():
