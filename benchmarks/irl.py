@@ -1,17 +1,30 @@
 """Benchmark of the IRL stage (thesis §4.2.6): time per epoch and per full fit on the 1715 x 3 MDP.
 
-Times :func:`shipstudy.irl.maxent.deep_maxent_irl` (and linear MaxEnt, and the Theano-library variant of
-:mod:`shipstudy.irl.alger`) for a full fit (200 epochs, horizon 100 by default) with the 4-feature and
-the one-hot state representations, beside a plain NumPy implementation of the same epoch that loops over states and
-actions as the Theano library does. The NumPy epoch runs only a few times; its full-fit time is
-extrapolated. Every figure is the median of repeats, timed in the same run.
+Times :func:`shipstudy.irl.maxent.deep_maxent_irl` for a full fit (200 epochs, horizon 100, the
+study's default settings) with the 4-feature representation against the :data:`FLOOR_SECONDS`
+floor, beside, in the same run:
+
+* a plain torch implementation of the same epoch on the same sparse CSR ``P``
+  (:func:`plain_torch_epoch`: soft value iteration, then ``E[mu]`` and the likelihood sweep in
+  separate loops, a new tensor every step, NumPy in and out), fitted with the same network, seed
+  and Adam for a few epochs: the ratio of the two, and how far apart their rewards end;
+* where one epoch's time goes (:func:`epoch_breakdown`): the backward soft value iteration, the
+  policy, the forward pass (``E[mu]`` and the sweep), the demos' log-likelihood, the network;
+* linear MaxEnt, the Theano-library variant (:mod:`shipstudy.irl.alger`) and the one-hot deep
+  fit, once each; 1 against 2 solver threads; a plain NumPy epoch that loops over states and
+  actions as the Theano library does (its full-fit time extrapolated).
+
+Every figure is the median of repeats. On a shared machine the wall time grows with the load;
+the CPU time is what the fit itself used (with one solver thread, about its wall time on an idle
+machine), and both are printed.
 
 Inputs: the study's transition matrix and expert demonstrations if the profile's artifacts exist
 (``data/interim/PROFILE/transitions-plain.npz`` and ``demos-thr7-mirror.npz``; this script never
-builds them); otherwise a synthetic sparse random ``P`` with 20 nonzeros per row and random-walk
-demos of 100 steps. The script prints which.
+builds them); otherwise a synthetic sparse random ``P`` with ``--nnz`` nonzeros per (s, a) row
+(default 6, as the full profile's ``P``: 5.9 per row, about 16 successors per state) and
+random-walk demos of 100 steps. The script prints which.
 
-Run: ``.venv/bin/python benchmarks/irl.py`` (``--help`` for the sizes).
+Run: ``.venv/bin/python benchmarks/irl.py`` (``--help`` for the sizes); about a minute.
 """
 
 from __future__ import annotations
@@ -25,11 +38,11 @@ import numpy as np
 import torch
 
 from shipstudy import config, states
-from shipstudy.irl import maxent as irl, problem
+from shipstudy.irl import forms, maxent as irl, problem
 from shipstudy.mdp import solvers as mdp
 
-FLOOR_SECONDS = 10.0
-"""Target for one full 1715-state fit (200 epochs, horizon 100) on the study machine's 2 cores [s]."""
+FLOOR_SECONDS = 3.0
+"""Target for one full 1715-state deep fit (200 epochs, horizon 100) on the study machine's 2 cores [s]."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -156,6 +169,114 @@ def numpy_epoch(P, phi, weights, demos, gamma, horizon, lr) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
+# The plain torch reference epoch: the same arithmetic on the same sparse P, written plainly
+# ---------------------------------------------------------------------------------------------
+
+
+def plain_sources(op, demos, horizon, gamma) -> torch.Tensor:
+    """``src_t = gamma * mean_n P[s_{t-1}, a_{t-1}, :] - mean_n onehot(s_t)``, ``(horizon, n_states)``."""
+    n, k = op.n_states, len(demos)
+    sources = torch.zeros(horizon, n, dtype=torch.float64)
+    for t in range(horizon):
+        sources[t] -= torch.from_numpy(np.bincount(demos[:, t, 0], minlength=n) / k)
+        if t:
+            chosen = np.bincount(demos[:, t - 1, 1] * n + demos[:, t - 1, 0], minlength=op.n_actions * n) / k
+            sources[t] += gamma * torch.mv(op.matrix_t, torch.from_numpy(chosen))
+    return sources
+
+
+def plain_torch_epoch(op, reward: np.ndarray, gamma, start, sources, mu_demo, demos, horizon):
+    """One epoch of the paper method, written plainly: ``(E[mu], dL/dr, log-likelihood)``, NumPy out.
+
+    The soft value iteration by ``torch.logsumexp``, then ``E[mu]`` and the likelihood sweep in two
+    loops, each step a new tensor, the log-likelihood by NumPy over every demo step: what
+    :func:`shipstudy.irl.maxent.deep_maxent_irl` computes, before its buffers and fused loops.
+    """
+    n, n_actions, r = op.n_states, op.n_actions, torch.from_numpy(reward)
+    q = torch.zeros(horizon, n_actions, n, dtype=torch.float64)
+    v = torch.zeros(horizon, n, dtype=torch.float64)
+    for t in range(horizon - 1, -1, -1):
+        q[t] = r if t == horizon - 1 else r + gamma * torch.mv(op.matrix, v[t + 1]).view(n_actions, n)
+        v[t] = torch.logsumexp(q[t], dim=0)
+    log_pi = q - v[:, None]
+    pi = log_pi.exp()
+    d, svf = torch.from_numpy(start), torch.zeros(n, dtype=torch.float64)
+    for t in range(horizon):
+        svf = svf + d
+        if t + 1 < horizon:
+            d = torch.mv(op.matrix_t, (pi[t] * d).reshape(-1))
+    m, swept = sources[0], torch.zeros(n, dtype=torch.float64)
+    for t in range(horizon):
+        swept = swept + m
+        if t + 1 < horizon:
+            m = sources[t + 1] + gamma * torch.mv(op.matrix_t, (pi[t] * m).reshape(-1))
+    log_likelihood = problem.demo_log_likelihood(log_pi.transpose(1, 2).numpy(), demos, horizon)
+    return svf.numpy(), (mu_demo + swept.numpy()) / horizon, log_likelihood
+
+
+def plain_torch_fit(phi, op, demos, gamma, horizon, epochs, seed=0, lr=0.003, l2=1e-4, hidden=(32, 32)):
+    """The deep fit's defaults stepped by :func:`plain_torch_epoch`: ``(reward, seconds per epoch)``."""
+    with torch.random.fork_rng(devices=[]):  # the weights deep_maxent_irl draws for the same seed
+        torch.manual_seed(seed)
+        model = forms.build("state", phi.shape[1], hidden)
+    optimiser = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=l2)
+    inputs, demos = torch.from_numpy(phi.astype(np.float32)), demos[:, :horizon, :2].astype(np.int64)
+    start, mu = problem.start_distribution(demos, op.n_states), problem.empirical_svf(demos, op.n_states)
+    sources, seconds = plain_sources(op, demos, horizon, gamma), []
+    with mdp.solver_threads():
+        for _ in range(epochs):
+            began = time.perf_counter()
+            reward = model(inputs)
+            _, grad, _ = plain_torch_epoch(op, reward.detach().double().numpy(), gamma, start, sources, mu, demos,
+                                           horizon)
+            optimiser.zero_grad()
+            reward.backward(-torch.from_numpy(grad).float())
+            optimiser.step()
+            seconds.append(time.perf_counter() - began)
+    return model(inputs).detach().double().numpy(), seconds
+
+
+def epoch_breakdown(phi, op, demos, gamma, horizon, repeats: int = 20) -> dict[str, float]:
+    """Median time [s] of each part of one deep fit epoch, run as the fit runs it (its private steps).
+
+    The reward is the initial network's; the parts are the fit loop's calls, in its order.
+    """
+    pb = problem.prepare(phi, op, demos, horizon)
+    model = forms.build("state", phi.shape[1], (32, 32))
+    optimiser = torch.optim.Adam(model.parameters(), lr=0.0)
+    sources = irl._likelihood_sources(op, pb.demos, horizon, gamma)
+    start = torch.from_numpy(pb.start)
+    values = (torch.empty(horizon, op.n_states, dtype=op.dtype),
+              torch.empty(horizon, op.n_actions, op.n_states, dtype=op.dtype))
+    policy, times = torch.empty_like(values[1]), {}
+
+    def timed(name, run):
+        began = time.perf_counter()
+        out = run()
+        times.setdefault(name, []).append(time.perf_counter() - began)
+        return out
+
+    with mdp.solver_threads():
+        for _ in range(repeats):
+            reward = timed("network forward", lambda: model(pb.inputs))
+            r = reward.detach().double()
+            log_pi = timed("backward soft value iteration", lambda: mdp.maxent_log_policy(op, r, gamma, horizon,
+                                                                                          out=values))
+            pi = timed("policy exp", lambda: irl._policy(log_pi, out=policy))
+            visits = timed("forward E[mu] + likelihood sweep", lambda: irl._roll_forward(op, pi, start, sources,
+                                                                                         gamma, False))
+            timed("demo log-likelihood", lambda: pb.log_likelihood(log_pi))
+
+            def step():
+                optimiser.zero_grad()
+                reward.backward(-(torch.from_numpy(pb.mu_demo / horizon) + visits[1] / horizon).float())
+                optimiser.step()
+
+            timed("network backward + Adam", step)
+    return {name: statistics.median(t) for name, t in times.items()}
+
+
+# ---------------------------------------------------------------------------------------------
 # Timing
 # ---------------------------------------------------------------------------------------------
 
@@ -176,7 +297,7 @@ def time_fit(run, repeats: int) -> dict[str, float]:
     return {"fit": statistics.median(walls), "cpu": statistics.median(cpus), "epoch": statistics.median(epochs)}
 
 
-def time_solver_threads(op, demos, gamma, horizon, threads: int, repeats: int = 7) -> dict[int, float]:
+def time_solver_threads(op, demos, gamma, horizon, threads: int, repeats: int = 5) -> dict[int, float]:
     """Median wall time [s] of one MaxEnt forward-backward with 1 and with ``threads`` solver threads."""
     reward = np.random.default_rng(0).normal(size=op.n_states)
     start = problem.start_distribution(demos, op.n_states)
@@ -209,26 +330,37 @@ def parse_args() -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--epochs", type=int, default=200)
     parser.add_argument("--horizon", type=int, default=100)
-    parser.add_argument("--repeats", type=int, default=3, help="full fits per configuration (median)")
-    parser.add_argument("--numpy-epochs", type=int, default=2, help="NumPy reference epochs (median)")
+    parser.add_argument("--repeats", type=int, default=3, help="full deep fits (median); the others run once")
+    parser.add_argument("--reference-epochs", type=int, default=10, help="epochs of the plain torch reference")
+    parser.add_argument("--numpy-epochs", type=int, default=1, help="NumPy reference epochs (median)")
     parser.add_argument("--threads", type=int, default=2, help="torch threads (the study machine has 2 cores)")
     parser.add_argument("--solver-threads", type=int, default=None,
                         help="shipstudy.mdp.solvers.SOLVER_THREADS (default: the library's, 1); 0 means all --threads")
     parser.add_argument("--trajectories", type=int, default=50)
-    parser.add_argument("--nnz", type=int, default=20)
+    parser.add_argument("--nnz", type=int, default=6, help="synthetic P: nonzeros per (s, a) row")
     parser.add_argument("--gamma", type=float, default=0.9)
     parser.add_argument("--seed", type=int, default=0)
     return parser.parse_args()
 
 
 def fit_runs(phi, op, demos, gamma, epochs, horizon) -> dict:
-    """The fits timed for one state representation, by name."""
+    """The fits timed once each, by name."""
     common = dict(epochs=epochs, horizon=horizon, return_history=True)
     return {
-        "deep (wulfmeier)": lambda: irl.deep_maxent_irl(phi, op, demos, gamma, **common),
         "linear maxent": lambda: irl.maxent_irl(phi, op, demos, gamma, **common),
         "deep (alger)": lambda: irl.deep_maxent_irl(phi, op, demos, gamma, hidden=(3, 3), variant="alger", **common),
     }
+
+
+def report_reference(phi, op, demos, g, h, e, deep, k) -> None:
+    """The plain torch reference for ``k`` epochs against the library's fit: ratio and reward agreement."""
+    reward, seconds = plain_torch_fit(phi, op, demos, g, h, k)
+    fast = irl.deep_maxent_irl(phi, op, demos, g, epochs=k, horizon=h)
+    per_epoch = statistics.median(seconds[1:] or seconds)
+    print(f"plain torch reference (same sparse CSR P, same network and seed, {k} epochs): epoch "
+          f"{per_epoch * 1e3:.1f} ms, fit ({e} epochs, extrapolated) {per_epoch * e:.2f} s; the library's deep fit "
+          f"{deep['epoch'] * 1e3:.1f} ms per epoch, {per_epoch / deep['epoch']:.2f}x faster; after {k} epochs the "
+          f"rewards differ by at most {np.abs(reward - fast).max():.1e} (scale {np.abs(fast).max():.2f})")
 
 
 def main() -> None:
@@ -243,32 +375,41 @@ def main() -> None:
     began = time.perf_counter()
     op = mdp.as_operator(P)
     nnz = op.matrix._nnz() if op.sparse else np.count_nonzero(P)
-    print(f"P {P.shape}, {nnz / (P.shape[0] * P.shape[1]):.1f} nonzeros per row, "
+    print(f"P {P.shape}, {nnz / (P.shape[0] * P.shape[1]):.1f} nonzeros per row, {len(demos)} demos, "
           f"{'sparse CSR' if op.sparse else 'dense'} operator built in {time.perf_counter() - began:.2f} s")
     representations = {"4-feature": states.state_features(), "one-hot": states.one_hot_features()}
-    e, h, g = args.epochs, min(args.horizon, demos.shape[1]), args.gamma
-    irl.deep_maxent_irl(representations["4-feature"], op, demos, g, epochs=2, horizon=h)  # warm up torch
+    phi, e, h, g = representations["4-feature"], args.epochs, min(args.horizon, demos.shape[1]), args.gamma
+    irl.deep_maxent_irl(phi, op, demos, g, epochs=2, horizon=h)  # warm up torch
 
-    print(f"full fits ({e} epochs, horizon {h}), medians of {args.repeats}:")
-    deep = {}
-    for name, phi in representations.items():
-        for method, run in fit_runs(phi, op, demos, g, e, h).items():
-            t = time_fit(run, args.repeats)
-            deep[name] = deep.get(name, t)  # the first method is deep (wulfmeier)
-            print(f"  {name:9s} {method:17s} epoch {t['epoch'] * 1e3:6.1f} ms   fit {t['fit']:6.2f} s wall, "
-                  f"{t['cpu']:6.2f} s CPU   (load {os.getloadavg()[0]:.1f})")
+    deep = time_fit(lambda: irl.deep_maxent_irl(phi, op, demos, g, epochs=e, horizon=h, return_history=True),
+                    args.repeats)
+    print(f"deep (wulfmeier) 4-feature, {e} epochs, horizon {h}, median of {args.repeats}: epoch "
+          f"{deep['epoch'] * 1e3:.1f} ms, fit {deep['fit']:.2f} s wall, {deep['cpu']:.2f} s CPU "
+          f"(load {os.getloadavg()[0]:.1f})")
+    report_reference(phi, op, demos, g, h, e, deep, args.reference_epochs)
+    parts = epoch_breakdown(phi, op, demos, g, h)
+    print(f"where one epoch's {sum(parts.values()) * 1e3:.1f} ms go (medians of 20):")
+    for name, seconds in parts.items():
+        print(f"  {name:34s} {seconds * 1e3:6.2f} ms")
+
+    print("other fits, once each:")
+    others = {f"4-feature {name}": run for name, run in fit_runs(phi, op, demos, g, e, h).items()}
+    others["one-hot deep (wulfmeier)"] = lambda: irl.deep_maxent_irl(representations["one-hot"], op, demos, g,
+                                                                     epochs=e, horizon=h, return_history=True)
+    for name, run in others.items():
+        t = time_fit(run, 1)
+        print(f"  {name:27s} epoch {t['epoch'] * 1e3:6.1f} ms   fit {t['fit']:6.2f} s wall, {t['cpu']:6.2f} s CPU")
     solver = time_solver_threads(op, demos, g, h, args.threads)
     timings = ", ".join(f"{n} solver thread(s) {seconds * 1e3:.1f} ms" for n, seconds in solver.items())
     print(f"one MaxEnt forward-backward: {timings}")
 
-    print(f"NumPy loop reference ({args.numpy_epochs} epochs, 4-feature, deep (wulfmeier)) ...")
-    np_epoch, gap = time_numpy_epochs(P, representations["4-feature"], demos, g, h, args.numpy_epochs, (32, 32))
-    print(f"  NumPy loops: epoch {np_epoch:.2f} s, fit ({e} epochs, extrapolated) {np_epoch * e:.0f} s; "
-          f"its E[mu] matches shipstudy.mdp.solvers to {gap:.1e}")
-    for name, t in deep.items():
-        verdict = "meets" if t["fit"] < FLOOR_SECONDS else "MISSES"
-        print(f"  {name} deep (wulfmeier): torch epoch {np_epoch / t['epoch']:.0f}x faster than the NumPy loops; "
-              f"full fit {t['fit']:.2f} s wall ({t['cpu']:.2f} s CPU) {verdict} the {FLOOR_SECONDS:.0f} s floor")
+    print(f"NumPy loop reference ({args.numpy_epochs} epoch(s), 4-feature, deep (wulfmeier)) ...")
+    np_epoch, gap = time_numpy_epochs(P, phi, demos, g, h, args.numpy_epochs, (32, 32))
+    print(f"  NumPy loops: epoch {np_epoch:.2f} s, fit ({e} epochs, extrapolated) {np_epoch * e:.0f} s, "
+          f"{np_epoch / deep['epoch']:.0f}x the library's epoch; its E[mu] matches shipstudy.mdp.solvers to {gap:.1e}")
+    wall, cpu = ("meets" if deep[key] <= FLOOR_SECONDS else "MISSES" for key in ("fit", "cpu"))
+    print(f"deep (wulfmeier) 4-feature full fit: {deep['fit']:.2f} s wall, {deep['cpu']:.2f} s CPU: {wall} the "
+          f"{FLOOR_SECONDS:g} s floor in wall time, {cpu} it in CPU time")
     print(f"load average {os.getloadavg()[0]:.2f} at end")
 
 

@@ -12,7 +12,7 @@ import pytest
 import torch
 from mdps import branch
 
-from shipstudy.irl import alger, maxent as irl, metrics, problem
+from shipstudy.irl import alger, forms, maxent as irl, metrics, problem
 from shipstudy.mdp import solvers as mdp
 
 STAY, UP, DOWN, WEST, EAST = range(5)
@@ -125,6 +125,96 @@ def test_log_likelihood_curve_is_the_objective_for_deterministic_dynamics():
     v, _ = mdp.soft_value_iteration(P, fit.reward, 1.0, horizon=3)
     objective = (problem.empirical_svf(demos, 3) @ fit.reward - problem.start_distribution(demos, 3) @ v[0]) / 3
     assert fit.history["log_likelihood"][0] == pytest.approx(objective, rel=1e-6)
+
+
+# ---------------------------------------------------------------------------------------------
+# The fit's fast path against a plain dense reference
+# ---------------------------------------------------------------------------------------------
+
+
+def reference_epoch(P, reward, gamma, demos, horizon):
+    """One epoch's planning written plainly over a dense ``P``, states first: ``(E[mu], dL/dr, L)``.
+
+    The soft values by ``logsumexp``, the policy, ``E[mu]`` and the gradient of the demos' mean
+    action log-likelihood ``(mu_demo + sum_t pi_t m_t) / T`` of shipstudy.irl.maxent's docstring, each
+    step an ``einsum`` over ``P``; ``E[mu]`` and the gradient per state and action ``(n, A)`` (summed over
+    actions for a reward per state).
+    """
+    n, n_actions, _ = P.shape
+    r = reward[:, None] * np.ones(n_actions) if reward.ndim == 1 else reward
+    q, v = np.zeros((horizon, n, n_actions)), np.zeros((horizon + 1, n))
+    for t in range(horizon - 1, -1, -1):
+        q[t] = r + (gamma * P @ v[t + 1] if t < horizon - 1 else 0.0)
+        top = q[t].max(axis=1)
+        v[t] = top + np.log(np.exp(q[t] - top[:, None]).sum(axis=1))
+    pi = np.exp(q - v[:horizon, :, None])
+    s, a, k = demos[:, :horizon, 0], demos[:, :horizon, 1], len(demos)
+    sources = np.zeros((horizon, n))
+    for t in range(horizon):
+        sources[t] -= np.bincount(s[:, t], minlength=n) / k
+        if t:
+            sources[t] += gamma * P[s[:, t - 1], a[:, t - 1]].mean(axis=0)
+    d, m = np.bincount(s[:, 0], minlength=n) / k, sources[0]
+    svf, swept = np.zeros(n), np.zeros((n, n_actions))
+    for t in range(horizon):
+        svf += d
+        swept += pi[t] * m[:, None]
+        if t + 1 < horizon:
+            d = np.einsum("s,sa,sax->x", d, pi[t], P)
+            m = sources[t + 1] + gamma * np.einsum("sa,sax->x", pi[t] * m[:, None], P)
+    mu_sa = problem.empirical_sa_visits(demos, n, n_actions, horizon)
+    grad = (mu_sa + swept) / horizon
+    log_likelihood = np.log(pi[np.arange(horizon), s, a]).mean()
+    return svf, (grad if reward.ndim == 2 else grad.sum(axis=1)), log_likelihood
+
+
+def test_likelihood_gradient_matches_the_plain_dense_reference(ring_world):
+    op, _, _, demos, gamma = ring_world
+    P = op.to_numpy()
+    rng = np.random.default_rng(2)
+    for reward in (rng.normal(size=op.n_states), rng.normal(size=(op.n_states, op.n_actions))):
+        _, expected, _ = reference_epoch(P, reward, gamma, demos, 12)
+        for path in (mdp.as_operator(P, sparse=True), mdp.as_operator(P, sparse=False)):
+            got = irl.likelihood_gradient(path, reward, gamma, demos, horizon=12)
+            np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-13)
+
+
+def test_deep_fit_follows_the_plain_dense_reference_epoch_by_epoch(ring_world):
+    # The same network, seed and Adam, stepped by the reference's gradient: the fit's rewards and
+    # training curves are the reference's, on the sparse and on the dense operator.
+    op, phi, _, demos, gamma = ring_world
+    P, epochs, lr, l2 = op.to_numpy(), 8, 0.01, 1e-4
+    model = irl._seeded(3, lambda: forms.build("state", phi.shape[1], (16, 16)))
+    optimiser = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=l2)
+    inputs, curves = torch.from_numpy(phi.astype(np.float32)), []
+    mu = problem.empirical_svf(demos, op.n_states)
+    for _ in range(epochs):
+        reward = model(inputs)
+        svf, grad, log_likelihood = reference_epoch(P, reward.detach().double().numpy(), gamma, demos, 20)
+        curves.append((log_likelihood, np.abs(mu - svf).sum() / 20))
+        optimiser.zero_grad()
+        reward.backward(-torch.from_numpy(grad).float())
+        optimiser.step()
+    expected = model(inputs).detach().double().numpy()
+    for path in (mdp.as_operator(P, sparse=True), mdp.as_operator(P, sparse=False)):
+        fit = irl.deep_maxent_irl(phi, path, demos, gamma, epochs=epochs, lr=lr, hidden=(16, 16), l2=l2, seed=3,
+                                  return_history=True)
+        # The curves are float64 sums (equal to rounding); the network is float32, where a gradient
+        # differing in its 16th digit rounds alike almost always (a float32 ulp is 6e-8).
+        np.testing.assert_allclose(fit.history["log_likelihood"], [c[0] for c in curves], rtol=1e-12)
+        np.testing.assert_allclose(fit.history["svf_gap"], [c[1] for c in curves], rtol=1e-12)
+        np.testing.assert_allclose(fit.reward, expected, rtol=1e-6, atol=1e-7)
+
+
+def test_fit_log_likelihood_is_the_demo_log_likelihood(ring_world):
+    # The fit's curve sums over the demos' distinct (t, a, s) cells; demo_log_likelihood over every step.
+    op, _, _, demos, gamma = ring_world
+    pb = problem.prepare(np.zeros((op.n_states, 1)), op, demos, 15)
+    r = torch.from_numpy(np.random.default_rng(4).normal(size=op.n_states))
+    log_policy = mdp.maxent_log_policy(op, r, gamma, 15)
+    expected = problem.demo_log_likelihood(log_policy.transpose(1, 2).numpy(), demos, 15)
+    assert pb.log_likelihood(log_policy) == pytest.approx(expected, rel=1e-13)
+    assert pb.cells[1].sum().item() == pytest.approx(1.0) and len(pb.cells[0]) < demos.shape[0] * 15
 
 
 # ---------------------------------------------------------------------------------------------

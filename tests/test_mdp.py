@@ -283,6 +283,20 @@ def test_sparse_and_dense_paths_agree(both_paths):
         mdp.expected_value_difference(sparse, reward, other, 0.9))
 
 
+def test_maxent_log_policy_fills_reused_buffers_as_a_fresh_solve(both_paths):
+    # A fit hands the same (V, Q) buffers to every epoch: nothing of the previous reward may remain.
+    P, dense, sparse = both_paths
+    rng = np.random.default_rng(6)
+    buffers = (torch.full((12, 80), np.nan, dtype=torch.float64), torch.full((12, 3, 80), np.nan, dtype=torch.float64))
+    for op in (dense, sparse):
+        for reward in (rng.normal(size=80), 50.0 * rng.normal(size=(80, 3)), rng.normal(size=80)):
+            _, expected = mdp.maxent_forward_backward(op, reward, 0.9, 0, 12)
+            got = mdp.maxent_log_policy(op, torch.from_numpy(np.ascontiguousarray(reward.T)), 0.9, 12, out=buffers)
+            assert got.data_ptr() == buffers[1].data_ptr()
+            np.testing.assert_array_equal(got.transpose(1, 2).numpy(), expected)
+            np.testing.assert_allclose(np.exp(expected).sum(axis=2), 1.0, rtol=1e-12)
+
+
 def test_operator_products_match_a_loop_over_states_and_actions(both_paths):
     # The readable reference: E[v(s') | s, a] and sum_{s,a} w[s, a] P[s, a, s'] by explicit loops.
     P, dense, sparse = both_paths

@@ -75,8 +75,8 @@ from torch import nn
 from tqdm.auto import tqdm
 
 from shipstudy.irl import alger, forms
-from shipstudy.irl.problem import IRLResult, Problem, demo_log_likelihood, new_history, prepare, record
-from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_forward_backward, solver_threads
+from shipstudy.irl.problem import IRLResult, Problem, new_history, prepare, record
+from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_log_policy, solver_threads
 
 __all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl", "likelihood_gradient"]
 
@@ -123,24 +123,47 @@ def _likelihood_sources(op: TransitionOperator, demos: np.ndarray, horizon: int,
 
 
 @torch.no_grad()
-def _likelihood_sweep(op: TransitionOperator, log_policy: np.ndarray, sources: torch.Tensor, gamma: float,
-                      state_action: bool) -> torch.Tensor:
-    """``sum_t m_t`` (or its flow ``sum_t pi_t m_t`` with ``state_action``): the sources rolled forward.
+def _roll_forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor | None,
+                  sources: torch.Tensor | None, gamma: float, state_action: bool) -> list[torch.Tensor]:
+    """The forward pass of an epoch: ``E[mu]`` and the sources' sweep ``sum_t m_t``, in one loop over time.
 
-    ``m_0 = src_0``, ``m_{t+1} = src_{t+1} + gamma * sum_{s, a} m_t(s) pi_t(a | s) P[s, a, :]``;
-    ``log_policy`` is the forward-backward's ``(T, n_states, n_actions)``. Returns ``(n_states,)``,
-    or ``(n_actions, n_states)`` (actions first) with ``state_action``.
+    ``D_0 = start``, ``D_{t+1} = push_t(D_t)`` (:func:`shipstudy.mdp.solvers.expected_svf`), and
+    ``m_0 = src_0``, ``m_{t+1} = src_{t+1} + gamma * push_t(m_t)`` (module docstring), with ``push_t``
+    one step of the policy ``pi_t`` through ``P``. Both are rows of one ``(k, n_states)`` tensor, so
+    one product by ``pi_t`` and one sum serve both every step, each into a buffer made once.
+
+    Args:
+        op: the prepared ``P``.
+        policy: ``pi_t(a | s)``, actions first ``(T, n_actions, n_states)``.
+        start: ``(n_states,)``, or None for the sweep alone.
+        sources: ``src_t``, ``(T, n_states)``, or None for ``E[mu]`` alone.
+        gamma: discount of the sweep.
+        state_action: count flows ``pi_t(a | s) D_t(s)`` (actions first ``(n_actions, n_states)``).
+
+    Returns:
+        ``[E[mu]]``, ``[sum_t m_t]`` or both, in that order, each ``(n_states,)`` or ``(n_actions, n_states)``.
     """
-    lp = torch.from_numpy(log_policy).transpose(1, 2)  # (T, n_actions, n_states), a view
-    horizon = lp.shape[0]
-    total = torch.zeros((op.n_actions, op.n_states) if state_action else (op.n_states,), dtype=op.dtype)
-    m = sources[0].clone()
+    horizon, sweep = policy.shape[0], sources is not None
+    mass = torch.stack(([] if start is None else [start]) + ([sources[0]] if sweep else []))  # (k, n_states)
+    flow = torch.empty(mass.shape[0], op.n_actions, op.n_states, dtype=op.dtype)
+    counted = flow if state_action else mass
+    total = torch.zeros_like(counted)
+    steps, rows, flows = policy.unbind(0), mass.unbind(0), flow.unbind(0)  # views, made once
+    later = sources.unbind(0) if sweep else None
     for t in range(horizon):
-        flow = lp[t].clamp_min(LOG_FLOOR).exp_().mul_(m)
-        total += flow if state_action else m
+        torch.mul(steps[t], mass.unsqueeze(1), out=flow)  # pi_t(a | s) times each row's mass at s
+        total += counted
         if t + 1 < horizon:
-            m = op.push(flow).mul_(gamma).add_(sources[t + 1])
-    return total
+            for row, out in zip(flows, rows):
+                op.push(row, out=out)
+            if sweep:
+                rows[-1].mul_(gamma).add_(later[t + 1])
+    return list(total.unbind(0))
+
+
+def _policy(log_policy: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
+    """``exp`` of a log-policy, floored at :data:`shipstudy.mdp.solvers.LOG_FLOOR` (into ``out`` if given)."""
+    return torch.clamp_min(log_policy, LOG_FLOOR, out=out).exp_()
 
 
 def likelihood_gradient(P, reward, gamma: float, demos, horizon: int | None = None) -> np.ndarray:
@@ -163,9 +186,13 @@ def likelihood_gradient(P, reward, gamma: float, demos, horizon: int | None = No
     reward = np.asarray(reward, dtype=float)
     pb = prepare(np.zeros((reward.shape[0], 1)), P, demos, horizon)  # the features play no part here
     state_action = reward.ndim == 2
-    _, log_policy = maxent_forward_backward(pb.op, reward, gamma, pb.start, pb.horizon, state_action=state_action)
-    swept = _likelihood_sweep(pb.op, log_policy, _likelihood_sources(pb.op, pb.demos, pb.horizon, gamma), gamma,
-                              state_action)
+    if reward.shape not in ((pb.op.n_states,), (pb.op.n_states, pb.op.n_actions)):
+        raise ValueError(f"reward must have shape ({pb.op.n_states},) or ({pb.op.n_states}, {pb.op.n_actions}), "
+                         f"got {reward.shape}")
+    r = torch.from_numpy(np.ascontiguousarray(reward.T))  # actions first
+    policy = _policy(maxent_log_policy(pb.op, r, gamma, pb.horizon))
+    sources = _likelihood_sources(pb.op, pb.demos, pb.horizon, gamma)
+    swept = _roll_forward(pb.op, policy, None, sources, gamma, state_action)[0]
     mu = pb.mu_demo_sa if state_action else pb.mu_demo
     return (mu + (swept.t().numpy() if state_action else swept.numpy())) / pb.horizon
 
@@ -180,31 +207,37 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
     """Gradient ascent of the demos' MaxEnt log-likelihood in the parameters of ``model``.
 
     ``params`` holds ``gamma``, ``epochs``, ``lr``, ``l2`` and ``objective`` (and is kept in the result).
+    Everything an epoch needs besides the network is made once, before the loop: the sources, the
+    demo statistics as tensors, and the buffers of the backward and forward passes, which every
+    epoch fills again; an epoch runs on tensors only.
     """
-    pb, horizon, gamma = problem, problem.horizon, params["gamma"]
+    pb, op, horizon, gamma = problem, problem.op, problem.horizon, params["gamma"]
     if params["objective"] not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {params['objective']!r}")
     likelihood = params["objective"] == "likelihood"
-    sources = _likelihood_sources(pb.op, pb.demos, horizon, gamma) if likelihood else None
+    sources = _likelihood_sources(op, pb.demos, horizon, gamma) if likelihood else None
+    start = torch.from_numpy(pb.start)
     mu_demo = torch.from_numpy(pb.mu_demo / horizon)
     mu_demo_sa = torch.from_numpy(pb.mu_demo_sa / horizon)
+    values = (torch.empty(horizon, op.n_states, dtype=op.dtype),  # V and Q of the backward pass
+              torch.empty(horizon, op.n_actions, op.n_states, dtype=op.dtype))
+    policy = torch.empty_like(values[1])
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
     history, began = new_history(), time.perf_counter()
     for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
         reward = model(pb.inputs)
         reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
         per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)
-        r = reward.detach().double().numpy()
-        svf, log_policy = maxent_forward_backward(pb.op, r, gamma, pb.start, horizon, state_action=per_action)
-        gap = (mu_demo_sa if per_action else mu_demo) - torch.from_numpy(svf) / horizon
-        grad = gap
-        if likelihood:  # d log-likelihood per step / d reward
-            swept = _likelihood_sweep(pb.op, log_policy, sources, gamma, per_action)
-            grad = (mu_demo_sa if per_action else mu_demo) + (swept.t() if per_action else swept) / horizon
+        r = reward.detach().double()
+        log_policy = maxent_log_policy(op, r.t().contiguous() if per_action else r, gamma, horizon, out=values)
+        visits = _roll_forward(op, _policy(log_policy, out=policy), start, sources, gamma, per_action)
+        mu = mu_demo_sa if per_action else mu_demo
+        gap = mu - (visits[0].t() if per_action else visits[0]) / horizon
+        grad = (mu + (visits[1].t() if per_action else visits[1]) / horizon) if likelihood else gap
         optimiser.zero_grad()
         reward.backward(-grad.to(reward.dtype))  # the optimiser descends, so hand it the negative
         optimiser.step()
-        record(history, epoch, demo_log_likelihood(log_policy, pb.demos, horizon), gap, r, began)
+        record(history, epoch, pb.log_likelihood(log_policy), gap, r.numpy(), began)
     with torch.no_grad():
         final = model(pb.inputs)
         final = (final.squeeze(1) if final.dim() == 2 and final.shape[1] == 1 else final).double().numpy()

@@ -29,6 +29,7 @@ __all__ = [
     "empirical_sa_visits",
     "start_distribution",
     "demo_log_likelihood",
+    "demo_cells",
     "new_history",
     "record",
 ]
@@ -117,6 +118,22 @@ def demo_log_likelihood(log_policy: np.ndarray, demos: np.ndarray, horizon: int)
     return float(log_policy[s, a].mean())
 
 
+def demo_cells(demos: np.ndarray, n_states: int, n_actions: int, horizon: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Where the demos' steps fall in an actions-first log-policy ``(T, n_actions, n_states)``, and how often.
+
+    The demos' mean log-likelihood is then one gather and one dot product a fit runs every epoch
+    (:meth:`Problem.log_likelihood`), in place of a fancy index over all ``n_trajectories * horizon`` steps.
+
+    Returns:
+        ``(cells, shares)``: the distinct flat indices ``t * n_actions * n_states + a * n_states + s``
+        (int64) and the fraction of the steps at each, float64 (summing to 1).
+    """
+    s, a = demos[:, :horizon, 0], demos[:, :horizon, 1]
+    flat = (np.arange(s.shape[1]) * (n_actions * n_states) + a * n_states + s).ravel()
+    cells, counts = np.unique(flat, return_counts=True)
+    return torch.from_numpy(cells), torch.from_numpy(counts / flat.size)
+
+
 # ---------------------------------------------------------------------------------------------
 # The problem of one fit
 # ---------------------------------------------------------------------------------------------
@@ -142,6 +159,16 @@ class Problem:
     (the gradient of a reward per state and action)."""
     start: np.ndarray
     """Empirical start-state distribution, ``(n_states,)``."""
+    cells: tuple[torch.Tensor, torch.Tensor]
+    """The demos' steps in an actions-first log-policy and their shares (:func:`demo_cells`)."""
+
+    def log_likelihood(self, log_policy: torch.Tensor) -> float:
+        """:func:`demo_log_likelihood` of an actions-first log-policy tensor ``(horizon, n_actions, n_states)``.
+
+        The same mean, summed in another order (equal to rounding, about 1e-16 relative).
+        """
+        cells, shares = self.cells
+        return float(torch.dot(log_policy.reshape(-1).index_select(0, cells), shares))
 
 
 def prepare(features, P, demos, horizon: int | None) -> Problem:
@@ -165,7 +192,7 @@ def prepare(features, P, demos, horizon: int | None) -> Problem:
     inputs = dense.to_sparse() if np.count_nonzero(phi) <= SPARSE_FEATURES_DENSITY * phi.size else dense
     return Problem(dense, inputs, op, demos, horizon, empirical_svf(demos, op.n_states, horizon),
                    empirical_sa_visits(demos, op.n_states, op.n_actions, horizon),
-                   start_distribution(demos, op.n_states))
+                   start_distribution(demos, op.n_states), demo_cells(demos, op.n_states, op.n_actions, horizon))
 
 
 # ---------------------------------------------------------------------------------------------

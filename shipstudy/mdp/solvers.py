@@ -107,13 +107,14 @@ class TransitionOperator:
         """
         return torch.mv(self.matrix, value).view(self.n_actions, self.n_states)
 
-    def push(self, weight: torch.Tensor) -> torch.Tensor:
+    def push(self, weight: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
         """Next-state mass ``sum_{s, a} weight[a, s] P[s, a, s']``, shape ``(n_states,)``.
 
         Args:
             weight: ``(n_actions, n_states)``, e.g. state probability times action probability.
+            out: a contiguous ``(n_states,)`` buffer to write into (a loop's, reused), or None.
         """
-        return torch.mv(self.matrix_t, weight.reshape(-1))
+        return torch.mv(self.matrix_t, weight.reshape(-1), out=out)
 
     def to_numpy(self) -> np.ndarray:
         """The dense ``P``, shape ``(n_states, n_actions, n_states)``."""
@@ -243,19 +244,19 @@ def _public(q: torch.Tensor) -> np.ndarray:
 # ---------------------------------------------------------------------------------------------
 
 
-def _soft_max(q: torch.Tensor) -> torch.Tensor:
-    """Numerically stable ``log sum_a exp q[a, s]``, shape ``(n_states,)``.
+def _soft_max(q: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
+    """Numerically stable ``log sum_a exp q[a, s]``, shape ``(n_states,)``, into ``out`` if given.
 
     The largest term is taken out first, so nothing overflows; terms below ``e^LOG_FLOOR`` of it
     are counted as ``e^LOG_FLOOR`` (a relative change under 1e-43).
     """
     m = q.amax(dim=0)
-    return (q - m).clamp_min_(LOG_FLOOR).exp_().sum(dim=0).log_().add_(m)
+    return torch.sum((q - m).clamp_min_(LOG_FLOOR).exp_(), dim=0, out=out).log_().add_(m)
 
 
-def _hard_max(q: torch.Tensor) -> torch.Tensor:
-    """``max_a q[a, s]``, shape ``(n_states,)``."""
-    return q.amax(dim=0)
+def _hard_max(q: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
+    """``max_a q[a, s]``, shape ``(n_states,)``, into ``out`` if given."""
+    return torch.amax(q, dim=0, out=out)
 
 
 def _stop(tol: float, gamma: float, v: torch.Tensor) -> float:
@@ -270,19 +271,20 @@ def _stop(tol: float, gamma: float, v: torch.Tensor) -> float:
 
 @torch.no_grad()
 @solver_threads()
-def _backup(op, reward, gamma, horizon, soft, tol, max_iter) -> tuple[torch.Tensor, torch.Tensor]:
-    """Values and Q (actions first) by repeated Bellman backups; see :func:`value_iteration`."""
+def _backup(op, reward, gamma, horizon, soft, tol, max_iter, out=None) -> tuple[torch.Tensor, torch.Tensor]:
+    """Values and Q (actions first) by Bellman backups (:func:`value_iteration`); ``out``: ``(V, Q)`` to fill."""
     combine = _soft_max if soft else _hard_max
     if horizon is not None:
         if horizon < 1:
             raise ValueError(f"horizon must be at least 1, got {horizon}")
-        q = torch.empty(horizon, op.n_actions, op.n_states, dtype=op.dtype)
-        v = torch.empty(horizon, op.n_states, dtype=op.dtype)
-        q[horizon - 1] = reward
-        v[horizon - 1] = combine(q[horizon - 1])
+        v, q = out or (torch.empty(horizon, op.n_states, dtype=op.dtype),
+                       torch.empty(horizon, op.n_actions, op.n_states, dtype=op.dtype))
+        qs, vs = q.unbind(0), v.unbind(0)  # views made once; each step writes into them
+        qs[-1].copy_(reward)
+        combine(qs[-1], out=vs[-1])
         for t in range(horizon - 2, -1, -1):
-            torch.add(reward, op.expect(v[t + 1]), alpha=gamma, out=q[t])
-            v[t] = combine(q[t])
+            torch.add(reward, op.expect(vs[t + 1]), alpha=gamma, out=qs[t])
+            combine(qs[t], out=vs[t])
         return v, q
     if not 0.0 <= gamma < 1.0:
         raise ValueError("the infinite-horizon problem needs 0 <= gamma < 1; give a horizon otherwise")
@@ -370,11 +372,9 @@ def optimal_policy(P, reward, gamma: float, *, tol: float = 1e-10) -> np.ndarray
 @torch.no_grad()
 @solver_threads()
 def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, horizon: int,
-             log: bool = False, state_action: bool = False) -> torch.Tensor:
+             state_action: bool = False) -> torch.Tensor:
     """Expected visits ``sum_{t<T} D_t`` for an actions-first policy; see :func:`expected_svf`.
 
-    With ``log``, ``policy`` holds log-probabilities, exponentiated one step at a time (floored at
-    :data:`LOG_FLOOR`), which spares a pass over the whole ``(T, n_actions, n_states)`` array.
     With ``state_action``, the visits of each (state, action), ``sum_{t<T} D_t(s) policy_t(a | s)``,
     actions first ``(n_actions, n_states)``.
     """
@@ -382,11 +382,9 @@ def _forward(op: TransitionOperator, policy: torch.Tensor, start: torch.Tensor, 
         raise ValueError(f"time-varying policy has {policy.shape[0]} steps, horizon is {horizon}")
     d = start.clone()
     svf = torch.zeros((op.n_actions, op.n_states) if state_action else (op.n_states,), dtype=op.dtype)
+    steps = policy.unbind(0) if policy.dim() == 3 else [policy] * horizon
     for t in range(horizon):
-        pi = policy[t] if policy.dim() == 3 else policy
-        if log:
-            pi = pi.clamp_min(LOG_FLOOR).exp_()
-        flow = pi * d
+        flow = steps[t] * d
         svf += flow if state_action else d
         if t < horizon - 1:
             d = op.push(flow)
@@ -433,10 +431,17 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int,
         ``state_action``) summing to ``T``, and ``log policy_t(a | s)``, shape ``(T, n_states, n_actions)``.
     """
     op = as_operator(P)
-    v, q = _backup(op, _reward(reward, op), gamma, horizon, True, 0.0, 0)
-    log_policy = q.sub_(v.unsqueeze(1))  # Q is not needed again: reuse its memory
-    svf = _forward(op, log_policy, _start(start, op), horizon, log=True, state_action=state_action)
+    log_policy = maxent_log_policy(op, _reward(reward, op), gamma, horizon)
+    svf = _forward(op, log_policy.clamp_min(LOG_FLOOR).exp_(), _start(start, op), horizon, state_action=state_action)
     return (_public(svf) if state_action else svf.numpy()), _public(log_policy)
+
+
+def maxent_log_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, horizon: int,
+                      out: tuple[torch.Tensor, torch.Tensor] | None = None) -> torch.Tensor:
+    """The log-policy ``(T, n_actions, n_states)`` of :func:`maxent_forward_backward`, on tensors (a fit's loop):
+    ``reward`` float64 actions first; ``out`` the ``(V, Q)`` buffers to fill, or None; the result is Q's memory."""
+    v, q = _backup(op, reward, gamma, horizon, True, 0.0, 0, out)
+    return q.sub_(v.unsqueeze(1))
 
 
 @torch.no_grad()
