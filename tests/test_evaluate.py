@@ -534,8 +534,8 @@ def test_worker_processes_give_the_same_results(tmp_path):
     path = tmp_path / "hand.yaml"
     path.write_text(HAND_SCENARIO)
     args = (["expert"], [path, "crossing-port"], 2, 5, QUICK)     # expert: no artifact to train
-    serial = runner.evaluate_all(*args, progress=False, workers=1)
-    parallel = runner.evaluate_all(*args, progress=False, workers=2)
+    serial = runner.evaluate_all(*args, progress=False, workers=1, reuse=False)
+    parallel = runner.evaluate_all(*args, progress=False, workers=2, reuse=False)
     assert json.dumps(report.json_safe(parallel)) == json.dumps(report.json_safe(serial))
     assert [r["family"] for r in parallel] == ["hand-written", "crossing-port"]
 

@@ -106,8 +106,8 @@ def test_an_unreachable_scheduler_is_a_one_line_input_error(monkeypatch):
 def test_evaluations_do_not_depend_on_the_number_of_workers(monkeypatch):
     monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
     args = (["expert", "expert"], ["crossing-port", "overtaking"], 1, 3, QUICK)  # expert: nothing to train
-    serial = runner.evaluate_all(*args, progress=False, workers=1)
-    parallel_ = runner.evaluate_all(*args, progress=False, workers=2)
+    serial = runner.evaluate_all(*args, progress=False, workers=1, reuse=False)
+    parallel_ = runner.evaluate_all(*args, progress=False, workers=2, reuse=False)
     assert json.dumps(report.json_safe(parallel_)) == json.dumps(report.json_safe(serial))
     assert [(r["agent"], r["family"]) for r in parallel_] == [("expert", "crossing-port"), ("expert", "overtaking")] * 2
     assert all(len(r["episodes"]) == 1 for r in parallel_)
@@ -152,3 +152,25 @@ def test_evaluate_all_loads_each_named_agent_once_and_sails_a_copy_per_family(mo
     assert len(made) == 1  # one load for the name, not one per family (nor per repetition)
     assert len(results) == 6 and len({id(a) for a in sailed}) == 6 and made[0] not in sailed
     assert all(len(a.sailed) == 1 for a in sailed)  # every copy sailed one family only
+
+
+def test_an_evaluation_made_once_in_a_process_is_taken_again_not_sailed_again(monkeypatch):
+    monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
+    runner._DONE.clear()
+    sailed = []
+    real = runner.evaluate
+
+    def evaluate(agent, family, *args, **kwargs):
+        sailed.append(family)
+        return real(agent, family, *args, **kwargs)
+
+    monkeypatch.setattr(runner, "evaluate", evaluate)
+    args = (["expert"], ["crossing-port"], 1, 5, QUICK)
+    first = runner.evaluate_all(*args, progress=False)
+    again = runner.evaluate_all(["expert"], ["crossing-port", "overtaking"], 1, 5, QUICK, progress=False)
+    assert len(sailed) == 2  # crossing-port once, overtaking once
+    assert json.dumps(report.json_safe(again[0])) == json.dumps(report.json_safe(first[0]))
+    other_seed = runner.evaluate_all(["expert"], ["crossing-port"], 1, 6, QUICK, progress=False)
+    assert len(sailed) == 3 and other_seed[0]["seed"] == 6
+    runner.evaluate_all(*args, progress=False, reuse=False)
+    assert len(sailed) == 4

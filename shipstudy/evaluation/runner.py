@@ -106,7 +106,7 @@ def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = No
 
 def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
                  seed: int | None = None, prof: config.Profile | None = None,
-                 progress: bool = True, workers: int = 1) -> list[dict]:
+                 progress: bool = True, workers: int = 1, reuse: bool = True) -> list[dict]:
     """:func:`evaluate` every agent on every family (default: all shipped families).
 
     An agent given by name is loaded once, here (trained first if missing, ``workers`` at a
@@ -125,6 +125,9 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
             cluster at ``$SHIPSTUDY_SCHEDULER``), each sent its agent (tens of kB); the results
             are the same as with one. With an agent object among the agents, every evaluation
             runs in this process, in order, with that object itself.
+        reuse: take an evaluation already made in this process with the same arguments (a named
+            agent with the same artifact record, the same family file, episodes, seed and profile)
+            instead of sailing it again (False: always sail).
 
     Returns:
         One result per (agent, family), agents outer, in the order given.
@@ -142,11 +145,42 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     # A family read from a file travels as its path (a family of replayed vessels carries megabytes
     # of recorded tracks), and is read again where the job runs.
     specs = [f.source if Path(f.source).is_file() else f for f in family_list]
+    pairs = [(a, spec) for a in agent_names for spec in specs]
+    keys = [_done_key(a, spec, episodes, seed, prof) if reuse else None for a, spec in pairs]
+    todo = [i for i, key in enumerate(keys) if key is None or key not in _DONE]
     jobs = [(loaded[a], spec, episodes, seed, prof, True) if isinstance(a, str)
-            else (a, spec, episodes, seed, prof, False) for a in agent_names for spec in specs]
-    return parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
-                              desc="evaluations", progress=progress,
-                              label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")
+            else (a, spec, episodes, seed, prof, False) for a, spec in (pairs[i] for i in todo)]
+    fresh = parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
+                               desc="evaluations", progress=progress,
+                               label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")
+    for i, result in zip(todo, fresh):
+        if keys[i] is not None:
+            _DONE[keys[i]] = result
+    return [copy.deepcopy(_DONE[keys[i]]) if i not in todo else fresh[todo.index(i)] for i in range(len(pairs))]
+
+
+_DONE: dict[tuple, dict] = {}
+"""The evaluations of agents given by name already made in this process, by :func:`_done_key`
+(notebook 06 sails ``irl-dqn`` and ``expert`` on every family twice with the same arguments: in
+the comparison of navigation modes, and in the table of all agents)."""
+
+
+def _done_key(agent, spec, episodes, seed, prof: config.Profile) -> tuple | None:
+    """What determines an evaluation of a named agent on a family read from a file: the agent's
+    artifact record (its parameters and code fingerprint), the family file's bytes, the episodes,
+    the seed and the profile; None for an agent object or a family made in memory (not memoised)."""
+    import hashlib
+
+    if not isinstance(agent, str) or isinstance(spec, families.Family):
+        return None
+    from shipstudy.agents import registry
+
+    record = registry.artifact_path(agent, prof).with_suffix(".json")
+    if agent != "expert" and not record.exists():
+        return None
+    made = record.read_bytes() if agent != "expert" else agent.encode()
+    digest = hashlib.sha256(made + b"\0" + Path(spec).read_bytes()).hexdigest()
+    return agent, str(spec), episodes, seed, repr(prof), digest
 
 
 def _family_name(spec) -> str:
