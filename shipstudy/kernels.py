@@ -58,7 +58,7 @@ TRACE_ANGLES = features.TRACE_ANGLES.copy()
 """Relative headings of the D_CPA trace [deg], positive to starboard (41 values)."""
 N_TRACE = len(TRACE_ANGLES)
 """Length of a D_CPA trace: the scratch array :func:`dcpa_trace` fills has this shape."""
-_ZERO = int(np.flatnonzero(TRACE_ANGLES == 0.0)[0])
+ZERO = int(np.flatnonzero(TRACE_ANGLES == 0.0)[0])
 """Index of relative heading 0 in the trace, its centre: the angles are symmetric about 0 deg."""
 assert np.array_equal(TRACE_ANGLES, -TRACE_ANGLES[::-1]), "the trace angles must be symmetric about 0"
 _HORIZON, _CAP, _SHARE = features.TCPA_HORIZON, features.DCPA_CAP, features.MAX_DCPA_SHARE
@@ -209,20 +209,25 @@ def max_dcpa_angle(trace: np.ndarray) -> float:
     (0, +1, -1, +2, -2, ... deg) and the first local maximum kept is the answer.
     """
     threshold = _SHARE * trace.max()
-    for m in range(_ZERO + 1):
-        for k in (_ZERO + m, _ZERO - m):  # starboard first
+    for m in range(ZERO + 1):
+        for k in (ZERO + m, ZERO - m):  # starboard first
             left = trace[k - 1] if k > 0 else -np.inf
             right = trace[k + 1] if k < N_TRACE - 1 else -np.inf
             if trace[k] >= left and trace[k] >= right and trace[k] >= threshold:
                 return TRACE_ANGLES[k]
-    return TRACE_ANGLES[_ZERO]  # not reached: the highest value is a local maximum
+    return TRACE_ANGLES[ZERO]  # not reached: the highest value is a local maximum
 
 
 @njit(cache=True, inline="always")
 def destination_angle(x: float, y: float, heading: float, dest_x: float, dest_y: float) -> float:
     """``features.destination_angle`` (eq. 4.1) [deg in (-180, 180]], positive to starboard."""
-    brg = np.degrees(np.arctan2(dest_x - x, dest_y - y)) % 360.0  # geo.bearing
-    rel = (brg - heading) % 360.0  # geo.wrap_relative
+    return relative_angle(np.degrees(np.arctan2(dest_x - x, dest_y - y)) % 360.0, heading)  # geo.bearing
+
+
+@njit(cache=True, inline="always")
+def relative_angle(bearing: float, heading: float) -> float:
+    """``geo.wrap_relative(bearing - heading)`` [deg in (-180, 180]]: a bearing seen from a heading."""
+    rel = (bearing - heading) % 360.0
     return rel - 360.0 if rel > 180.0 else rel
 
 
@@ -269,7 +274,7 @@ def observe_one(rudder: float, x: float, y: float, heading: float, speed: float,
     dcpa_trace(x, y, heading, speed, others_pos, others_vel, valid, channel, trace)
     angle = max_dcpa_angle(trace)
     dest = destination_angle(x, y, heading, dest_x, dest_y)
-    return dest, trace[_ZERO], angle, state_index(rudder, dest, trace[_ZERO], angle)
+    return dest, trace[ZERO], angle, state_index(rudder, dest, trace[ZERO], angle)
 
 
 @njit(cache=True)

@@ -146,41 +146,54 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     # of recorded tracks), and is read again where the job runs.
     specs = [f.source if Path(f.source).is_file() else f for f in family_list]
     pairs = [(a, spec) for a in agent_names for spec in specs]
-    keys = [_done_key(a, spec, episodes, seed, prof) if reuse else None for a, spec in pairs]
+    keys = _done_keys(pairs, episodes, seed, prof) if reuse else [None] * len(pairs)
     todo = [i for i, key in enumerate(keys) if key is None or key not in _DONE]
     jobs = [(loaded[a], spec, episodes, seed, prof, True) if isinstance(a, str)
             else (a, spec, episodes, seed, prof, False) for a, spec in (pairs[i] for i in todo)]
-    fresh = parallel.map_tasks(lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
-                               desc="evaluations", progress=progress,
-                               label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")
-    for i, result in zip(todo, fresh):
+    fresh = dict(zip(todo, parallel.map_tasks(
+        lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
+        desc="evaluations", progress=progress,
+        label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")))
+    for i, result in fresh.items():
         if keys[i] is not None:
-            _DONE[keys[i]] = result
-    return [copy.deepcopy(_DONE[keys[i]]) if i not in todo else fresh[todo.index(i)] for i in range(len(pairs))]
+            _DONE[keys[i]] = copy.deepcopy(result)  # the caller may change what it is given
+    return [fresh[i] if i in fresh else copy.deepcopy(_DONE[keys[i]]) for i in range(len(pairs))]
 
 
 _DONE: dict[tuple, dict] = {}
-"""The evaluations of agents given by name already made in this process, by :func:`_done_key`
+"""The evaluations of agents given by name already made in this process, by :func:`_done_keys`
 (notebook 06 sails ``irl-dqn`` and ``expert`` on every family twice with the same arguments: in
 the comparison of navigation modes, and in the table of all agents)."""
 
 
-def _done_key(agent, spec, episodes, seed, prof: config.Profile) -> tuple | None:
-    """What determines an evaluation of a named agent on a family read from a file: the agent's
-    artifact record (its parameters and code fingerprint), the family file's bytes, the episodes,
-    the seed and the profile; None for an agent object or a family made in memory (not memoised)."""
+def _done_keys(pairs, episodes, seed, prof: config.Profile) -> list[tuple | None]:
+    """What determines the evaluation of each ``(agent, family)``: a named agent's artifact record
+    (its parameters and code fingerprint), the family file's bytes, the episodes, the seed and the
+    profile; None (not memoised) for an agent object, an agent with no artifact yet, or a family
+    made in memory. Each record and family file is read once."""
     import hashlib
 
-    if not isinstance(agent, str) or isinstance(spec, families.Family):
-        return None
     from shipstudy.agents import registry
 
-    record = registry.artifact_path(agent, prof).with_suffix(".json")
-    if agent != "expert" and not record.exists():
-        return None
-    made = record.read_bytes() if agent != "expert" else agent.encode()
-    digest = hashlib.sha256(made + b"\0" + Path(spec).read_bytes()).hexdigest()
-    return agent, str(spec), episodes, seed, repr(prof), digest
+    def made(agent):  # what the agent was made from
+        if not isinstance(agent, str):
+            return None
+        if agent == "expert":
+            return agent.encode()
+        record = registry.artifact_path(agent, prof).with_suffix(".json")
+        return record.read_bytes() if record.exists() else None
+
+    agents = {a: made(a) for a, _ in pairs if isinstance(a, str)}
+    files = {str(s): Path(s).read_bytes() for _, s in pairs if not isinstance(s, families.Family)}
+    keys = []
+    for agent, spec in pairs:
+        basis = agents.get(agent) if isinstance(agent, str) else None
+        if basis is None or isinstance(spec, families.Family):
+            keys.append(None)
+            continue
+        digest = hashlib.sha256(basis + b"\0" + files[str(spec)]).hexdigest()
+        keys.append((agent, str(spec), episodes, seed, repr(prof), digest))
+    return keys
 
 
 def _family_name(spec) -> str:

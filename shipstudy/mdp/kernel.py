@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit, prange
 
 from shipstudy import kernels, states
-from shipstudy.sim import dynamics
+from shipstudy.sim import compiled, dynamics
 
 _RUDDER = states.RUDDER_VALUES.copy()
 _N_RUDDER = len(_RUDDER)
@@ -81,23 +81,6 @@ def _step_ships(dest_x, dest_y, speed, pos, vel) -> None:
 
 
 @njit(cache=True, inline="always")
-def _step_own(x, y, heading, yaw_rate, rudder, speed) -> tuple:
-    """``world.step`` for the own ship: ``(x, y, heading, yaw_rate)`` one second later.
-
-    Exact Nomoto step with the rudder held (``dynamics.nomoto_step``: the heading and the yaw
-    rate after one second), then ``dynamics.advance`` along the mean of the start and end
-    headings; the heading returned is wrapped to [0, 360), as ``world.step`` stores it.
-    """
-    steady = dynamics.NOMOTO_K * rudder
-    excess = yaw_rate - steady
-    heading1 = heading + steady * dynamics.DT + excess * dynamics.NOMOTO_T * (1.0 - _DECAY)
-    mean = np.radians((heading + heading1) / 2.0)
-    x1 = x + speed * dynamics.DT * np.sin(mean)
-    y1 = y + speed * dynamics.DT * np.cos(mean)
-    return x1, y1, heading1 % 360.0, steady + excess * _DECAY
-
-
-@njit(cache=True, inline="always")
 def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, out) -> None:
     """Sample ``i``: its state, then (unless rejected) ``n_steps`` steps and the state after them.
 
@@ -120,7 +103,9 @@ def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, ou
     rudder1 = _RUDDER[min(max(rudder_index[i] + action[i] - 1, 0), _N_RUDDER - 1)]
     x1, y1, heading1, yaw1 = 0.0, 0.0, heading[i], yaw_rate[i]
     for _ in range(n_steps):
-        x1, y1, heading1, yaw1 = _step_own(x1, y1, heading1, yaw1, rudder1, own_speed)
+        x1, y1, heading1, yaw1 = compiled.own_ship_step(x1, y1, heading1, yaw1, rudder1, own_speed,
+                                                        dynamics.DT, _DECAY)
+        heading1 = heading1 % 360.0  # as world.step stores it
         _step_ships(dx, dy, other_speed, pos, vel)
     dest1, dcpa1, max1, s1 = kernels.observe_one(rudder1, x1, y1, heading1, own_speed, dx, dy,
                                                  pos, vel, valid, _OPEN_WATER, trace)
@@ -175,5 +160,5 @@ def accumulate(counts, state, action, next_state, n_actions, n_states) -> None:
 
 
 kernels.refresh_caches(globals(), kernels.fingerprint(
-    kernels.KERNEL_FINGERPRINT, _RUDDER.tolist(), _DECAY, dynamics.DT, dynamics.NOMOTO_K,
+    kernels.KERNEL_FINGERPRINT, compiled.STEP_FINGERPRINT, _RUDDER.tolist(), _DECAY, dynamics.DT, dynamics.NOMOTO_K,
     dynamics.NOMOTO_T))

@@ -36,7 +36,7 @@ from shipstudy import geo, kernels
 from shipstudy.school import groundtruth
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
-from shipstudy.sim import dynamics, world as W
+from shipstudy.sim import compiled, dynamics, world as W
 
 CANDIDATES_DEG = np.array([-25.0, -15.0, -8.0, -3.0, 0.0, 3.0, 8.0, 15.0, 25.0])
 """Candidate rudder commands [deg, positive to starboard]."""
@@ -165,18 +165,12 @@ def _predict_steps(pos0, heading0, yaw0, rudder0, speed, hold, candidates, dt, d
     """:func:`predict` into ``pos``, ``heading``, ``rudder`` ``(K, B, C[, 2])``; ``rate`` = the rudder's
     turn in one step [deg], ``decay`` = ``exp(-dt / T)``."""
     for b in range(pos0.shape[0]):
-        step = speed[b] * dt
         for c in range(candidates.shape[0]):
             x, y, h, yaw, r = pos0[b, 0], pos0[b, 1], heading0[b], yaw0[b], rudder0[b]
             for k in range(pos.shape[0]):
                 order = candidates[c] if k < hold[b] else 0.0
                 r = r + min(max(order - r, -rate), rate)  # rate_limit
-                steady = dynamics.NOMOTO_K * min(max(r, -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
-                excess = yaw - steady  # dynamics.nomoto_step
-                h1 = h + steady * dt + excess * dynamics.NOMOTO_T * (1.0 - decay)
-                yaw = steady + excess * decay
-                mean = np.radians((h + h1) / 2.0)  # dynamics.advance
-                x, y, h = x + step * np.sin(mean), y + step * np.cos(mean), h1
+                x, y, h, yaw = compiled.own_ship_step(x, y, h, yaw, r, speed[b], dt, decay)
                 pos[k, b, c, 0], pos[k, b, c, 1], heading[k, b, c], rudder[k, b, c] = x, y, h, r
 
 
@@ -355,5 +349,4 @@ class StudentController:
         return float(self.helm.step(u.steps, u.world)[0])
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(
-    dynamics.NOMOTO_K, dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT, "school.students._predict_steps"))
+kernels.refresh_caches(globals(), kernels.fingerprint(compiled.STEP_FINGERPRINT, "school.students._predict_steps"))

@@ -29,6 +29,7 @@ the situations use into one vertex array, with each situation's ``[start, stop)`
 from __future__ import annotations
 
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 from numba import njit
@@ -43,6 +44,24 @@ _DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
 # --- one step of the physics -------------------------------------------------------------------
 
 
+@njit(cache=True, inline="always")
+def own_ship_step(x, y, heading, yaw_rate, rudder, speed, dt, decay) -> tuple[float, float, float, float]:
+    """The own ship ``dt`` seconds on with the rudder held: ``(x, y, heading, yaw_rate)`` after it.
+
+    :func:`shipstudy.sim.dynamics.nomoto_step` (the rudder clipped to ±35, ``decay = exp(-dt / T)``
+    given, as the caller computes it once) then :func:`shipstudy.sim.dynamics.advance` along the
+    mean of the two headings, their operations in their order; the heading is returned unwrapped.
+    The compiled callers all step the own ship by it: :func:`step` here, the transition sampler
+    (:mod:`shipstudy.mdp.kernel`) and the students' look-ahead (:func:`shipstudy.school.students.predict`).
+    """
+    steady = dynamics.NOMOTO_K * min(max(rudder, -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
+    excess = yaw_rate - steady
+    heading1 = heading + steady * dt + excess * dynamics.NOMOTO_T * (1.0 - decay)
+    mean = np.radians((heading + heading1) / 2.0)
+    step = speed * dt
+    return x + step * np.sin(mean), y + step * np.cos(mean), heading1, steady + excess * decay
+
+
 @njit(cache=True)
 def _step_world(dt, decay, rudder, own_pos, own_heading, own_yaw, own_speed, others_pos, others_heading,
                 others_speed, others_dest, dest_bearing, waypoints, n_waypoints, active,
@@ -51,15 +70,8 @@ def _step_world(dt, decay, rudder, own_pos, own_heading, own_yaw, own_speed, oth
     """``world.step`` of ``B`` situations into the ``new_*`` arrays (see the module docstring);
     ``dest_bearing`` ``(B, n)`` [deg]: each other ship's bearing to her destination (NaN: none)."""
     for i in range(own_pos.shape[0]):
-        # own ship: dynamics.nomoto_step, then dynamics.advance along the mean heading
-        r = min(max(rudder[i], -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
-        steady = dynamics.NOMOTO_K * r
-        excess = own_yaw[i] - steady
-        heading = own_heading[i] + steady * dt + excess * dynamics.NOMOTO_T * (1.0 - decay)
-        new_yaw[i] = steady + excess * decay
-        mean = np.radians((own_heading[i] + heading) / 2.0)
-        step = own_speed[i] * dt
-        x, y = own_pos[i, 0] + step * np.sin(mean), own_pos[i, 1] + step * np.cos(mean)
+        x, y, heading, new_yaw[i] = own_ship_step(own_pos[i, 0], own_pos[i, 1], own_heading[i], own_yaw[i],
+                                                  rudder[i], own_speed[i], dt, decay)
         new_own_pos[i, 0], new_own_pos[i, 1] = x, y
         new_heading[i] = np.mod(heading, 360.0)
         # other ships: straight on, or straight at the destination and stop on it
@@ -172,9 +184,8 @@ def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearin
         polygon = vertices[start[i]:stop[i]]
         kernels.dcpa_trace(x, y, own_heading[i], own_speed[i], others_pos[i], vel, valid[i],
                            polygon if edges else no_channel, trace)
-        rel = np.mod(bearing[i] - own_heading[i], 360.0)  # geo.wrap_relative
-        obs[i, 0], obs[i, 1] = rudder[i], rel - 360.0 if rel > 180.0 else rel
-        obs[i, 2], obs[i, 3] = trace[kernels.N_TRACE // 2], kernels.max_dcpa_angle(trace)
+        obs[i, 0], obs[i, 1] = rudder[i], kernels.relative_angle(bearing[i], own_heading[i])
+        obs[i, 2], obs[i, 3] = trace[kernels.ZERO], kernels.max_dcpa_angle(trace)
         near = np.inf
         for j in range(n):
             if valid[i, j]:
@@ -215,6 +226,10 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None
     return obs, {"arrived": arrived, "collided": collided, "left_channel": left}, closest
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(
-    kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT,
-    routes.SWITCH_AHEAD_M))
+STEP_FINGERPRINT = kernels.fingerprint(
+    Path(__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T,
+    dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
+"""What this module's compiled functions are made from (its source, the kernels', the constants they
+freeze): a module whose compiled code calls :func:`own_ship_step` includes it in its own stamp."""
+
+kernels.refresh_caches(globals(), STEP_FINGERPRINT)
