@@ -7,6 +7,11 @@ evaluation records). Figures go to ``figures/``.
 The profile is read from the environment variable ``PROFILE``: ``full`` (default, thesis scale)
 or ``quick`` (a small, fast run for CI). ``SHIPSTUDY_DATA`` overrides the data folder and
 ``SHIPSTUDY_RAW`` points the study at another dataset of the same CSV form.
+
+The real data the study runs on (the Dutch North Sea chart, the Solent AIS recording) is shipped
+in the repository under ``data/charts/`` and ``data/ais/``, each with its origin and terms in an
+``ORIGIN.md`` beside it; ``SHIPSTUDY_REAL_DATA`` points the study at another folder of the same
+layout.
 """
 
 from __future__ import annotations
@@ -22,8 +27,14 @@ RAW = Path(os.environ.get("SHIPSTUDY_RAW", DATA / "raw"))
 INTERIM = DATA / "interim"
 PROCESSED = DATA / "processed"
 FIGURES = Path(os.environ.get("SHIPSTUDY_FIGURES", ROOT / "figures"))
-SHARED_DATA = Path(os.environ.get("SHIPSTUDY_SHARED", ROOT.parent / "shared" / "data"))
-"""Real data beside the project (AIS, charts), read by path, never copied into the repo."""
+REAL_DATA = Path(os.environ.get("SHIPSTUDY_REAL_DATA", ROOT / "data"))
+"""The real data the study runs on (``charts/``, ``ais/``), shipped in the repository with its
+origin and terms; a relative AIS path in a scenario is read under it."""
+CHART = REAL_DATA / "charts" / "nl_northsea_shipping_areas_2021.geojson"
+"""The Dutch North Sea shipping-areas chart (GeoJSON, lon/lat; ``data/charts/ORIGIN.md``)."""
+SOLENT_AIS = REAL_DATA / "ais" / "SolentAIS_20160112_130211.csv"
+"""The Solent AIS recording of 2016-01-12 (``data/ais/ORIGIN.md``): AIS data from the Stone Soup
+project demos."""
 PACKAGE = Path(__file__).resolve().parent
 """The package folder (``shipstudy/``)."""
 SCENARIOS = PACKAGE / "scenarios"

@@ -8,7 +8,7 @@ from shipstudy import config, geo
 from shipstudy.errors import InputError
 from shipstudy.sim import ais
 
-SOLENT = config.SHARED_DATA / "ais" / "SolentAIS_20160112_130211.csv"
+SOLENT = config.SOLENT_AIS
 HEADER = "Time,MMSI,Latitude_degrees,Longitude_degrees,COG_degrees,SOG_knots\n"
 
 

@@ -9,7 +9,7 @@ from shipstudy.__main__ import main
 from shipstudy.evaluation import families, real_encounters as R, traffic
 from shipstudy.sim import ais
 
-SOLENT = config.SHARED_DATA / "ais" / "SolentAIS_20160112_130211.csv"
+SOLENT = config.SOLENT_AIS
 
 
 def straight(mmsi: int, start, course: float, speed: float, seconds: int = 1500) -> ais.VesselTrack:

@@ -52,7 +52,6 @@ def test_channel_polygon_loads_and_holds_the_route():
     assert starboard - port == pytest.approx(width["min"], abs=5)
 
 
-@pytest.mark.skipif(not charts.DEFAULT_CHART.exists(), reason="shared chart not available")
 def test_map_file_is_rebuilt_from_the_chart_exactly():
     text = charts.map_text(charts.channel_section(charts.DEFAULT_CHART))
     assert text == (maps.MAPS / "eurogeul.yaml").read_text()

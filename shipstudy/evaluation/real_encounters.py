@@ -27,7 +27,7 @@ the chosen encounters in open water. An agent's evasive turn could still cross l
 
 :func:`family` writes the encounters of a file as a family of cases (``cases:`` in the family
 format, :mod:`shipstudy.evaluation.families`), deterministic for a file: the shipped
-``solent-ais`` family is ``python -m shipstudy ais-encounters ../shared/data/ais/SolentAIS_20160112_130211.csv
+``solent-ais`` family is ``python -m shipstudy ais-encounters data/ais/SolentAIS_20160112_130211.csv
 --out shipstudy/scenarios --name solent-ais``.
 """
 
@@ -220,12 +220,21 @@ def add_arguments(parser) -> None:
 
 
 def ais_reference(path: Path) -> str:
-    """How a scenario names an AIS file: relative to the shared data folder when under it, else absolute."""
+    """How a scenario names an AIS file: relative to the real-data folder (:data:`config.REAL_DATA`)
+    when under it, so that the family reads the repository's copy wherever it is cloned; else absolute."""
     from shipstudy import config
 
     path = Path(path).resolve()
-    shared = Path(config.SHARED_DATA).resolve()
-    return str(path.relative_to(shared)) if path.is_relative_to(shared) else str(path)
+    real = Path(config.REAL_DATA).resolve()
+    return str(path.relative_to(real)) if path.is_relative_to(real) else str(path)
+
+
+def _shown(path: Path) -> str:
+    """``path`` as the family's header names it: relative to the repository when inside it."""
+    from shipstudy import config
+
+    path = path.resolve()
+    return path.relative_to(config.ROOT).as_posix() if path.is_relative_to(config.ROOT) else path.name
 
 
 def run(args) -> int:
@@ -237,7 +246,7 @@ def run(args) -> int:
     out = Path(args.out) / f"{name}.yaml"
     out.parent.mkdir(parents=True, exist_ok=True)
     header = (f"# Scenario family of cases (format: shipstudy/evaluation/families.py), written by\n"
-              f"# `python -m shipstudy ais-encounters {Path(args.file).name} --name {name}`\n"
+              f"# `python -m shipstudy ais-encounters {_shown(Path(args.file))} --name {name}`\n"
               f"# (shipstudy/evaluation/real_encounters.py); AIS data from the Stone Soup project demos\n"
               f"# when the file is the Solent recording. Do not edit by hand: run the command again.\n")
     out.write_text(header + yaml.safe_dump(doc, sort_keys=False, width=110))

@@ -1,5 +1,5 @@
 # Scenario family of cases (format: shipstudy/evaluation/families.py), written by
-# `python -m shipstudy ais-encounters SolentAIS_20160112_130211.csv --name solent-ais`
+# `python -m shipstudy ais-encounters data/ais/SolentAIS_20160112_130211.csv --name solent-ais`
 # (shipstudy/evaluation/real_encounters.py); AIS data from the Stone Soup project demos
 # when the file is the Solent recording. Do not edit by hand: run the command again.
 family: solent-ais

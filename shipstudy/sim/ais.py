@@ -233,13 +233,13 @@ def tracks(rec: Recording, frame: geo.Frame | None = None) -> dict[int, VesselTr
 
 def resolve(name: str, source: str = "<dict>") -> Path:
     """The AIS file a scenario names: as given if absolute, else beside the scenario file if there,
-    else under the shared data folder (``config.SHARED_DATA``, ``../shared/data``)."""
+    else under the real-data folder (:data:`shipstudy.config.REAL_DATA`, the repository's ``data/``)."""
     path = Path(name)
     if path.is_absolute():
         return path
     if source != "<dict>" and (Path(source).parent / path).exists():
         return Path(source).parent / path
-    return config.SHARED_DATA / path
+    return config.REAL_DATA / path
 
 
 @lru_cache(maxsize=8)

@@ -3,7 +3,7 @@
 The thesis's students sailed the approach to Rotterdam in the Aboa Mare simulator (§3.1.1); the
 thesis drew its map from OpenSeaMap around the experts' positions with a 5 km margin (§3.2.2, fig.
 3.2) and does not give the channel's outline. The study takes the channel from the Dutch North Sea
-shipping-areas chart (``../shared/data/charts/``, see ``ORIGIN.md``): the feature ``DW route naar
+shipping-areas chart (``data/charts/``, with its origin and terms in ``ORIGIN.md``): the feature ``DW route naar
 Europoort`` is the Eurogeul, the deep-water route into Rotterdam, drawn as two polygons. Its
 eastern polygon runs straight on a bearing of about 82 deg for some 45 km before it bends into the
 Maas precautionary area; a 42.6 km west-east section of it is the school's channel. The fairway is
@@ -32,8 +32,8 @@ from shipstudy import config, geo
 from shipstudy.errors import InputError
 from shipstudy.sim.maps import MAPS
 
-DEFAULT_CHART = config.SHARED_DATA / "charts" / "nl_northsea_shipping_areas_2021.geojson"
-"""The Dutch North Sea shipping-areas chart (GeoJSON, lon/lat), read by path, never copied."""
+DEFAULT_CHART = config.CHART
+"""The Dutch North Sea shipping-areas chart (GeoJSON, lon/lat), shipped in ``data/charts/``."""
 FEATURE = "DW route naar Europoort"
 """Name of the chart feature holding the Eurogeul deep-water route."""
 SECTION_WEST = (51.9760, 3.2497)
@@ -47,7 +47,7 @@ ORIGIN = ("converted from the Dutch government geo-information objects (GIO) of 
           "Omgevingsregeling for the North Sea (versions 2021-07), found in the public repository "
           "peetkes/DispatcherPoc; Dutch regulations carry no copyright (Auteurswet art. 11); a close, "
           "unverified copy of the official publication: good for a study map, not for navigation")
-"""Where the chart comes from (``../shared/data/ORIGIN.md``)."""
+"""Where the chart comes from (``data/charts/ORIGIN.md``)."""
 
 
 @dataclass
@@ -91,7 +91,7 @@ def read_areas(path: Path | str) -> list[tuple[str, list[np.ndarray]]]:
             out.append((name, [np.asarray(poly[0], float)[:, ::-1] for poly in polys]))
     except OSError as err:
         raise InputError(f"{path}: cannot read the chart GeoJSON ({err}); pass the path of the "
-                         "shipping-areas chart (see ../shared/data/ORIGIN.md)") from None
+                         "shipping-areas chart (data/charts/ORIGIN.md)") from None
     except (ValueError, KeyError, TypeError, IndexError) as err:
         raise InputError(f"{path}: not a GeoJSON FeatureCollection of polygons ({err!r})") from None
     return out

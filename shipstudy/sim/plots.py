@@ -38,7 +38,7 @@ def plot_chart(path: Path, ax=None, bounds=ROTTERDAM_BOUNDS, highlight=CHANNEL_N
     """A chart's areas in the local frame, the channel highlighted, optionally runs' tracks on top.
 
     Args:
-        path: GeoJSON chart (e.g. ``config.SHARED_DATA / "charts" / ...``).
+        path: GeoJSON chart (e.g. ``config.CHART``).
         bounds: (lon_min, lon_max, lat_min, lat_max) [deg] of the window drawn.
         highlight: names of the areas drawn as the channel.
         runs: :class:`shipstudy.demos.logs.Run` objects whose own tracks are drawn.

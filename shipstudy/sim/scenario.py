@@ -29,9 +29,10 @@ projected into the same frame.
     vessels: [{track: {ais: FILE, mmsi: 235013375, start: 1200}}]
 
 moved along the recording of ``mmsi`` in ``FILE`` (:mod:`shipstudy.sim.ais`; a relative path is
-read beside the scenario file, else under ``../shared/data``), from ``start`` seconds after the
-recording's first report; its position, course and speed at every second are the recorded ones
-(position, heading and speed are then left out). The recording must cover the scenario's
+read beside the scenario file, else under the repository's real-data folder ``data/``,
+:data:`shipstudy.config.REAL_DATA`), from ``start`` seconds after the recording's first report;
+its position, course and speed at every second are the recorded ones (position, heading and speed
+are then left out). The recording must cover the scenario's
 ``max_steps`` seconds from ``start``.
 
 The agent may sail a **route**::
