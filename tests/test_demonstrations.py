@@ -11,7 +11,7 @@ import pytest
 from conftest import write_dataset, write_run
 
 from shipstudy import config, features, states
-from shipstudy.demos import demonstrations as dm, logs
+from shipstudy.demos import analysis, demonstrations as dm, logs
 
 
 def test_actions_from_hand_built_rudder_sequence():
@@ -156,7 +156,7 @@ def test_expert_samples_and_selection(tmp_path):
     demos, _ = dm.load_or_build(prof, **kw)
     assert len(dm.select(demos, "train")) + len(dm.select(demos, "held_out")) == len(demos["trajectories"])
     assert len(dm.select(demos, "held_out")) == 2  # one run, its trajectory and its mirror
-    table = dm.split_table(demos)
+    table = analysis.split_table(demos)
     assert list(table["split"]).count("held_out") == 1 and table["trajectories"].sum() == 5
     with pytest.raises(ValueError, match="unknown split"):
         dm.select(demos, "test")
@@ -167,7 +167,7 @@ def test_pattern_table_hand_worked():
          states.encode(-6, -12, 150, -15),  # all to port
          states.encode(0, 67, 3750, 0),     # rudder centred: not counted in the shares
          states.encode(27, -67, 3750, 6)]   # rudder starboard, destination port, safe starboard
-    table = dm.pattern_table(np.array(s)).set_index("pattern")
+    table = analysis.pattern_table(np.array(s)).set_index("pattern")
     assert table["value"].iloc[0] == pytest.approx(2 / 3) and table["samples"].iloc[0] == 3
     assert table["value"].iloc[1] == pytest.approx(2 / 3)
     assert table["value"].iloc[2] == pytest.approx((15 + 6) / 2)
@@ -176,26 +176,26 @@ def test_pattern_table_hand_worked():
 
 def test_run_metrics_with_a_given_reward(dataset_dir):
     ds = logs.load_dataset(dataset_dir, progress=False)
-    metrics = dm.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), progress=False)
+    metrics = analysis.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), progress=False)
     for run in ds:
         row = metrics.set_index("run_id").loc[run.run_id]
         assert row["mean_reward"] == pytest.approx(-np.abs(run.own["rudder_deg"][:-1]).mean())
         gap = run.others_pos - run.own_pos[:, None]
         assert row["closest_m"] == pytest.approx(np.hypot(gap[..., 0], gap[..., 1]).min())
-    table = dm.compare_kept_rejected(metrics)
+    table = analysis.compare_kept_rejected(metrics)
     assert list(table.index) == ["kept", "rejected"] and table.loc["kept", "runs"] == 2
     # Reusing the demonstrations' features gives the same table.
     demos, _ = dm.build(ds, 7.0, 100, mirror=False, seed=0, progress=False)
-    again = dm.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), demos=demos, progress=False)
+    again = analysis.run_metrics(ds, reward=lambda r, d, c, m: -np.abs(r), demos=demos, progress=False)
     pd.testing.assert_frame_equal(again, metrics)
 
 
 def test_crossing_sample_meets_its_criteria(dataset_dir):
     run = logs.read_run(dataset_dir / "run_001")
     phi = dm.run_features(run, "thesis")  # the fixture's ships, without the channel's edge
-    i = dm.crossing_sample(run, phi)
+    i = analysis.crossing_sample(run, phi)
     assert 60 <= i < run.n_samples  # the vessels of the fixture cross the own ship's course
-    assert phi[i, 2] < dm.DANGER_DCPA_M and phi[i, 3] != 0
+    assert phi[i, 2] < analysis.DANGER_DCPA_M and phi[i, 3] != 0
 
 
 # ----------------------------------------------------------------------------------------------

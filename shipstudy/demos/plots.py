@@ -48,7 +48,7 @@ def plot_grade_vs_reward(metrics, threshold: float, ax=None):
     """Each run's mean grade against its mean ground-truth reward per sample, collisions marked.
 
     Args:
-        metrics: :func:`shipstudy.demos.demonstrations.run_metrics` (``grade, kept, mean_reward, collided``).
+        metrics: :func:`shipstudy.demos.analysis.run_metrics` (``grade, kept, mean_reward, collided``).
         threshold: the grade threshold drawn as a line.
     """
     fig, ax = new_axes(ax)
