@@ -65,6 +65,18 @@ class Profile:
     """Horizon of the expected state visitation frequencies [steps]."""
     irl_seeds: int = 3
     """Seeds of the network's initial weights fitted for every configuration of the reward ablation."""
+    manoeuvre_stride_s: int = 20
+    """Seconds between two decisions of a kept run read as manoeuvres (:mod:`shipstudy.manoeuvres`)."""
+    deep_trajectory_epochs: int = 30
+    """Passes over the training decisions of a deep trajectory fit (:mod:`shipstudy.irl.manoeuvre_reward`)."""
+    mlirl_iterations: int = 40
+    """Iterations of ML-IRL (:mod:`shipstudy.agents.mlirl`)."""
+    mlirl_episodes: int = 128
+    """Situations sailed per ML-IRL iteration."""
+    mlirl_updates: int = 1000
+    """Soft-Q gradient steps per ML-IRL iteration."""
+    visitation_situations: int = 64
+    """Held-out situations the D_CPA visitation criterion sails from (:mod:`shipstudy.agents.visitation`)."""
     dqn_steps: int = 600_000
     """Environment steps of DQN training (all parallel environments together)."""
     dqn_validations: int = 6
@@ -103,6 +115,12 @@ PROFILES = {
         dqn_validation_episodes=8,
         dqn_eval_episodes=20,
         irl_seeds=1,
+        manoeuvre_stride_s=60,
+        deep_trajectory_epochs=4,
+        mlirl_iterations=6,
+        mlirl_episodes=32,
+        mlirl_updates=200,
+        visitation_situations=8,
         dqn_replicates=2,
         eval_episodes=6,
     ),

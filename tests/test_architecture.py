@@ -22,7 +22,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "shipstudy"
 MAX_LINES = 500
 """Most lines of one module (the house style's "about 500")."""
-LAYERS = ("core", "sim", "school", "demos", "mdp", "irl", "agents", "evaluation")
+LAYERS = ("core", "sim", "school", "demos", "mdp", "manoeuvres", "irl", "agents", "evaluation")
 """The stages in the order they may import each other: each only from itself and earlier ones."""
 
 

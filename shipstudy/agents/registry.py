@@ -3,15 +3,23 @@
 ==================  ==================================================================  ===============
 name                what it is                                                          acts by
 ==================  ==================================================================  ===============
-``irl-dqn``         DQN (:mod:`shipstudy.agents.dqn`) on the Deep-IRL reward selected    3 actions / 5 s
-                    from the held-out demonstrations (:func:`shipstudy.irl.sweep.selected_settings`,
-                    in the MDP at the DQN's 5-s decision interval): the thesis's agent, improved
+``irl-dqn``         DQN (:mod:`shipstudy.agents.dqn`) on the reward learned under the    3 actions / 5 s
+                    simulator's dynamics selected from the held-out demonstrations
+                    (:mod:`shipstudy.agents.selection`), per second of the continuous
+                    features
+``irl-mpc``         the planner of that reward (:mod:`shipstudy.agents.planner`): the    3 actions / 5 s
+                    candidate manoeuvres re-planned every 5 s, a diagnostic of the reward
+``irl-dqn-mdp``     the same DQN, on the tabular Deep-IRL reward selected from the       3 actions / 5 s
+                    held-out demonstrations in the MDP ``P`` at the DQN's 5-s interval
+                    (:func:`shipstudy.irl.sweep.selected_settings`)
 ``irl-dqn-paper``   the same DQN, on the paper method's reward in the thesis's 1-s MDP   3 actions / 5 s
                     (:data:`shipstudy.irl.reward.PAPER`), the study's first fit
 ``irl-dqn-thesis``  the same DQN, on the Deep-IRL reward fitted in the thesis's          3 actions / 5 s
                     conditions (:data:`shipstudy.irl.reward.THESIS`)
 ``irl-tabular``     exact optimal policy of the estimated MDP ``P`` (at the reward's Δ)   3 actions / Δ
-                    under the selected IRL reward
+                    under the tabular selected reward
+``gt-dqn``          the same DQN on the school's hidden intent: the learner's ceiling;   3 actions / 5 s
+                    it **reads the intent**, a reference, never a candidate
 ``penttinen``       the earlier agent as the thesis describes it: DQN on a hand-made     rudder [deg]
                     reward, 15 rudder angles, in control only while another ship is
                     within 2 nm, seeing its distance and bearing
@@ -32,8 +40,8 @@ two of them differ by their reward (or rules) rather than by their luck (common 
 They are therefore not independent draws of a training: the spread from seed to seed is
 measured by training again with ``seed=``.
 
-``gt-dqn`` (not in :data:`AGENT_NAMES`) is the DQN trained on the ground-truth reward: it tells
-the DQN's own shortcomings apart from the learned reward's.
+``gt-dqn`` is the DQN trained on the ground-truth reward: it tells the DQN's own shortcomings
+apart from the learned reward's; ``oracle`` and it are the only agents that read the intent.
 
 **Replicates.** ``load_or_build(prof, name, replicate=r)`` trains a ship DQN again with the
 training seed moved by :data:`REPLICATE_SEED_STEP` times ``r`` (artifact ``agent-NAME-rR.npz``);
@@ -60,41 +68,66 @@ from shipstudy import artifacts, config
 from shipstudy.agents import bc, dqn, penttinen, tabular, task
 from shipstudy.agents.policies import Agent, BCAgent, ExpertAgent, PenttinenAgent, QAgent, TabularAgent
 from shipstudy.errors import InputError
+from shipstudy.irl.feature_reward import FeatureReward
 
-AGENT_NAMES = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "irl-tabular", "penttinen", "penttinen-cpa", "bc",
-               "expert", "oracle")
+AGENT_NAMES = ("irl-dqn", "irl-mpc", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "irl-tabular", "gt-dqn",
+               "penttinen", "penttinen-cpa", "bc", "expert", "oracle")
 """The agents of the study, by name."""
-EXTRA_AGENTS = ("gt-dqn",)
-"""Agents loadable by name beside :data:`AGENT_NAMES` (references, not in the comparison)."""
+EXTRA_AGENTS = ()
+"""Agents loadable by name beside :data:`AGENT_NAMES`."""
+READS_INTENT = ("gt-dqn", "oracle")
+"""The references built on the school's hidden intent (labelled so in every table)."""
 FORMAT = 2
 """Version of the agent artifacts' layout; bumped when it changes, so old files are rebuilt."""
-LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl-dqn-paper", "gt-dqn", "bc")
+LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl-dqn-mdp", "irl-dqn-paper", "gt-dqn",
+                 "bc")
 """The order :func:`build_all` starts the trainings in (the slowest first)."""
-SHIP_DQNS = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
-"""The DQNs on a reward per state (:func:`shipstudy.agents.task.train_ship_dqn`)."""
+SHIP_DQNS = ("irl-dqn", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
+"""The DQNs on a learned (or the true) reward (:func:`shipstudy.agents.task.train_ship_dqn`)."""
 REPLICATED = ("irl-dqn", "irl-dqn-thesis")
 """The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported)."""
 REPLICATE_SEED_STEP = 1000
 """Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
 PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
+NO_ARTIFACT = ("expert", "irl-mpc")
+"""Agents made without training: the school's student model, the planner of the selected reward."""
 """The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
 
 
 # --- rewards ---------------------------------------------------------------------------------
 
 def learned_reward(prof: config.Profile, settings=None) -> tuple[np.ndarray, dict]:
-    """The Deep-IRL reward, ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``, and its record, fitted first if needed.
+    """The reward ``irl-dqn`` steers by, as a table ``(N_STATES, N_ACTIONS)`` over the 1715 states at
+    the windows' values (fig. 5.4 and the recovery measures read it), and its record.
 
-    From :func:`shipstudy.irl.reward.load_or_build`.
-
-    Args:
-        settings: a :class:`shipstudy.irl.reward.FitSettings` (None: the one selected from the
-            held-out demonstrations, :func:`shipstudy.irl.sweep.selected_settings`).
+    ``settings``: a :class:`shipstudy.irl.reward.FitSettings` gives that tabular fit's reward instead
+    (``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``).
     """
-    from shipstudy.irl import reward as stage, sweep
+    if settings is not None:
+        from shipstudy.irl import reward as stage
 
-    arrays, record = stage.load_or_build(prof, settings=sweep.selected_settings(prof) if settings is None else settings)
-    return np.asarray(arrays["reward"], float), record
+        arrays, record = stage.load_or_build(prof, settings=settings)
+        return np.asarray(arrays["reward"], float), record
+    reward, record = feature_reward(prof)
+    return reward.action_table(), record
+
+
+def feature_reward(prof: config.Profile):
+    """The selected reward learned under the simulator's dynamics
+    (:class:`shipstudy.irl.feature_reward.FeatureReward`, :func:`shipstudy.agents.selection.selected`)
+    and its record (its ``params["selection"]`` names the candidate)."""
+    from shipstudy.agents import selection
+
+    name, reward, record = selection.selected(prof)
+    return reward, {**record, "params": {**record["params"], "selection": name}}
+
+
+def mdp_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
+    """The tabular Deep-IRL reward selected in ``P`` (:func:`shipstudy.irl.sweep.selected_settings`), as
+    :func:`learned_reward`."""
+    from shipstudy.irl import sweep
+
+    return learned_reward(prof, settings=sweep.selected_settings(prof))
 
 
 def paper_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
@@ -120,9 +153,15 @@ def ground_truth_reward(prof: config.Profile | None = None) -> tuple[np.ndarray,
     return groundtruth.reward_vector(), {"params": {"source": "shipstudy.school.groundtruth.reward_vector"}}
 
 
-def reward_fingerprint(table: np.ndarray) -> str:
-    """A short hash of a reward vector's float64 bytes (recorded in the agents' parameters)."""
-    return hashlib.sha256(np.ascontiguousarray(table, float).tobytes()).hexdigest()[:16]
+def reward_fingerprint(reward) -> str:
+    """A short hash of a reward's float64 bytes (a table, or a feature reward's arrays), recorded in the
+    agents' parameters."""
+    if isinstance(reward, FeatureReward):
+        h = hashlib.sha256()
+        for k, v in sorted(reward.to_arrays().items()):
+            h.update(k.encode() + np.ascontiguousarray(v, float).tobytes())
+        return h.hexdigest()[:16]
+    return hashlib.sha256(np.ascontiguousarray(reward, float).tobytes()).hexdigest()[:16]
 
 
 def _reward_params(table: np.ndarray, record: dict) -> dict:
@@ -190,8 +229,8 @@ def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int
     (``build(progress) -> (arrays, meta)``) and the module whose code makes it."""
     seed = _replicate_seed(name, prof, seed, replicate)
     if name in SHIP_DQNS:
-        reward_fn = {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
-                     "gt-dqn": ground_truth_reward}[name]
+        reward_fn = {"irl-dqn": feature_reward, "irl-dqn-mdp": mdp_reward, "irl-dqn-paper": paper_reward,
+                     "irl-dqn-thesis": thesis_reward, "gt-dqn": ground_truth_reward}[name]
         params, table = _dqn_params(name, prof, steps, seed, reward_fn)
         return params, lambda progress: task.train_ship_dqn(name, table, params, prof, progress), task.__name__
     if name in PENTTINEN_RULES:
@@ -200,7 +239,7 @@ def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int
     if name == "bc":
         params = _bc_params(prof, seed)
         return params, lambda progress: bc.build(params, prof, progress), bc.__name__
-    reward_fn = learned_reward if name == "irl-tabular" else ground_truth_reward
+    reward_fn = mdp_reward if name == "irl-tabular" else ground_truth_reward
     params, table = _tabular_params(name, prof, reward_fn)
     return params, lambda progress: tabular.build(table, prof, params["decision_interval"]), tabular.__name__
 
@@ -240,6 +279,9 @@ def load_or_build(prof: config.Profile | None, name: str, steps: int | None = No
     prof = prof or config.profile()
     if name == "expert":
         return {}, {}
+    if name == "irl-mpc":
+        reward, record = feature_reward(prof)
+        return reward.to_arrays(), {"params": {"agent": name, "reward": _reward_params(reward, record)}, "meta": {}}
     params, make, module = _plan(name, prof, steps, seed, replicate)
     return artifacts.load_or_build(artifact_path(name, prof, replicate), params, lambda: make(progress), code=module)
 
@@ -250,14 +292,14 @@ def build(name: str, prof: config.Profile | None = None, steps: int | None = Non
     check_name(name)
     prof = prof or config.profile()
     path = artifact_path(name, prof)
-    if force and name != "expert" and path.exists():
+    if force and name not in NO_ARTIFACT and path.exists():
         path.unlink()
     return load_or_build(prof, name, steps, seed, progress)
 
 
 def is_fresh(name: str, prof: config.Profile, replicate: int = 0) -> bool:
     """Whether agent ``name``'s artifact exists, made with today's parameters and code (``expert``: always)."""
-    return name == "expert" or artifacts.is_fresh(artifact_path(name, prof, replicate),
+    return name in NO_ARTIFACT or artifacts.is_fresh(artifact_path(name, prof, replicate),
                                                   _plan(name, prof, replicate=replicate)[0])
 
 
@@ -284,6 +326,10 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     prof = prof or config.profile()
     if name == "expert":
         agent = ExpertAgent(task.training_seed(prof) + 3)
+    elif name == "irl-mpc":
+        from shipstudy.agents.planner import PlannerAgent
+
+        agent = PlannerAgent(feature_reward(prof)[0], name)
     else:
         path = artifact_path(name, prof)
         if not train_if_missing and not is_fresh(name, prof):

@@ -28,6 +28,7 @@ import numpy as np
 from shipstudy import config, states
 from shipstudy.agents import dqn, penttinen, vecenv
 from shipstudy.irl import forms
+from shipstudy.irl.feature_reward import FeatureReward
 
 SEED_STREAM = 6
 """Stream number mixed with the profile seed for the agents' training."""
@@ -107,20 +108,50 @@ def dqn_action_reward(table: np.ndarray, decision_interval: int) -> np.ndarray:
     return forms.action_part(table) / (part.max() - part.min()) * decision_interval
 
 
-def ship_env(table: np.ndarray, sampler, task: ShipTask, n_envs: int | None = None,
+@dataclass
+class BatchFeatureReward:
+    """A reward of the continuous features (:class:`shipstudy.irl.feature_reward.FeatureReward`) for the
+    batched environment, on :func:`dqn_reward`'s scale: ``(r(phi) - max) / span``, the maximum and
+    span over :func:`shipstudy.manoeuvres.basis.corner_grid` (every window value, destination angles
+    to 180 deg), so within ``[-1, 0]``; the channel penalty on leaving the channel."""
+
+    reward: FeatureReward
+    channel: float = -1.0
+
+    def __post_init__(self):
+        low, self.top = self.reward.range()
+        self.span = self.top - low
+        if not np.isfinite(self.span) or self.span <= 0:
+            raise ValueError("a feature reward needs a finite range that is not a single value")
+
+    def __call__(self, obs: np.ndarray, events: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        return {"situation": (self.reward.step(np.asarray(obs, float)) - self.top) / self.span,
+                "channel": np.where(events["left_channel"], self.channel, 0.0)}
+
+    def move_cost(self) -> np.ndarray:
+        """A decision's reward per action ``(N_ACTIONS,)`` on the same scale (0 for keep)."""
+        return np.where(np.arange(states.N_ACTIONS) == states.KEEP, 0.0, self.reward.move / self.span)
+
+
+def ship_env(reward, sampler, task: ShipTask, n_envs: int | None = None,
              n_slots: int | None = None, compiled: bool = True) -> vecenv.DecisionInterval:
-    """The batched training (or evaluation) environment of a ship DQN on a learned reward,
-    ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``; ``compiled=False`` steps the NumPy reference."""
-    base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler,
-                             vecenv.BatchStateReward(dqn_reward(table), task.channel_penalty),
+    """The batched training (or evaluation) environment of a ship DQN on a learned reward: a table
+    ``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``, or a reward of the continuous features
+    (:class:`BatchFeatureReward`); ``compiled=False`` steps the NumPy reference."""
+    if isinstance(reward, FeatureReward):
+        batch = BatchFeatureReward(reward, task.channel_penalty)
+        action_reward = batch.move_cost()
+    else:
+        batch = vecenv.BatchStateReward(dqn_reward(reward), task.channel_penalty)
+        action_reward = dqn_action_reward(reward, task.decision_interval)
+    base = vecenv.ShipVecEnv(n_envs or task.n_envs, sampler, batch,
                              n_slots=n_slots or getattr(sampler, "max_vessels", task.max_vessels),
                              navigation=task.navigation, compiled=compiled)
-    return vecenv.DecisionInterval(base, task.decision_interval, task.gamma,
-                                   action_reward=dqn_action_reward(table, task.decision_interval))
+    return vecenv.DecisionInterval(base, task.decision_interval, task.gamma, action_reward=action_reward)
 
 
-def ship_env_maker(table: np.ndarray, task: ShipTask):
-    """``make_env(n_envs, sampler, n_slots) -> env``: :func:`ship_env` on the reward ``(N_STATES,)``."""
+def ship_env_maker(table, task: ShipTask):
+    """``make_env(n_envs, sampler, n_slots) -> env``: :func:`ship_env` on a reward (a table or a feature reward)."""
     return lambda n_envs, sampler, n_slots: ship_env(table, sampler, task, n_envs=n_envs, n_slots=n_slots)
 
 
@@ -293,9 +324,9 @@ def _meta(result: dqn.TrainResult, simulator_steps: int, make_env, prof: config.
     return meta
 
 
-def train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Profile,
+def train_ship_dqn(name: str, table, params: dict, prof: config.Profile,
                    progress: bool) -> tuple[dict, dict]:
-    """Train a ship DQN on a reward per state ``(N_STATES,)``.
+    """Train a ship DQN on a learned reward (a table per state, or a reward of the continuous features).
 
     Args:
         params: the artifact's parameters (``task``, ``dqn``, ``situations``).

@@ -74,19 +74,33 @@ SPLITS = ("all", "train", "held_out")
 # One run: features, states, actions
 
 
+def exercise_navigation(run: logs.Run, navigation: str = routes.DEFAULT) -> tuple[routes.Navigation, np.ndarray]:
+    """What a run's features are measured against, and its waypoints.
+
+    Returns:
+        ``(nav, waypoints)``: the :class:`~shipstudy.sim.routes.Navigation` (the thesis's when the
+        run does not start in the exercise's channel: open water) and the run's start then its
+        route ``(m, 2)`` [m]: the exercise channel's centreline route to the run's last position
+        under a navigation with routes, else that position alone.
+    """
+    nav, polygon = routes.navigation(navigation), maps.channel_polygon(EXERCISE_MAP)
+    nav = nav if geo.points_in_polygon(run.own_pos[0], polygon) else routes.navigation("thesis")
+    start = run.own_pos[0]
+    if not nav.routes:
+        return nav, routes.with_start(start, run.destination)
+    west, east = maps.centreline(EXERCISE_MAP)
+    return nav, routes.with_start(start, routes.centreline_route(west, east, start, run.destination))
+
+
 def run_features(run: logs.Run, navigation: str = routes.DEFAULT) -> np.ndarray:
     """The four features of every sample of a run, ``(T, 4)`` (rudder, dest angle, D_CPA, max-D_CPA angle).
 
     ``navigation``: what they are measured against (the module docstring, :mod:`shipstudy.sim.routes`);
     a run that does not start in the exercise's channel is in open water (the thesis's features).
     """
-    nav, own, polygon = routes.navigation(navigation), run.own, maps.channel_polygon(EXERCISE_MAP)
-    dest = np.broadcast_to(run.destination, run.own_pos.shape)
-    nav = nav if geo.points_in_polygon(run.own_pos[0], polygon) else routes.navigation("thesis")
-    if nav.routes:
-        west, east = maps.centreline(EXERCISE_MAP)
-        w = routes.with_start(run.own_pos[0], routes.centreline_route(west, east, run.own_pos[0], run.destination))
-        dest = w[routes.replay(w, run.own_pos)]
+    own, polygon = run.own, maps.channel_polygon(EXERCISE_MAP)
+    nav, w = exercise_navigation(run, navigation)
+    dest = w[routes.replay(w, run.own_pos)]
     return kernels.observe_fast(
         own["rudder_deg"].to_numpy(), run.own_pos, own["heading_deg"].to_numpy(), own["speed_ms"].to_numpy(),
         dest, run.others_pos, run.others_course, run.others_speed, run.valid, polygon if nav.channel_edges else None)

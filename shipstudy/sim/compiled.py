@@ -62,6 +62,26 @@ def own_ship_step(x, y, heading, yaw_rate, rudder, speed, dt, decay) -> tuple[fl
     return x + step * np.sin(mean), y + step * np.cos(mean), heading1, steady + excess * decay
 
 
+@njit(cache=True, inline="always")
+def next_waypoint(waypoints, n_waypoints, active, x, y) -> int:
+    """:func:`shipstudy.sim.routes.advance` of one ship now at ``(x, y)``: its active waypoint after the move.
+
+    Args:
+        waypoints: the start then the route ``(m, 2)`` [m] (NaN-padded beyond ``n_waypoints``).
+        n_waypoints: how many rows of ``waypoints`` are waypoints.
+        active: the active waypoint before the move (``>= 1``).
+    """
+    last = n_waypoints - 1
+    k = min(active, last)
+    lx, ly = waypoints[k, 0] - waypoints[k - 1, 0], waypoints[k, 1] - waypoints[k - 1, 1]
+    length = np.hypot(lx, ly)
+    ahead = min(routes.SWITCH_AHEAD_M, 0.5 * length)
+    progress = ((x - waypoints[k, 0]) * lx + (y - waypoints[k, 1]) * ly) / (length if length > 0 else 1.0)
+    if k < last and progress >= -ahead:
+        k += 1
+    return k
+
+
 @njit(cache=True)
 def _step_world(dt, decay, rudder, own_pos, own_heading, own_yaw, own_speed, others_pos, others_heading,
                 others_speed, others_dest, dest_bearing, waypoints, n_waypoints, active,
@@ -93,15 +113,7 @@ def _step_world(dt, decay, rudder, own_pos, own_heading, own_yaw, own_speed, oth
                 new_others_pos[i, j, 0] = px + v * np.sin(hr) * dt
                 new_others_pos[i, j, 1] = py + v * np.cos(hr) * dt
             new_others_heading[i, j], new_others_speed[i, j] = h, v
-        # the route: routes.advance at the new position
-        last = n_waypoints[i] - 1
-        k = min(active[i], last)
-        lx, ly = waypoints[i, k, 0] - waypoints[i, k - 1, 0], waypoints[i, k, 1] - waypoints[i, k - 1, 1]
-        length = np.hypot(lx, ly)
-        ahead = min(routes.SWITCH_AHEAD_M, 0.5 * length)
-        progress = ((x - waypoints[i, k, 0]) * lx + (y - waypoints[i, k, 1]) * ly) / (length if length > 0 else 1.0)
-        if k < last and progress >= -ahead:
-            k += 1
+        k = next_waypoint(waypoints[i], n_waypoints[i], active[i], x, y)
         new_active[i] = k
         new_destination[i, 0], new_destination[i, 1] = waypoints[i, k, 0], waypoints[i, k, 1]
 

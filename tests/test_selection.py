@@ -1,0 +1,76 @@
+"""The reward learned under the simulator's dynamics is fitted and chosen without the school's intent."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from shipstudy import artifacts, config, school, states
+from shipstudy.agents import mlirl, selection
+from shipstudy.demos import demonstrations
+from shipstudy.irl import manoeuvre_reward
+from shipstudy.school import groundtruth, students
+
+FIT_AND_SELECTION = ("shipstudy.manoeuvres.decisions", "shipstudy.manoeuvres.library", "shipstudy.manoeuvres.rollout",
+                     "shipstudy.manoeuvres.basis", "shipstudy.manoeuvres.stage", "shipstudy.manoeuvres.situations",
+                     "shipstudy.irl.trajectory", "shipstudy.irl.feature_reward", "shipstudy.irl.manoeuvre_reward",
+                     "shipstudy.irl.epic", "shipstudy.agents.mlirl", "shipstudy.agents.selection",
+                     "shipstudy.agents.visitation", "shipstudy.agents.planner")
+"""The modules that fit the simulator-dynamics rewards and choose between them."""
+
+
+def reachable(module: str) -> set[str]:
+    """The package modules ``module`` imports, transitively, not following ``shipstudy.school`` (the
+    package that generates the data: upstream of every fit, its students steer by the intent)."""
+    seen, todo = set(), [module]
+    while todo:
+        name = todo.pop()
+        path = artifacts._module_file(name, artifacts.SOURCE_ROOT)
+        if name in seen or path is None or name == "shipstudy.school":
+            continue
+        seen.add(name)
+        todo += [n for n in artifacts._imported_names(path.read_bytes(), name, path.name == "__init__.py")]
+    return seen
+
+
+@pytest.mark.parametrize("module", FIT_AND_SELECTION)
+def test_the_fit_and_selection_modules_read_neither_the_intent_nor_the_students(module):
+    found = reachable(module)
+    assert module in found
+    assert groundtruth.__name__ not in found and students.__name__ not in found
+
+
+@pytest.fixture
+def small(tmp_path_factory):
+    """The quick profile with two cheap candidates (the choice's logic is under test, not the fits)."""
+    return dataclasses.replace(config.profile("quick"), mlirl_iterations=2, mlirl_updates=20, visitation_situations=2)
+
+
+def test_the_choice_is_the_same_when_the_intent_is_swapped_or_unreadable(monkeypatch, small):
+    rows = {"linear, local, H=60 s": manoeuvre_reward.TrajectorySettings(),
+            selection.MLIRL: mlirl.MLIRLSettings()}
+    monkeypatch.setattr(selection, "candidates", lambda: rows)
+    school.ensure_dataset(small)  # the school (whose students steer by the intent) first
+    demonstrations.load_or_build(small, mirror=True, delta=5)
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("the selection read the intent")
+
+    monkeypatch.setattr(groundtruth, "reward_vector", forbidden)
+    monkeypatch.setattr(groundtruth, "reward", forbidden)
+    monkeypatch.setattr(groundtruth, "components", forbidden)
+    arrays, record = selection.load_or_build(small, progress=False)
+    monkeypatch.setattr(groundtruth, "reward_vector", lambda: -np.arange(states.N_STATES, dtype=float))
+    monkeypatch.setattr(groundtruth, "reward", lambda *a: np.zeros(np.broadcast(*a).shape))
+    again, record2 = selection.load_or_build(small, progress=False)
+    assert record2["meta"]["selected"] == record["meta"]["selected"] in rows
+    pd.testing.assert_frame_equal(selection.table(arrays), selection.table(again))
+
+
+def test_select_takes_the_highest_mean_criterion_over_seeds():
+    table = pd.DataFrame({"candidate": ["a", "a", "b", "b"], "seed": [0, 1, 0, 1],
+                          selection.CRITERION: [-2.5, -1.1, -1.9, -1.8]})
+    assert selection.select(table) == "b"  # means -1.8 and -1.85
