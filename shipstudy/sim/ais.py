@@ -1,32 +1,52 @@
 """AIS recordings: real position reports read, checked and resampled to the simulator's second.
 
 An AIS file is a table of position reports, one row per report: time, MMSI (the vessel), latitude,
-longitude, course and speed over ground. National archives and research data sets spell the
-columns differently (``MMSI``, ``Latitude`` or ``Latitude_degrees`` or ``LAT``, ``COG``, ``SOG``,
-``Time`` or ``BaseDateTime``); :data:`COLUMNS` maps the common spellings. pandas reads the table;
-nothing else is needed (a trajectory library such as movingpandas would bring geopandas and
-shapely for what is here one ``numpy.interp`` per vessel).
+longitude, course and speed over ground. The archives researchers download write them in their own
+layouts (:mod:`shipstudy.sim.ais_formats`: the Danish Maritime Authority's, MarineCadastre's,
+Kystverket's and generic ``mmsi,time,lat,lon,sog,cog`` tables, told apart by their columns, their
+times read in the archive's order); :mod:`shipstudy.sim.ais_csv` reads only the needed columns,
+typed and block by block, with a bounding box and a time window applied while reading, and
+:mod:`shipstudy.sim.ais_nmea` decodes raw NMEA sentences into the same reports. Nothing more is
+needed (a trajectory library such as movingpandas would bring geopandas and shapely for what is
+here one ``numpy.interp`` per vessel).
 
-**Checks** (:func:`read`). A malformed file (missing, empty, a required column missing, text in a
-number column) is an :class:`~shipstudy.errors.InputError` naming the file, and the row and
-column where one is at fault. Impossible reports are dropped and counted by reason, never
-silently (:attr:`Recording.dropped`, :func:`describe`):
+**Checks** (:func:`read`). A malformed file (missing, empty, a needed column missing, text in a
+number column, dates whose day/month order nothing settles) is an
+:class:`~shipstudy.errors.InputError` naming the file, and the row and column where one is at
+fault; so is a file in which no report is usable. Reports left out are counted by reason, never
+silently (:attr:`Recording.dropped`, :attr:`Recording.outside`, :func:`describe`), the first
+reason that applies being a report's:
 
-==================  ===============================================================================
-``position``        latitude outside [-90, 90] or longitude outside [-180, 180] (AIS sends 91 / 181
-                    for "not available")
-``speed``           SOG below 0 or above :data:`MAX_SOG_KN` (AIS sends 102.3 for "not available")
-``duplicate``       a second report of the same vessel at the same time
-``jump``            a position that the vessel could only have reached from its last kept report at
-                    more than :data:`MAX_JUMP_KN` (with :data:`JUMP_SLACK_M` for timing and
-                    rounding; the Solent file's longitude of 54.83 deg for MMSI 245188000, 3 900 km
-                    east of the vessel's other reports, is one)
-==================  ===============================================================================
+========================  ========================================================================
+``malformed row``         a row with the wrong number of fields
+``MMSI missing``          no MMSI
+``base station`` ...      no vessel: the MMSI's structure or ``Type of mobile`` says a base station,
+                          an aid to navigation, a SAR aircraft, a distress device, or no ship
+                          station (:func:`shipstudy.sim.ais_formats.station_kind`)
+``time missing``          no time
+``position missing``      no latitude or longitude
+``position not available``  latitude 91 or longitude 181 (ITU-R M.1371's "not available")
+``position out of range``   latitude outside [-90, 90] or longitude outside [-180, 180]
+``speed``                 SOG below 0 or above :data:`MAX_SOG_KN` (but 102.3, "not available")
+``duplicate``             a second report of the same vessel at the same time
+``jump``                  a position that the vessel could only have reached from its last kept
+                          report at more than :data:`MAX_JUMP_KN` (with :data:`JUMP_SLACK_M` for
+                          timing and rounding; the Solent file's longitude of 54.83 deg for MMSI
+                          245188000, 3 900 km east of the vessel's other reports, is one)
+========================  ========================================================================
+
+Reports outside the bounding box or the time window are counted apart (``outside``).
+
+**Fields** of a kept report that are missing (empty), not available (COG 360, SOG 102.3) or out of
+range (COG outside [0, 360)) are dropped alone, the report kept, and counted by field and
+reason (:attr:`Recording.fields`); the value is NaN in :attr:`Recording.reports`.
 
 **Tracks** (:func:`tracks`): each vessel's kept reports, projected into a local frame
 (:class:`shipstudy.geo.Frame`, by default centred on the recording), linearly interpolated to
 every whole second between its first and last report; course (true COG turned to the frame's
-grid) and speed are interpolated likewise (the course along the shorter way round).
+grid) and speed are interpolated likewise over the reports that have one (the course along the
+shorter way round), a report without one left out of that interpolation; a vessel that gives
+none at all gets them from her positions (the bearing and length of each leg between reports).
 """
 
 from __future__ import annotations
@@ -40,16 +60,8 @@ import pandas as pd
 
 from shipstudy import config, geo
 from shipstudy.errors import InputError
+from shipstudy.sim import ais_csv, ais_formats as F
 
-COLUMNS = {
-    "time": ("Time", "BaseDateTime", "Timestamp", "# Timestamp", "time", "timestamp", "datetime"),
-    "mmsi": ("MMSI", "mmsi"),
-    "lat": ("Latitude_degrees", "Latitude", "LAT", "lat", "latitude"),
-    "lon": ("Longitude_degrees", "Longitude", "LON", "lon", "longitude"),
-    "cog": ("COG_degrees", "COG", "cog"),
-    "sog": ("SOG_knots", "SOG", "sog"),
-}
-"""The recording's fields and the column names each is read from, the first found used."""
 MAX_SOG_KN = 50.0
 """Largest plausible speed over ground [kn]; above it (or below 0) a report is dropped."""
 MAX_JUMP_KN = 50.0
@@ -60,8 +72,13 @@ are times of reception, a second or two apart from the fix, and positions are ro
 ferry of the Solent file reads 53 kn between two reports 1.5 s apart)."""
 KNOT = 1852.0 / 3600.0
 """One knot [m/s]."""
-REASONS = ("position", "speed", "duplicate", "jump")
-"""Why a report is dropped (see the module docstring)."""
+REASONS = ais_csv.READ_REASONS + ("speed", "duplicate", "jump")
+"""Why a report is dropped (see the module docstring), in the order they are tested."""
+FIELD_REASONS = ("missing", "not available", "out of range")
+"""Why a field of a kept report is dropped."""
+EARTH_RADIUS_M = 6_371_008.8
+"""Mean radius of the Earth [m], for the jump test's quick spherical distance (checked on the
+ellipsoid where it matters, :func:`_jumps`)."""
 
 
 @dataclass
@@ -71,13 +88,23 @@ class Recording:
     path: Path
     reports: pd.DataFrame
     """Columns ``mmsi`` (int), ``t`` [s from the first report], ``lat``, ``lon`` [deg], ``cog``
-    [deg true], ``sog`` [kn], ``row`` (the file's line number), sorted by vessel and time."""
+    [deg true], ``sog`` [kn] (NaN where the field was dropped), ``row`` (the file's line number),
+    sorted by vessel and time."""
     start: pd.Timestamp
-    """Time of the first report (``t = 0``)."""
+    """Time of the first kept report (``t = 0``), UTC."""
     dropped: dict[str, int] = field(default_factory=dict)
     """Reports dropped, by reason (:data:`REASONS`)."""
     dropped_rows: pd.DataFrame | None = None
-    """The dropped reports: ``row``, ``mmsi``, ``reason``."""
+    """The dropped reports: ``row``, ``mmsi`` (-1: none), ``reason``."""
+    outside: dict[str, int] = field(default_factory=dict)
+    """Reports outside the bounding box or the time window."""
+    fields: dict[str, dict[str, int]] = field(default_factory=dict)
+    """Fields of kept reports dropped: ``{"cog": {reason: n}, "sog": {reason: n}}``."""
+    archive: str = "generic"
+    """The archive the file's columns tell (:data:`shipstudy.sim.ais_formats.ARCHIVES`)."""
+    times: str = ""
+    """How the times were read (their format; for day and month as numbers, the order and what
+    settled it)."""
 
     @property
     def vessels(self) -> list[int]:
@@ -89,83 +116,138 @@ class Recording:
         return float(self.reports["t"].max())
 
 
-def _column(df: pd.DataFrame, key: str, path: Path) -> str:
-    for name in COLUMNS[key]:
-        if name in df.columns:
-            return name
-    raise InputError(f"{path}: no {key} column (looked for {', '.join(COLUMNS[key])}; the file has "
-                     f"{', '.join(map(str, df.columns))})")
-
-
-def _numbers(df: pd.DataFrame, name: str, path: Path) -> np.ndarray:
-    values = pd.to_numeric(df[name], errors="coerce")
-    bad = np.flatnonzero(values.isna().to_numpy())
-    if len(bad):
-        i = int(bad[0])
-        raise InputError(f"{path}: row {i + 2}, column {name!r}: {df[name].iloc[i]!r} is not a number "
-                         f"({len(bad)} such rows)")
-    return values.to_numpy(float)
-
-
-def read(path) -> Recording:
+def read(path, order: str | None = None, window: ais_csv.Window = ais_csv.Window()) -> Recording:
     """Read, check and sort an AIS file (see the module docstring).
 
+    Args:
+        path: a CSV file (:mod:`shipstudy.sim.ais_csv`), or raw NMEA sentences (``.nmea``, ``.txt``,
+            :mod:`shipstudy.sim.ais_nmea`).
+        order: ``"dayfirst"`` or ``"monthfirst"``: how dates written as numbers are read (None: by the
+            archive, else by the values).
+        window: a bounding box and a time window applied while reading.
+
     Raises:
-        InputError: the file is missing or empty, a column is missing, or a number column holds
-            text or nothing (naming the file, the first such row, counting from the header as row
-            1, and the column).
+        InputError: the file is missing or empty, a column is missing, a needed column holds text,
+            the day/month order is not settled, or no report is usable (naming the file, and the
+            row, counting from the header as row 1, and the column where one is at fault).
     """
     path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such AIS file")
-    try:
-        df = pd.read_csv(path, dtype=str, keep_default_na=False)
-    except pd.errors.EmptyDataError:
-        raise InputError(f"{path}: the AIS file is empty") from None
-    except (pd.errors.ParserError, UnicodeDecodeError) as err:
-        raise InputError(f"{path}: not a CSV table ({str(err).splitlines()[0]})") from None
-    if df.empty:
-        raise InputError(f"{path}: the AIS file holds a header but no reports")
-    names = {key: _column(df, key, path) for key in COLUMNS}
-    time = pd.to_datetime(df[names["time"]], errors="coerce")
-    if time.isna().any():
-        i = int(np.flatnonzero(time.isna().to_numpy())[0])
-        raise InputError(f"{path}: row {i + 2}, column {names['time']!r}: {df[names['time']].iloc[i]!r} "
-                         "is not a time")
-    table = pd.DataFrame({key: _numbers(df, names[key], path) for key in ("mmsi", "lat", "lon", "cog", "sog")})
-    table["mmsi"] = table["mmsi"].astype(np.int64)
-    table["time"] = time.to_numpy()
-    table["row"] = np.arange(len(df)) + 2
-    reason = pd.Series("", index=table.index)
-    reason[(table["lat"].abs() > 90) | (table["lon"].abs() > 180)] = "position"
-    reason[(reason == "") & ((table["sog"] < 0) | (table["sog"] > MAX_SOG_KN))] = "speed"
-    table = table.sort_values(["mmsi", "time", "row"], kind="stable")
-    reason = reason[table.index]
-    reason[(reason == "") & table.duplicated(["mmsi", "time"])] = "duplicate"
-    reason = _jumps(table, reason)
-    kept = table[reason == ""]
-    start = kept["time"].min()
-    reports = kept.assign(t=(kept["time"] - start).dt.total_seconds()).drop(columns="time")
-    dropped = table[reason != ""].assign(reason=reason[reason != ""])[["row", "mmsi", "reason"]]
-    return Recording(path, reports.reset_index(drop=True)[["mmsi", "t", "lat", "lon", "cog", "sog", "row"]],
-                     pd.Timestamp(start), {r: int((dropped["reason"] == r).sum()) for r in REASONS},
-                     dropped.sort_values("row").reset_index(drop=True))
+    if path.suffix.lower() in (".nmea", ".txt", ".ais"):
+        from shipstudy.sim import ais_nmea
+
+        scan = ais_nmea.scan(path, window)
+    else:
+        scan = ais_csv.scan(path, order, window)
+    a = scan.arrays
+    order_ = _sort_order(a["mmsi"], a["time"])
+    a = {k: v[order_] for k, v in a.items()}
+    code = np.full(len(a["mmsi"]), -1, np.int8)
+    speed = (a["sog"] < 0) | (a["sog"] > MAX_SOG_KN) & (a["sog"] != F.NOT_AVAILABLE["sog"])
+    code[speed] = REASONS.index("speed")
+    _duplicates(a, code)
+    _jumps(a, code)
+    return _recording(scan, a, code)
 
 
-def _jumps(table: pd.DataFrame, reason: pd.Series) -> pd.Series:
-    """Mark the reports no vessel could reach from its last kept one below :data:`MAX_JUMP_KN`."""
-    reason = reason.copy()
-    for _, group in table[reason == ""].groupby("mmsi", sort=False):
-        t = (group["time"] - group["time"].iloc[0]).dt.total_seconds().to_numpy()
-        lat, lon = group["lat"].to_numpy(), group["lon"].to_numpy()
-        last = 0
-        for k in range(1, len(group)):
-            _, _, dist = geo_inverse(lon[last], lat[last], lon[k], lat[k])
-            if dist > MAX_JUMP_KN * KNOT * (t[k] - t[last]) + JUMP_SLACK_M:
-                reason[group.index[k]] = "jump"
+def _sort_order(mmsi: np.ndarray, time_ms: np.ndarray) -> np.ndarray:
+    """The stable order by vessel, then time (file order among equals)."""
+    if not len(mmsi):
+        return np.zeros(0, np.int64)
+    t = time_ms - time_ms.min()
+    if mmsi.min() >= 0 and mmsi.max() < (1 << 30) and t.max() < (1 << 33):  # one int64 key: a quick sort
+        return np.argsort((mmsi << 33) | t, kind="stable")
+    return np.lexsort((t, mmsi))
+
+
+def _duplicates(a: dict, code: np.ndarray) -> None:
+    """Mark a second report of a vessel at the same time (in place)."""
+    good = np.flatnonzero(code < 0)
+    m, t = a["mmsi"][good], a["time"][good]
+    same = (m[1:] == m[:-1]) & (t[1:] == t[:-1])
+    code[good[1:][same]] = REASONS.index("duplicate")
+
+
+def _jumps(a: dict, code: np.ndarray) -> None:
+    """Mark the reports no vessel could reach from its last kept one below :data:`MAX_JUMP_KN` (in place).
+
+    The rule runs report by report (a dropped report is not the next one's "last"), but only where
+    it can matter: a quick spherical distance between consecutive reports finds the legs that may be
+    too fast (within 1 % of the limit), the ellipsoid's distance (pyproj) decides them, and a vessel
+    with none keeps every report; the others are walked from their first fast leg.
+    """
+    good = np.flatnonzero(code < 0)
+    m, t = a["mmsi"][good], a["time"][good] / 1000.0
+    lat, lon = a["lat"][good], a["lon"][good]
+    same = m[1:] == m[:-1]
+    limit = MAX_JUMP_KN * KNOT * (t[1:] - t[:-1]) + JUMP_SLACK_M
+    maybe = np.flatnonzero(same & (_sphere_m(lat[:-1], lon[:-1], lat[1:], lon[1:]) > 0.99 * limit))
+    if not len(maybe):
+        return
+    _, _, dist = geo._GEOD.inv(lon[maybe], lat[maybe], lon[maybe + 1], lat[maybe + 1])
+    fast = maybe[np.asarray(dist) > limit[maybe]] + 1  # the later report of each fast leg
+    starts = np.r_[0, np.flatnonzero(~same) + 1]
+    first_fast: dict[int, int] = {}
+    vessel_of = np.searchsorted(starts, fast, side="right") - 1
+    for v, k in zip(vessel_of, fast):
+        first_fast.setdefault(int(v), int(k))
+    ends = np.r_[starts[1:], len(m)]
+    for v, k in first_fast.items():
+        last = k - 1
+        for j in range(k, int(ends[v])):
+            _, _, d = geo._GEOD.inv(lon[last], lat[last], lon[j], lat[j])
+            if d > MAX_JUMP_KN * KNOT * (t[j] - t[last]) + JUMP_SLACK_M:
+                code[good[j]] = REASONS.index("jump")
             else:
-                last = k
-    return reason
+                last = j
+
+
+def _sphere_m(lat0, lon0, lat1, lon1) -> np.ndarray:
+    """Great-circle distance [m] on a sphere of :data:`EARTH_RADIUS_M` (haversine)."""
+    p0, p1 = np.radians(lat0), np.radians(lat1)
+    h = np.sin((p1 - p0) / 2) ** 2 + np.cos(p0) * np.cos(p1) * np.sin(np.radians(lon1 - lon0) / 2) ** 2
+    return 2.0 * EARTH_RADIUS_M * np.arcsin(np.sqrt(np.minimum(h, 1.0)))
+
+
+def _field_reasons(values: np.ndarray, name: str) -> tuple[np.ndarray, dict[str, int]]:
+    """``values`` with the dropped ones set to NaN, and how many were dropped by reason."""
+    missing = np.isnan(values)
+    na = values == F.NOT_AVAILABLE[name]
+    out_of_range = ~missing & ~na & ((values < 0) | (values >= 360.0)) if name == "cog" else np.zeros_like(na)
+    counts = {"missing": int(missing.sum()), "not available": int(na.sum()), "out of range": int(out_of_range.sum())}
+    return np.where(na | out_of_range, np.nan, values), counts
+
+
+def _recording(scan: ais_csv.Scan, a: dict, code: np.ndarray) -> Recording:
+    """The :class:`Recording` of a scan's sorted reports and their codes."""
+    keep = code < 0
+    counts = dict.fromkeys(REASONS, 0) | {k: scan.counts[k] for k in ais_csv.READ_REASONS}
+    for k in ("speed", "duplicate", "jump"):
+        counts[k] = int((code == REASONS.index(k)).sum())
+    outside = {k: scan.counts[k] for k in ais_csv.OUTSIDE}
+    if not keep.any():
+        left = ", ".join(f"{n} {r}" for r, n in (counts | outside).items() if n)
+        raise InputError(f"{scan.path}: no usable report among its {scan.rows} rows ({left})")
+    drop_rows = np.concatenate([scan.dropped["row"], a["row"][~keep]])
+    drop_mmsi = np.concatenate([scan.dropped["mmsi"], a["mmsi"][~keep]])
+    drop_code = np.concatenate([scan.dropped["reason"], code[~keep]]).astype(np.int8)
+    by_row = np.argsort(drop_rows, kind="stable")
+    dropped_rows = pd.DataFrame({"row": drop_rows[by_row], "mmsi": drop_mmsi[by_row],
+                                 "reason": pd.Categorical.from_codes(drop_code[by_row], REASONS)})
+    fields = {}
+    kept = {k: v[keep] for k, v in a.items()}
+    for name in ("cog", "sog"):
+        kept[name], fields[name] = _field_reasons(kept[name], name)
+    start_ms = int(kept["time"].min())
+    reports = pd.DataFrame({"mmsi": kept["mmsi"], "t": (kept["time"] - start_ms) / 1000.0, "lat": kept["lat"],
+                            "lon": kept["lon"], "cog": kept["cog"], "sog": kept["sog"], "row": kept["row"]})
+    return Recording(scan.path, reports, pd.Timestamp(start_ms, unit="ms", tz="UTC"), counts, dropped_rows,
+                     outside, fields, scan.archive, _times(scan))
+
+
+def _times(scan) -> str:
+    if scan.time.kind != "numeric":
+        return {"iso": "ISO 8601", "unix": "Unix seconds", "nmea": "NMEA time stamps"}.get(scan.time.kind, "")
+    return f"{scan.order.replace('first', ' first')} ({scan.settled_by})"
 
 
 def geo_inverse(lon0, lat0, lon1, lat1):
@@ -174,14 +256,18 @@ def geo_inverse(lon0, lat0, lon1, lat1):
 
 
 def describe(rec: Recording) -> str:
-    """One line: what was kept, and what was dropped by reason."""
+    """One line: what was kept, how the times were read, and what was dropped by reason."""
     dropped = ", ".join(f"{n} {r}" for r, n in rec.dropped.items() if n) or "none"
     first = ""
     if rec.dropped_rows is not None and len(rec.dropped_rows):
         d = rec.dropped_rows.iloc[0]
         first = f" (first: row {int(d['row'])}, MMSI {int(d['mmsi'])}, {d['reason']})"
-    return (f"{rec.path.name}: {len(rec.reports)} reports of {len(rec.vessels)} vessels over "
-            f"{rec.duration_s / 60:.1f} min kept; dropped: {dropped}{first}")
+    fields = "; ".join(f"{name.upper()} " + ", ".join(f"{n} {r}" for r, n in c.items() if n)
+                       for name, c in rec.fields.items() if any(c.values()))
+    outside = ", ".join(f"{n} {r}" for r, n in rec.outside.items() if n)
+    return (f"{rec.path.name} ({F.ARCHIVES[rec.archive].name}, times {rec.times}): {len(rec.reports)} reports of "
+            f"{len(rec.vessels)} vessels over {rec.duration_s / 60:.1f} min kept; dropped: {dropped}{first}"
+            + (f"; fields dropped: {fields}" if fields else "") + (f"; {outside}" if outside else ""))
 
 
 @dataclass
@@ -213,22 +299,48 @@ def tracks(rec: Recording, frame: geo.Frame | None = None) -> dict[int, VesselTr
     Args:
         frame: the local frame (default :meth:`shipstudy.geo.Frame.centred_on` the reports).
     """
-    frame = frame or geo.Frame.centred_on(rec.reports["lat"], rec.reports["lon"])
+    r = rec.reports
+    frame = frame or geo.Frame.centred_on(r["lat"], r["lon"])
+    lat, lon = r["lat"].to_numpy(), r["lon"].to_numpy()
+    x, y = frame.to_local(lat, lon)
+    cog = r["cog"].to_numpy()
+    grid = np.full(len(cog), np.nan)
+    has = ~np.isnan(cog)
+    grid[has] = frame.grid_heading(lat[has], lon[has], cog[has])
+    mmsi, t, sog = r["mmsi"].to_numpy(), r["t"].to_numpy(), r["sog"].to_numpy()
+    starts = np.r_[0, np.flatnonzero(mmsi[1:] != mmsi[:-1]) + 1, len(mmsi)]
     out = {}
-    for mmsi, g in rec.reports.groupby("mmsi"):
-        t, lat, lon = g["t"].to_numpy(), g["lat"].to_numpy(), g["lon"].to_numpy()
-        x, y = frame.to_local(lat, lon)
-        grid = frame.grid_heading(lat, lon, g["cog"].to_numpy())
-        seconds = np.arange(np.ceil(t[0]), np.floor(t[-1]) + 1.0)
-        if len(seconds) == 0:  # a single report, or two within one second: one moment
-            seconds = np.array([np.round(t[0])])
-        unwrapped = np.degrees(np.unwrap(np.radians(grid)))
-        out[int(mmsi)] = VesselTrack(
-            int(mmsi), seconds.astype(int),
-            np.stack([np.interp(seconds, t, x), np.interp(seconds, t, y)], axis=-1),
-            geo.wrap_heading(np.interp(seconds, t, unwrapped)),
-            np.interp(seconds, t, g["sog"].to_numpy()) * KNOT)
+    for a, b in zip(starts[:-1], starts[1:]):
+        out[int(mmsi[a])] = _track(int(mmsi[a]), t[a:b], x[a:b], y[a:b], grid[a:b], sog[a:b])
     return out
+
+
+def _track(mmsi: int, t, x, y, grid, sog) -> VesselTrack:
+    """One vessel's reports ``(k,)`` resampled to whole seconds (see the module docstring)."""
+    seconds = np.arange(np.ceil(t[0]), np.floor(t[-1]) + 1.0)
+    if len(seconds) == 0:  # a single report, or two within one second: one moment
+        seconds = np.array([np.round(t[0])])
+    pos = np.stack([np.interp(seconds, t, x), np.interp(seconds, t, y)], axis=-1)
+    has_course, has_speed = ~np.isnan(grid), ~np.isnan(sog)
+    if has_course.any() and has_speed.any():
+        unwrapped = np.degrees(np.unwrap(np.radians(grid[has_course])))
+        course = geo.wrap_heading(np.interp(seconds, t[has_course], unwrapped))
+        speed = np.interp(seconds, t[has_speed], sog[has_speed]) * KNOT
+    else:
+        leg_course, leg_speed = _legs(seconds, t, x, y)
+        course = (geo.wrap_heading(np.interp(seconds, t[has_course], np.degrees(np.unwrap(np.radians(
+            grid[has_course]))))) if has_course.any() else leg_course)
+        speed = np.interp(seconds, t[has_speed], sog[has_speed]) * KNOT if has_speed.any() else leg_speed
+    return VesselTrack(mmsi, seconds.astype(int), pos, course, speed)
+
+
+def _legs(seconds, t, x, y) -> tuple[np.ndarray, np.ndarray]:
+    """Course [deg, grid] and speed [m/s] at ``seconds`` of the leg between reports each lies on."""
+    if len(t) < 2:
+        return np.zeros(len(seconds)), np.zeros(len(seconds))
+    leg = np.clip(np.searchsorted(t, seconds, side="right") - 1, 0, len(t) - 2)
+    dx, dy, dt = np.diff(x)[leg], np.diff(y)[leg], np.diff(t)[leg]
+    return geo.bearing(dx, dy), np.hypot(dx, dy) / dt
 
 
 def resolve(name: str, source: str = "<dict>") -> Path:

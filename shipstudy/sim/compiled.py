@@ -11,7 +11,8 @@ without NumPy's temporaries and per-call overhead:
   and stopping on it), the route's switch rule (:func:`shipstudy.sim.routes.advance`) and the
   clock; replayed ships are then placed by the NumPy code (``world.place_replayed``);
 * :func:`observe_events`: the four features of every situation by :func:`shipstudy.kernels.observe_one`
-  (with the channel's edge in the D_CPA trace when asked), and the events.
+  (with the channel's edge in the D_CPA trace when asked), and the events, running aground
+  included (the land raster looked up by :func:`shipstudy.sim.land.on_land_one`).
 
 **Exactness.** The physics repeat the reference's operations in its order (the same ``exp``,
 ``sin`` and ``cos``), so positions, headings, yaw rates, the
@@ -35,7 +36,7 @@ import numpy as np
 from numba import njit
 
 from shipstudy import geo, kernels
-from shipstudy.sim import dynamics, routes, world as W
+from shipstudy.sim import dynamics, land as L, routes, world as W
 
 _DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
 """Yaw-rate decay over one step, ``exp(-dt / T)``, as ``dynamics.nomoto_step`` computes it."""
@@ -170,9 +171,10 @@ class Channels:
 @njit(cache=True)
 def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearing, others_pos, others_heading,
                     others_speed, valid, vertices, start, stop, edges, at_last, collision, radius,
-                    obs, arrived, collided, left, closest) -> None:
+                    land, land_x0, land_y0, land_cell, obs, arrived, collided, left, grounded, closest) -> None:
     """Features ``obs (B, 4)`` and events of ``B`` situations (see :func:`observe_events`);
-    ``bearing`` ``(B,)`` [deg]: of each destination from the own ship."""
+    ``bearing`` ``(B,)`` [deg]: of each destination from the own ship; ``land``: the raster every
+    situation shares (``(0, 0)``: none)."""
     n = others_pos.shape[1]
     vel = np.empty((n, 2))
     trace = np.empty(kernels.N_TRACE)
@@ -194,9 +196,10 @@ def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearin
         collided[i] = near < collision
         arrived[i] = at_last[i] and np.hypot(destination[i, 0] - x, destination[i, 1] - y) < radius
         left[i] = stop[i] > start[i] and not kernels.inside(x, y, polygon)
+        grounded[i] = L.on_land_one(land, land_x0, land_y0, land_cell, x, y)
 
 
-def observe_events(world: W.World, channels: Channels, edges: bool, index=None
+def observe_events(world: W.World, channels: Channels, edges: bool, index=None, land=None
                    ) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray]:
     """The features and events of the situations of ``world`` (a batch taken at ``index`` of ``channels``).
 
@@ -205,12 +208,14 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None
         channels: their channel polygons (for the events; for the features too when ``edges``).
         edges: whether the channel's edge enters the D_CPA trace (``navigation.channel_edges``).
         index: which of ``channels``' situations ``world`` holds (None: all).
+        land: the :class:`shipstudy.sim.land.LandMask` every situation shares, or None (no land).
 
     Returns:
         ``(obs (B, 4) float64, events, closest (B,) [m])``: the features of
-        :func:`shipstudy.sim.world.observe`; ``events`` ``arrived``, ``collided``, ``left_channel``
-        ``(B,)`` bool, as :func:`~shipstudy.sim.world.arrived`, :func:`~shipstudy.sim.world.collided`
-        and leaving the polygon; ``closest`` as :func:`~shipstudy.sim.world.closest_distance`.
+        :func:`shipstudy.sim.world.observe`; ``events`` ``arrived``, ``collided``, ``left_channel``,
+        ``grounded`` ``(B,)`` bool, as :func:`~shipstudy.sim.world.arrived`,
+        :func:`~shipstudy.sim.world.collided`, leaving the polygon and
+        :func:`~shipstudy.sim.world.grounded`; ``closest`` as :func:`~shipstudy.sim.world.closest_distance`.
     """
     B = world.batch_size
     vertices, start, stop = channels.take(index)
@@ -218,16 +223,17 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None
     obs, closest = np.empty((B, 4)), np.empty(B)
     delta = world.destination - world.own_pos
     bearing = geo.bearing(delta[:, 0], delta[:, 1])  # NumPy's arctan2, as features.destination_angle
-    arrived, collided, left = np.empty(B, np.bool_), np.empty(B, np.bool_), np.empty(B, np.bool_)
+    arrived, collided, left, grounded = (np.empty(B, np.bool_) for _ in range(4))
+    grid, x0, y0, cell = (L.NO_LAND, 0.0, 0.0, 1.0) if land is None else (land.grid, land.x0, land.y0, land.cell)
     _observe_events(world.own_rudder, world.own_pos, world.own_heading, world.own_speed, world.destination,
                     bearing, world.others_pos, world.others_heading, world.others_speed, world.valid, vertices,
                     start, stop, bool(edges), at_last, dynamics.COLLISION_DISTANCE, dynamics.ARRIVAL_RADIUS,
-                    obs, arrived, collided, left, closest)
-    return obs, {"arrived": arrived, "collided": collided, "left_channel": left}, closest
+                    grid, float(x0), float(y0), float(cell), obs, arrived, collided, left, grounded, closest)
+    return obs, {"arrived": arrived, "collided": collided, "left_channel": left, "grounded": grounded}, closest
 
 
 STEP_FINGERPRINT = kernels.fingerprint(
-    Path(__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T,
+    Path(__file__), Path(L.__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T,
     dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
 """What this module's compiled functions are made from (its source, the kernels', the constants they
 freeze): a module whose compiled code calls :func:`own_ship_step` includes it in its own stamp."""

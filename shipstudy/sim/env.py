@@ -50,7 +50,8 @@ class ShipNavigationEnv(gym.Env):
     ## Reward
     Pluggable: ``reward(obs, events) -> dict`` of named components (:mod:`shipstudy.sim.rewards`),
     summed; the components are returned in ``info["reward_components"]``. Default
-    :class:`~shipstudy.sim.rewards.EventReward`: +1 on arrival, -1 on collision or leaving the channel.
+    :class:`~shipstudy.sim.rewards.EventReward`: +1 on arrival, -1 on collision, leaving the channel or
+    running aground.
 
     ## Starting State
     The scenario's: ``reset(options={"scenario": path_or_dict_or_Scenario})``, else the one given
@@ -59,8 +60,9 @@ class ShipNavigationEnv(gym.Env):
 
     ## Episode End
     Terminated on arrival (within 250 m of the destination, the route's last waypoint), on collision
-    (another ship within 150 m) or on leaving the channel polygon (a collision, as in the thesis). Truncated after the
-    scenario's ``max_steps``; registration also sets ``max_episode_steps``.
+    (another ship within 150 m), on leaving the channel polygon (a collision, as in the thesis) or on
+    running aground (own ship on the scenario's land, :mod:`shipstudy.sim.land`; ``info["grounded"]``).
+    Truncated after the scenario's ``max_steps``; registration also sets ``max_episode_steps``.
 
     ## Arguments
     ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array",
@@ -142,7 +144,8 @@ class ShipNavigationEnv(gym.Env):
     def _advance(self, rudder: float):
         if self.compiled:
             self.world = C.step(self.world, rudder)
-            features, flags, closest = C.observe_events(self.world, self._channels, self.navigation.channel_edges)
+            features, flags, closest = C.observe_events(self.world, self._channels, self.navigation.channel_edges,
+                                                        land=self.scenario.land)
             obs = self._clip(features[0])
             events = {k: bool(v[0]) for k, v in flags.items()}
             closest = float(closest[0])
@@ -153,7 +156,7 @@ class ShipNavigationEnv(gym.Env):
         self.steps += 1
         self._tracks.append((self.world.own_pos[0].copy(), self.world.others_pos[0].copy()))
         components = self.reward_fn(obs, events)
-        terminated = bool(events["arrived"] or events["collided"] or events["left_channel"])
+        terminated = bool(events["arrived"] or events["collided"] or events["left_channel"] or events["grounded"])
         truncated = bool(self.steps >= self.scenario.max_steps and not terminated)
         info = {"reward_components": components, "state": int(kernels.encode_fast(obs)),
                 "min_distance": closest, "step": self.steps, "waypoint": int(self.world.active[0]), **events}
@@ -169,12 +172,12 @@ class ShipNavigationEnv(gym.Env):
 
     # --- helpers -------------------------------------------------------------------------
     def events(self) -> dict[str, bool]:
-        """Arrival, collision and channel exit of the current situation."""
+        """Arrival, collision, channel exit and running aground of the current situation."""
         left = False
         if self.scenario.channel is not None:
             left = not bool(points_in_polygon(self.world.own_pos[0], self.scenario.channel))
         return {"arrived": bool(W.arrived(self.world)[0]), "collided": bool(W.collided(self.world)[0]),
-                "left_channel": left}
+                "left_channel": left, "grounded": bool(W.grounded(self.world, self.scenario.land)[0])}
 
     def _observation(self) -> np.ndarray:
         if self.compiled:

@@ -55,6 +55,8 @@ class Track:
     """Channel polygon ``(m, 2)`` [m], or None in open water."""
     dt: float = 1.0
     """Time between moments [s]."""
+    land: object | None = None
+    """The scenario's land (:class:`shipstudy.sim.land.LandMask`), or None."""
 
     @property
     def duration_s(self) -> float:
@@ -118,6 +120,8 @@ class Episode:
     """The scenario's step limit ended the episode."""
     total_reward: float = 0.0
     """Sum of the environment's rewards over the episode (undiscounted)."""
+    grounded: bool = False
+    """Own ship ran aground (on the scenario's land)."""
 
     @property
     def steps(self) -> int:
@@ -179,11 +183,11 @@ def _track(moments: list[tuple], base: ShipNavigationEnv) -> Track:
     return Track(np.array(cols[0]), np.array(cols[1]), np.array(cols[2]), np.array(cols[3]),
                  np.array(cols[4]).reshape(T, n, 2), np.array(cols[5]).reshape(T, n),
                  np.array(cols[6]).reshape(T, n), base.world.valid[0].copy(),
-                 W.final_destination(base.world)[0].copy(), base.scenario.channel, dynamics.DT)
+                 W.final_destination(base.world)[0].copy(), base.scenario.channel, dynamics.DT, base.scenario.land)
 
 
 def run_episode(agent, scenario=None, seed: int = 0, env=None) -> Episode:
-    """Sail one episode with ``agent`` until arrival, collision, channel exit or the step limit.
+    """Sail one episode with ``agent`` until arrival, collision, channel exit, grounding or the step limit.
 
     Args:
         agent: an agent (see the module docstring).
@@ -210,13 +214,15 @@ def run_episode(agent, scenario=None, seed: int = 0, env=None) -> Episode:
             moments.append(_snapshot(base.world))
     return Episode(_track(moments, base), base.scenario.name, bool(info.get("arrived", False)),
                    bool(info.get("collided", False)), bool(info.get("left_channel", False)),
-                   bool(truncated), float(total))
+                   bool(truncated), float(total), bool(info.get("grounded", False)))
 
 
 def outcome(episode: Episode) -> str:
-    """A few words on how an episode ended: collision, left the channel, reached or time out."""
+    """A few words on how an episode ended: collision, ran aground, left the channel, reached or time out."""
     if episode.collided:
         return "collision"
+    if episode.grounded:
+        return "ran aground"
     if episode.left_channel:
         return "left the channel"
     return "reached" if episode.reached else "time out"

@@ -2,7 +2,7 @@
 
 A reward is any callable ``reward(obs, events) -> dict[str, float]`` where ``obs`` is the
 observation after the step (the four features, ``(4,)``) and ``events`` holds the booleans
-``arrived``, ``collided`` and ``left_channel``. The environment sums the components. The hand-made
+``arrived``, ``collided``, ``left_channel`` and ``grounded``. The environment sums the components. The hand-made
 reward of the earlier agent, the learned reward and the hidden ground-truth reward of the school
 are interchangeable parts.
 """
@@ -18,7 +18,8 @@ from shipstudy import states
 
 @dataclass
 class EventReward:
-    """The default reward: terms for arriving, colliding and leaving the channel."""
+    """The default reward: terms for arriving, colliding, leaving the channel and running aground
+    (the collision's)."""
 
     arrival: float = 1.0
     """Reward on reaching the destination."""
@@ -32,6 +33,7 @@ class EventReward:
             "arrival": self.arrival if events["arrived"] else 0.0,
             "collision": self.collision if events["collided"] else 0.0,
             "channel": self.channel if events["left_channel"] else 0.0,
+            "grounding": self.collision if events.get("grounded") else 0.0,
         }
 
 

@@ -11,6 +11,7 @@ A scenario in the local frame (metres, x east, y north; headings in degrees cloc
     agent:   {position: [x, y], heading: 0, speed: 9.26, destination: [x, y], rudder: 0}
     vessels: [{position: [x, y], heading: 270, speed: 6.0, destination: [x, y]}]  # destination optional
     channel: [[x, y], ...]                 # optional polygon; or {map: eurogeul}
+    land: coastline                        # optional: where own ship runs aground (see below)
     max_steps: 3000
 
 ``rudder`` (agent) and ``destination`` (vessels) are optional; a vessel with a destination
@@ -34,6 +35,12 @@ read beside the scenario file, else under the repository's real-data folder ``da
 its position, course and speed at every second are the recorded ones (position, heading and speed
 are then left out). The recording must cover the scenario's
 ``max_steps`` seconds from ``start``.
+
+**Land.** ``land: coastline`` puts the OpenStreetMap coastline around the scenario (over the area
+own ship can reach in ``max_steps`` seconds at her speed); ``land: [[[x, y], ...], ...]`` gives
+land polygons of the scenario's frame instead (positions as the frame reads them, ``[lat, lon]``
+in ``frame: latlon``). Own ship on land has run aground: the episode ends, counted apart
+(``grounded``), as a collision does (:mod:`shipstudy.sim.land`). Without ``land:`` there is none.
 
 The agent may sail a **route**::
 
@@ -108,10 +115,12 @@ class Scenario:
     extra: dict = field(default_factory=dict)
     frame: geo.Frame = geo.ROTTERDAM
     """The local frame the scenario's positions are in."""
+    land: object | None = None
+    """Where own ship runs aground (:class:`shipstudy.sim.land.LandMask`), or None (no land)."""
 
 
 _TOP = {"name": str, "description": str, "frame": str, "centre": list, "agent": dict, "vessels": list,
-        "channel": (list, dict), "max_steps": int, "family": str, "tags": list}
+        "channel": (list, dict), "land": (str, list), "max_steps": int, "family": str, "tags": list}
 _AGENT = {"position": list, "heading": (int, float), "speed": (int, float),
           "destination": list, "rudder": (int, float), "route": (list, dict)}
 _VESSEL = {"position": list, "heading": (int, float), "speed": (int, float), "destination": list,
@@ -271,6 +280,24 @@ def _channel(value, source: str, frame: _Frame) -> np.ndarray:
     return np.array(pts)
 
 
+def _land(value, source: str, frame: _Frame, agent: Vessel, max_steps: int):
+    """The scenario's :class:`~shipstudy.sim.land.LandMask` (see the module docstring)."""
+    from shipstudy.sim import land
+
+    if isinstance(value, str):
+        if value != "coastline":
+            raise ScenarioError(f"{source}: 'land' must be 'coastline' or a list of polygons, got {value!r}")
+        return land.coastline(frame.grid, land.reach_box(agent.position, agent.speed, max_steps))
+    polygons = []
+    for i, poly in enumerate(value):
+        if not isinstance(poly, list) or len(poly) < 3:
+            raise ScenarioError(f"{source}: 'land'[{i}] must be a polygon of at least 3 points, got {poly!r}")
+        polygons.append([_point(p, f"'land'[{i}][{k}]", source, frame) for k, p in enumerate(poly)])
+    if not polygons:
+        raise ScenarioError(f"{source}: 'land' needs at least one polygon")
+    return land.from_polygons(polygons)
+
+
 def parse(obj: Any, source: str = "<dict>") -> Scenario:
     """Validate a scenario mapping and convert it to the local frame.
 
@@ -301,9 +328,12 @@ def parse(obj: Any, source: str = "<dict>") -> Scenario:
         if v.track is not None and v.track_start + int(obj["max_steps"]) > v.track.t[-1]:
             raise ScenarioError(f"{source}: vessels[{i}].'track': the recording ends {v.track.t[-1] - v.track_start}"
                                 f" s after 'start', before 'max_steps' = {obj['max_steps']}")
+    land = _land(obj["land"], source, frame, agent, int(obj["max_steps"])) if "land" in obj else None
+    if land is not None and land.on_land(agent.position):
+        raise ScenarioError(f"{source}: agent.'position' is on land ({land.source})")
     return Scenario(agent, vessels, int(obj["max_steps"]), channel, rudder, route,
                     obj.get("name", Path(source).stem if source != "<dict>" else "scenario"),
-                    source, extra, frame.grid)
+                    source, extra, frame.grid, land)
 
 
 def load(path_or_dict) -> Scenario:

@@ -232,6 +232,12 @@ def collided(world: World, distance: float = dynamics.COLLISION_DISTANCE) -> np.
     return closest_distance(world) < distance
 
 
+def grounded(world: World, land) -> np.ndarray:
+    """Whether each own ship is on land ``(B,)`` (``land``: a :class:`shipstudy.sim.land.LandMask`
+    every situation shares, or None: never)."""
+    return np.zeros(world.batch_size, bool) if land is None else land.on_land(world.own_pos)
+
+
 def arrived(world: World, radius: float = dynamics.ARRIVAL_RADIUS) -> np.ndarray:
     """Whether the own ship is within ``radius`` [m] of its destination ``(B,)`` (the last waypoint,
     once it is the active one)."""
