@@ -2,7 +2,7 @@
 
 ``write(path, n_reports)`` writes ``n_reports`` position reports (time-ordered, as the DMA's daily
 ``aisdk-YYYY-MM-DD.csv`` files are) of :data:`N_VESSELS` vessels sailing circles of 2-20 km round
-fixed centres in a 1 x 2 degree box of the Kattegat (55.5-56.5 N, 10.5-12.5 E), a tenth of them at
+fixed centres in a 1 x 2 degree box of the central North Sea (55.5-56.5 N, 3-5 E: open sea), a tenth of them at
 rest (COG 360, "not available"), with the DMA's 26 columns, the ones the loader does not need
 filled as a real file fills them; and a few base stations and aids to navigation. Empty SOG and
 COG fields and unavailable positions are sprinkled in at the rates of :data:`RATES`. Only the
@@ -28,7 +28,7 @@ N_VESSELS = 1000
 N_STATIONS = 20
 """Base stations and aids to navigation (half each), reporting every :data:`STATION_INTERVAL_S`."""
 STATION_INTERVAL_S = 10.0
-BOX = (55.5, 56.5, 10.5, 12.5)
+BOX = (55.5, 56.5, 3.0, 5.0)
 """South, north, west, east [deg]."""
 RATES = {"sog empty": 0.02, "cog empty": 0.01, "position not available": 0.001}
 """Share of vessel reports with each defect."""

@@ -7,7 +7,7 @@ Commands (each lives in its stage's command-line module, which provides ``add_ar
 * ``train``: train an agent by name (:mod:`shipstudy.agents.cli`);
 * ``evaluate``: run an agent on scenarios and print the metrics table (:mod:`shipstudy.evaluation.cli`);
 * ``ais-encounters``: write the real close-quarters situations of an AIS file as a scenario family
-  (:mod:`shipstudy.evaluation.real_encounters`).
+  (:mod:`shipstudy.evaluation.ais_cli`).
 
 Bad input (:class:`shipstudy.errors.InputError`) prints one line and exits with status 2.
 """
@@ -25,7 +25,7 @@ COMMANDS = {
     "validate": ("shipstudy.demos.validate", "validate a folder of logs and print a summary"),
     "train": ("shipstudy.agents.cli", "train an agent by name"),
     "evaluate": ("shipstudy.evaluation.cli", "evaluate an agent on scenarios"),
-    "ais-encounters": ("shipstudy.evaluation.real_encounters", "write an AIS file's encounters as a scenario family"),
+    "ais-encounters": ("shipstudy.evaluation.ais_cli", "write an AIS file's encounters as a scenario family"),
 }
 
 

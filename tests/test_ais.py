@@ -53,7 +53,9 @@ def test_centred_frame_and_the_study_frame_agree_off_rotterdam():
 def test_the_solent_file_loads_with_its_corrupt_row_reported_and_dropped():
     rec = ais.read(SOLENT)
     assert len(rec.vessels) == 91
-    assert rec.dropped == {"position": 0, "speed": 0, "duplicate": 3, "jump": 1}
+    assert {r: n for r, n in rec.dropped.items() if n} == {"duplicate": 3, "jump": 1}
+    assert rec.fields["cog"]["not available"] == 1027  # COG 360, "not available", never read as north
+    assert rec.reports["cog"].isna().sum() == 1027 and not (rec.reports["cog"] == 360).any()
     corrupt = rec.dropped_rows[rec.dropped_rows["mmsi"] == 245188000]
     assert list(corrupt["reason"]) == ["jump"]
     raw = pd.read_csv(SOLENT)
@@ -65,27 +67,34 @@ def test_the_solent_file_loads_with_its_corrupt_row_reported_and_dropped():
 
 def test_impossible_rows_are_counted_by_reason(tmp_path):
     rows = [
-        "2016-01-12 13:00:00,1,50.80,-1.20,90,10",
-        "2016-01-12 13:00:00,1,50.80,-1.20,90,10",    # duplicate
-        "2016-01-12 13:00:10,1,50.80,-1.1986,90,10",  # 10 s, 98 m: 19 kn, kept
-        "2016-01-12 13:00:20,1,50.80,-1.10,90,10",    # 6.9 km in 10 s: a jump
-        "2016-01-12 13:00:30,1,91.00,-1.20,90,10",    # position not available
-        "2016-01-12 13:00:40,1,50.80,-1.1973,90,102.3",  # speed not available
-        "2016-01-12 13:00:50,2,50.70,-1.30,0,0",
+        "2016-01-12 13:00:00,235000001,50.80,-1.20,90,10",
+        "2016-01-12 13:00:00,235000001,50.80,-1.20,90,10",    # duplicate
+        "2016-01-12 13:00:10,235000001,50.80,-1.1986,90,10",  # 10 s, 98 m: 19 kn, kept
+        "2016-01-12 13:00:20,235000001,50.80,-1.10,90,10",    # 6.9 km in 10 s: a jump
+        "2016-01-12 13:00:30,235000001,91.00,-1.20,90,10",    # position not available
+        "2016-01-12 13:00:40,235000001,50.80,-1.1973,90,102.3",  # speed not available: the field alone
+        "2016-01-12 13:00:45,235000001,50.80,-1.1970,90,61",  # 61 kn: no plausible speed, dropped
+        "2016-01-12 13:00:50,235000002,50.70,-1.30,0,0",
+        "2016-01-12 13:00:55,235000002,50.70,-1.30,0,0",
     ]
     rec = ais.read(write(tmp_path, HEADER + "\n".join(rows) + "\n"))
-    assert rec.dropped == {"position": 1, "speed": 1, "duplicate": 1, "jump": 1}
-    assert list(rec.dropped_rows["row"]) == [3, 5, 6, 7]
-    assert rec.vessels == [1, 2] and len(rec.reports) == 3
+    assert {r: n for r, n in rec.dropped.items() if n} == {"position not available": 1, "speed": 1, "duplicate": 1,
+                                                           "jump": 1}
+    assert list(rec.dropped_rows["row"]) == [3, 5, 6, 8]
+    assert rec.vessels == [235000001, 235000002] and len(rec.reports) == 5
+    assert rec.fields["sog"] == {"missing": 0, "not available": 1, "out of range": 0}
+    assert len(rec.reports) + sum(rec.dropped.values()) == len(rows)
 
 
 @pytest.mark.parametrize("text, words", [
     ("", "empty"),
     (HEADER, "no reports"),
-    ("Time,MMSI,Lat,Longitude,COG,SOG\n2016-01-12 13:00:00,1,50,-1,0,0\n", "no lat column"),
-    (HEADER + "2016-01-12 13:00:00,1,50.8,-1.2,90,10\n2016-01-12 13:00:01,1,50.8,east,90,10\n",
+    ("Time,MMSI,Breite,Longitude,COG,SOG\n2016-01-12 13:00:00,235000001,50,-1,0,0\n", "no lat column"),
+    (HEADER + "2016-01-12 13:00:00,235000001,50.8,-1.2,90,10\n2016-01-12 13:00:01,235000001,50.8,east,90,10\n",
      "row 3, column 'Longitude_degrees': 'east' is not a number"),
-    (HEADER + "yesterday,1,50.8,-1.2,90,10\n", "row 2, column 'Time'"),
+    (HEADER + "2016-01-12 13:00:00,235000001,50.8,-1.2,90,10\nyesterday,235000001,50.8,-1.2,90,10\n",
+     "row 3, column 'Time': 'yesterday' is not a time"),
+    (HEADER + "yesterday,235000001,50.8,-1.2,90,10\n", "row 2, column 'Time'"),
 ])
 def test_malformed_files_are_one_line_errors(tmp_path, text, words):
     path = write(tmp_path, text)
@@ -96,9 +105,9 @@ def test_malformed_files_are_one_line_errors(tmp_path, text, words):
 
 def test_column_spellings_of_other_archives(tmp_path):
     text = ("MMSI,BaseDateTime,LAT,LON,SOG,COG\n"
-            "7,2020-01-01T00:00:00,40.0,-74.0,10.0,90.0\n7,2020-01-01T00:01:00,40.0,-73.9962,10.0,90.0\n")
+            "367000007,2020-01-01T00:00:00,40.0,-74.0,10.0,90.0\n367000007,2020-01-01T00:01:00,40.0,-73.9962,10.0,90.0\n")
     rec = ais.read(write(tmp_path, text))
-    assert rec.vessels == [7] and list(rec.reports["t"]) == [0.0, 60.0]
+    assert rec.vessels == [367000007] and list(rec.reports["t"]) == [0.0, 60.0]
 
 
 # --- tracks ----------------------------------------------------------------------------------------
@@ -110,9 +119,9 @@ def test_interpolation_against_a_hand_made_track(tmp_path):
     corners = np.array([[0.0, 0.0], [300.0, 0.0], [300.0, 200.0]])  # metres, reports at 0, 30, 50 s
     lat, lon = frame.to_latlon(corners[:, 0], corners[:, 1])
     cog = frame.true_heading(lat, lon, [90.0, 90.0, 0.0])
-    rows = [f"2020-01-01 00:00:{s:02d},5,{a:.9f},{o:.9f},{c:.4f},19.4"
+    rows = [f"2020-01-01 00:00:{s:02d},235000005,{a:.9f},{o:.9f},{c:.4f},19.4"
             for s, a, o, c in zip((0, 30, 50), lat, lon, cog)]
-    track = ais.tracks(ais.read(write(tmp_path, HEADER + "\n".join(rows) + "\n")), frame)[5]
+    track = ais.tracks(ais.read(write(tmp_path, HEADER + "\n".join(rows) + "\n")), frame)[235000005]
     np.testing.assert_array_equal(track.t, np.arange(51))
     np.testing.assert_allclose(track.pos[15], [150.0, 0.0], atol=0.01)
     np.testing.assert_allclose(track.pos[40], [300.0, 100.0], atol=0.01)
@@ -125,14 +134,17 @@ def test_interpolation_against_a_hand_made_track(tmp_path):
 
 # --- replayed vessels ------------------------------------------------------------------------------
 
+V9, V4 = 235000009, 235000004
+
+
 def hand_recording(tmp_path, frame: geo.Frame):
-    """Vessel 9: a zig-zag at 6 m/s, reports every 20 s over 200 s; vessel 4: anchored."""
+    """Vessel 235000009: a zig-zag at 6 m/s, reports every 20 s over 200 s; vessel 235000004: anchored."""
     t = np.arange(0, 201, 20)
     xy = np.stack([np.where((t // 40) % 2 == 0, t % 40, 40 - t % 40) * 3.0 + 500.0, t * 5.0 + 1000.0], axis=-1)
     lat, lon = frame.to_latlon(xy[:, 0], xy[:, 1])
-    rows = [f"2020-01-01 00:{s // 60:02d}:{s % 60:02d},9,{a:.9f},{o:.9f},10,11.7" for s, a, o in zip(t, lat, lon)]
+    rows = [f"2020-01-01 00:{s // 60:02d}:{s % 60:02d},{V9},{a:.9f},{o:.9f},10,11.7" for s, a, o in zip(t, lat, lon)]
     alat, alon = frame.to_latlon(-800.0, 2000.0)
-    rows += [f"2020-01-01 00:0{m}:00,4,{alat:.9f},{alon:.9f},0,0" for m in range(4)]
+    rows += [f"2020-01-01 00:0{m}:00,{V4},{alat:.9f},{alon:.9f},0,0" for m in range(4)]
     return write(tmp_path, HEADER + "\n".join(rows) + "\n")
 
 
@@ -145,10 +157,10 @@ def test_a_replayed_ship_is_where_the_recording_says_every_second(tmp_path):
     doc = {"frame": "latlon", "centre": [50.8, -1.2], "max_steps": 120,
            "agent": {"position": [float(v) for v in frame.to_latlon(0.0, 0.0)], "heading": 0.0, "speed": 9.26,
                      "destination": [float(v) for v in frame.to_latlon(0.0, 5000.0)]},
-           "vessels": [{"track": {"ais": str(path), "mmsi": 9, "start": 30}}, {"track": {"ais": str(path), "mmsi": 4}},
+           "vessels": [{"track": {"ais": str(path), "mmsi": V9, "start": 30}}, {"track": {"ais": str(path), "mmsi": V4}},
                        {"position": [float(v) for v in frame.to_latlon(900.0, 900.0)], "heading": 270.0, "speed": 2.0}]}
     sc = S.parse(doc)
-    recorded = ais.tracks(ais.read(path), frame)[9]
+    recorded = ais.tracks(ais.read(path), frame)[V9]
     env = ShipNavigationEnv(scenario=sc, navigation="thesis")
     env.reset(seed=0)
     for second in range(1, 100):
@@ -172,9 +184,9 @@ def test_replayed_tracks_are_checked(tmp_path):
     base = {"frame": "latlon", "centre": [50.8, -1.2], "max_steps": 120,
             "agent": {"position": [50.8, -1.2], "heading": 0.0, "speed": 9.26, "destination": [50.85, -1.2]}}
     for vessel, words in (({"track": {"ais": str(path), "mmsi": 77}}, "MMSI 77 is not in"),
-                          ({"track": {"ais": str(path), "mmsi": 9, "start": 150}}, "the recording ends"),
-                          ({"track": {"ais": str(path), "mmsi": 9}, "speed": 3.0}, "drop ['speed']"),
-                          ({"track": {"ais": str(tmp_path / "none.csv"), "mmsi": 9}}, "no such AIS file")):
+                          ({"track": {"ais": str(path), "mmsi": V9, "start": 150}}, "the recording ends"),
+                          ({"track": {"ais": str(path), "mmsi": V9}, "speed": 3.0}, "drop ['speed']"),
+                          ({"track": {"ais": str(tmp_path / "none.csv"), "mmsi": V9}}, "no such AIS file")):
         with pytest.raises(InputError, match=words.replace("[", r"\[").replace("]", r"\]")):
             S.parse({**base, "vessels": [vessel]}, "s.yaml")
 

@@ -6,6 +6,7 @@ metric                      definition
 reached                     own ship came within 250 m of the destination
 collided                    another ship came within 150 m
 left channel                own ship left the channel polygon (ends the episode, as a collision)
+grounded                    own ship ran aground on the scenario's land (ends the episode, as a collision)
 min distance [m]            smallest distance to any ship (NaN with no ships)
 min D_CPA [m]               smallest D_CPA feature over the episode (TCPA in [0, 900] s; NaN: none)
 time [s]                    time to the destination, reached episodes only
@@ -95,7 +96,7 @@ def episode_record(episode: Episode, variant: int | None = None) -> dict:
     return {
         "scenario": episode.scenario, "variant": variant, "steps": len(t.own_pos) - 1,
         "reached": episode.reached, "collided": episode.collided,
-        "left_channel": episode.left_channel, "truncated": episode.truncated,
+        "left_channel": episode.left_channel, "grounded": episode.grounded, "truncated": episode.truncated,
         "time_to_destination_s": t.duration_s if episode.reached else float("nan"),
         "min_distance_m": min_distance(t), "min_dcpa_m": min_dcpa(t),
         "path_ratio": path_ratio(t.own_pos) if episode.reached else float("nan"),
@@ -105,5 +106,7 @@ def episode_record(episode: Episode, variant: int | None = None) -> dict:
 
 
 def success(record: dict) -> bool:
-    """An episode record's success: reached the destination with no collision and without leaving the channel."""
-    return record["reached"] and not record["collided"] and not record["left_channel"]
+    """An episode record's success: reached the destination with no collision, without leaving the
+    channel and without running aground."""
+    return (record["reached"] and not record["collided"] and not record["left_channel"]
+            and not record.get("grounded", False))

@@ -5,7 +5,11 @@ in a frame centred on the data) every :data:`SCAN_S` seconds for pairs of vessel
 (at least :data:`MIN_SPEED_KN`) whose straight-line closest approach (:func:`shipstudy.features.cpa`)
 falls below :data:`CPA_BELOW_M` within the next :data:`TCPA_WITHIN_S` seconds while they are still
 more than :data:`MIN_RANGE_M` apart: the first such moment of a pair is an encounter (a pair is
-found again only after its closest approach has passed).
+found again only after its closest approach has passed). The pairs tested at a scan are those a
+k-d tree (``scipy.spatial.cKDTree``) finds near each other, not all pairs: two vessels whose closest
+approach within ``T`` = :data:`TCPA_WITHIN_S` is below ``d`` have the midpoints of their next ``T``
+seconds' straight runs within ``d + v_max T`` (``v_max`` the fastest vessel's speed), so no pair
+the all-pairs test would find is missed (:func:`candidate_pairs`).
 
 An encounter is found once per role: own ship may take the place of either vessel.
 :func:`scenario` turns it into a scenario in which own ship takes the vessel's place (when her
@@ -20,15 +24,17 @@ within the collision distance (150 m) of the vessel own ship stands for while sh
 were none; the other vessel of the pair is always kept). Of several encounters of the same
 own vessel within :data:`SEPARATE_S`, the first is kept (they would replay the same scene).
 
-**Land is not modelled.** The Solent has the Isle of Wight in its middle; an encounter is kept
-only when the straight line from own ship's start to her destination stays within
-:data:`WATER_M` of the track the vessel sailed (so it runs over water a ship used), which keeps
-the chosen encounters in open water. An agent's evasive turn could still cross land unseen.
+**Land.** An encounter is kept only when the straight line from own ship's start to her
+destination stays at sea on the coastline's land mask (:mod:`shipstudy.sim.land`,
+``land: coastline``), and every case carries that mask: an agent that turns onto the coast runs
+aground. So coastal and channel encounters are kept when their route is at sea. Without a land
+mask (``--land none``) the older **sailed-water rule** applies instead: the straight line must
+stay within :data:`WATER_M` of the track the vessel sailed, and the cases have no land; the
+counts of both rules are reported (:func:`family`).
 
-:func:`family` writes the encounters of a file as a family of cases (``cases:`` in the family
-format, :mod:`shipstudy.evaluation.families`), deterministic for a file: the shipped
-``solent-ais`` family is ``python -m shipstudy ais-encounters data/ais/SolentAIS_20160112_130211.csv
---out shipstudy/scenarios --name solent-ais``.
+:func:`family` makes the encounters of a file a family of cases (``cases:`` in the family
+format, :mod:`shipstudy.evaluation.families`), deterministic for a file; the command line
+(``python -m shipstudy ais-encounters``) is :mod:`shipstudy.evaluation.ais_cli`.
 """
 
 from __future__ import annotations
@@ -39,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from shipstudy import features, geo
-from shipstudy.sim import ais, dynamics
+from shipstudy.sim import ais, ais_csv, dynamics, land as L
 
 SCAN_S = 10
 """Time between scans of the recording [s]."""
@@ -67,6 +73,8 @@ MADE_GOOD = 0.7
 turned back, and her start and end are no passage for own ship)."""
 SEPARATE_S = 300
 """Cases of the same own vessel start at least this far apart [s] (else they replay the same scene)."""
+RULES = ("land", "water")
+"""How a case's straight line is kept off the land: the coastline's mask, or the water the vessel sailed."""
 
 
 @dataclass(frozen=True)
@@ -84,37 +92,78 @@ class Encounter:
     range_m: float
 
 
+class _Index:
+    """Every track's per-second arrays end to end, so that the vessels present at a second are one gather."""
+
+    def __init__(self, tracks: dict[int, ais.VesselTrack]):
+        self.ids = np.array(sorted(tracks), np.int64)
+        trs = [tracks[m] for m in self.ids]
+        self.t0 = np.array([tr.t[0] for tr in trs], np.int64)
+        self.t1 = np.array([tr.t[-1] for tr in trs], np.int64)
+        self.offset = np.r_[0, np.cumsum([len(tr.t) for tr in trs])[:-1]].astype(np.int64)
+        self.pos = np.concatenate([tr.pos for tr in trs]) if trs else np.zeros((0, 2))
+        self.course = np.concatenate([tr.course for tr in trs]) if trs else np.zeros(0)
+        self.speed = np.concatenate([tr.speed for tr in trs]) if trs else np.zeros(0)
+
+    def at(self, t: int):
+        """``(index into ids (k,), pos (k, 2), course (k,), speed (k,))`` of the vessels present at ``t``."""
+        here = np.flatnonzero((self.t0 <= t) & (self.t1 >= t))
+        k = self.offset[here] + t - self.t0[here]
+        return here, self.pos[k], self.course[k], self.speed[k]
+
+
+def candidate_pairs(pos: np.ndarray, course: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """The pairs ``(i, j)``, ``i < j``, ``(p, 2)`` (in order) of vessels that may close below
+    :data:`CPA_BELOW_M` within :data:`TCPA_WITHIN_S` (see the module docstring), by a k-d tree."""
+    from scipy.spatial import cKDTree
+
+    if len(pos) < 2:
+        return np.zeros((0, 2), np.int64)
+    mid = pos + geo.heading_vector(course, speed) * (TCPA_WITHIN_S / 2.0)
+    radius = CPA_BELOW_M + float(speed.max()) * TCPA_WITHIN_S
+    pairs = cKDTree(mid).query_pairs(radius, output_type="ndarray").astype(np.int64)
+    return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
+
+
 def find(tracks: dict[int, ais.VesselTrack]) -> list[Encounter]:
     """The encounters of resampled tracks (see the module docstring), in time order."""
-    ids = sorted(tracks)
-    if not ids:
+    if not tracks:
         return []
-    end = max(int(tracks[m].t[-1]) for m in ids)
+    index = _Index(tracks)
     out, busy_until = [], {}
-    for t in range(0, end + 1, SCAN_S):
-        here = [m for m in ids if tracks[m].t[0] <= t <= tracks[m].t[-1]]
-        state = {m: tracks[m].at(np.array([t]))[:3] for m in here}
-        moving = [m for m in here if state[m][2][0] >= MIN_SPEED_KN * ais.KNOT]
-        for i, a in enumerate(moving):
-            for b in moving[i + 1:]:
-                if busy_until.get((a, b), -1) >= t:
-                    continue
-                (pa, ca, va), (pb, cb, vb) = state[a], state[b]
-                dcpa, tcpa = features.cpa(pa[0], ca[0], va[0], pb[0], cb[0], vb[0])
-                distance = float(np.hypot(*(pb[0] - pa[0])))
-                if dcpa < CPA_BELOW_M and 0.0 < tcpa <= TCPA_WITHIN_S and distance > MIN_RANGE_M:
-                    out += [Encounter(a, b, t, float(dcpa), float(tcpa), distance),
-                            Encounter(b, a, t, float(dcpa), float(tcpa), distance)]
-                    busy_until[(a, b)] = t + int(tcpa)
+    for t in range(0, int(index.t1.max()) + 1, SCAN_S):
+        here, pos, course, speed = index.at(t)
+        moving = speed >= MIN_SPEED_KN * ais.KNOT
+        ids, pos, course, speed = index.ids[here[moving]], pos[moving], course[moving], speed[moving]
+        pairs = candidate_pairs(pos, course, speed)
+        if not len(pairs):
+            continue
+        i, j = pairs[:, 0], pairs[:, 1]
+        dcpa, tcpa = features.cpa(pos[i], course[i], speed[i], pos[j], course[j], speed[j])
+        distance = np.hypot(*(pos[j] - pos[i]).T)
+        hit = (dcpa < CPA_BELOW_M) & (tcpa > 0.0) & (tcpa <= TCPA_WITHIN_S) & (distance > MIN_RANGE_M)
+        for k in np.flatnonzero(hit):
+            a, b = int(ids[i[k]]), int(ids[j[k]])
+            if busy_until.get((a, b), -1) >= t:
+                continue
+            out += [Encounter(a, b, t, float(dcpa[k]), float(tcpa[k]), float(distance[k])),
+                    Encounter(b, a, t, float(dcpa[k]), float(tcpa[k]), float(distance[k]))]
+            busy_until[(a, b)] = t + int(tcpa[k])
     return out
 
 
-def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Frame, ais_name: str) -> dict | None:
-    """The scenario mapping of an encounter, or None when it cannot be one (and why, in ``"skip"``).
+def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Frame, ais_name: str,
+             land: str | None = "coastline") -> dict:
+    """The scenario mapping of an encounter, or why it cannot be one (``{"skip": reason}``).
+
+    Args:
+        land: ``"coastline"``: the case carries the coastline's mask (``land: coastline``);
+            None: no land.
 
     Returns:
         A scenario in the format of :mod:`shipstudy.sim.scenario` (``frame: latlon`` with its
-        ``centre``, true headings), or ``{"skip": reason}``.
+        ``centre``, true headings) with ``"rules"``: whether its straight line keeps off the land
+        by each of :data:`RULES` (:func:`line_rules`); or ``{"skip": reason}``.
     """
     own = tracks[enc.own]
     end = enc.t0 + MAX_STEPS
@@ -125,9 +174,7 @@ def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Fram
         return {"skip": "the vessel sails at a speed own ship does not stand for"}
     if np.hypot(*(pos[1] - pos[0])) < MADE_GOOD * speed[0] * LEG_S:
         return {"skip": "the vessel did not hold her way over the leg"}
-    sailed = own.at(np.arange(enc.t0, enc.t0 + LEG_S + 1))[0]
-    if _off_line(sailed, pos[0], pos[1]) > WATER_M:
-        return {"skip": "the straight line to the destination leaves the water the vessel sailed"}
+    rules = line_rules(own, enc.t0, pos, frame)
     vessels, partial, alongside = [], 0, 0
     window = np.arange(enc.t0, min(end, int(own.t[-1])) + 1)
     for m in sorted(tracks):
@@ -155,11 +202,24 @@ def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Fram
                         f"stands for MMSI {enc.own}; {len(vessels)} vessels replayed; left out: {partial} recorded "
                         f"over only part of the time, {alongside} alongside her"),
         "frame": "latlon", "centre": [frame.lat0, frame.lon0], "max_steps": MAX_STEPS,
+        **({"land": land} if land else {}),
         "agent": {"position": [round(float(lat[0]), 7), round(float(lon[0]), 7)], "heading": round(heading, 2),
                   "speed": round(float(speed[0]), 3),
                   "destination": [round(float(lat[1]), 7), round(float(lon[1]), 7)]},
-        "vessels": vessels,
+        "vessels": vessels, "rules": rules,
     }
+
+
+def line_rules(own: ais.VesselTrack, t0: int, ends: np.ndarray, frame: geo.Frame) -> dict[str, bool]:
+    """Whether the straight line between ``ends`` ``(2, 2)`` [m] keeps off the land by each of
+    :data:`RULES`: ``land``, at sea on the coastline's mask (the tiles under the line, the same the
+    case's own mask holds there); ``water``, within :data:`WATER_M` of the track she sailed over
+    the leg from ``t0``."""
+    sailed = own.at(np.arange(t0, t0 + LEG_S + 1))[0]
+    lo, hi = ends.min(axis=0) - L.CELL_M, ends.max(axis=0) + L.CELL_M
+    mask = L.coastline(frame, (lo[0], lo[1], hi[0], hi[1]))
+    return {"land": bool(mask.line_at_sea(ends[0], ends[1])), "water": bool(_off_line(sailed, ends[0], ends[1])
+                                                                          <= WATER_M)}
 
 
 def _off_line(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
@@ -169,89 +229,68 @@ def _off_line(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
     return float(np.hypot(*(points - (a + t[:, None] * ab)).T).max())
 
 
-def family(path, name: str, ais_name: str | None = None) -> tuple[dict, dict]:
+def _select(found: list[Encounter], made: list[dict], rule: str) -> tuple[list[dict], dict[str, int]]:
+    """The cases kept under ``rule`` (of :data:`RULES`), in time order, and the skipped by reason."""
+    cases, skipped, starts = [], {}, {}
+    separate = f"own vessel already in a case starting less than {SEPARATE_S // 60} min apart"
+    off_land = ("the straight line to the destination crosses land" if rule == "land" else
+                "the straight line to the destination leaves the water the vessel sailed")
+    for enc, sc in zip(found, made):
+        if any(abs(enc.t0 - t) < SEPARATE_S for t in starts.get(enc.own, [])):
+            why = separate
+        elif "skip" in sc:
+            why = sc["skip"]
+        elif not sc["rules"][rule]:
+            why = off_land
+        else:
+            starts.setdefault(enc.own, []).append(enc.t0)
+            cases.append({k: v for k, v in sc.items() if k != "rules"})
+            continue
+        skipped[why] = skipped.get(why, 0) + 1
+    return cases, skipped
+
+
+def family(path, name: str, ais_name: str | None = None, land: str | None = "coastline", order: str | None = None,
+           window: ais_csv.Window = ais_csv.Window()) -> tuple[dict, dict]:
     """The family of a recording's encounters, and counts of what was found and kept.
 
     Args:
         path: the AIS file.
         name: the family's name.
         ais_name: how the scenarios name the file (default: its path as given).
+        land: ``"coastline"``: straight lines kept at sea on the coastline's mask, cases with land;
+            None: the sailed-water rule, cases without land (see the module docstring).
+        order, window: how the file is read (:func:`shipstudy.sim.ais.read`).
 
     Returns:
         ``(family mapping, counts)``: the family in the format of
         :mod:`shipstudy.evaluation.families` (``cases:``), and ``{"reports", "dropped",
-        "encounters", "kept", "skipped": {reason: n}}``.
+        "encounters", "kept", "skipped": {reason: n}, "rules": {rule: cases it keeps}}``.
     """
-    rec = ais.read(path)
+    rec = ais.read(path, order, window)
     frame = geo.Frame.centred_on(rec.reports["lat"], rec.reports["lon"])
     tracks = ais.tracks(rec, frame)
     found = find(tracks)
-    cases, skipped, starts = [], {}, {}
-    for enc in found:
-        if any(abs(enc.t0 - t) < SEPARATE_S for t in starts.get(enc.own, [])):
-            skipped["own vessel already in a case starting less than 5 min apart"] = skipped.get(
-                "own vessel already in a case starting less than 5 min apart", 0) + 1
-            continue
-        sc = scenario(enc, tracks, frame, ais_name or str(path))
-        if "skip" not in sc:
-            starts.setdefault(enc.own, []).append(enc.t0)
-        if "skip" in sc:
-            skipped[sc["skip"]] = skipped.get(sc["skip"], 0) + 1
-        else:
-            cases.append(sc)
+    made = [scenario(enc, tracks, frame, ais_name or str(path), land) for enc in found]
+    kept = {rule: _select(found, made, rule) for rule in RULES}
+    cases, skipped = kept["land" if land else "water"]
+    for case in cases if land else []:  # build (and keep) the land each case sails on
+        L.coastline(frame, L.reach_box(*_start_speed(case, frame), MAX_STEPS))
     doc = {"family": name,
            "description": (f"Real close-quarters situations of {Path(path).name}: own ship in the place of one "
                            f"of two vessels whose straight-line CPA fell below {CPA_BELOW_M:g} m within "
-                           f"{TCPA_WITHIN_S / 60:g} min, every other vessel around replayed from the recording"),
+                           f"{TCPA_WITHIN_S / 60:g} min, every other vessel around replayed from the recording"
+                           + ("; land from the OpenStreetMap coastline" if land else "; no land")),
            "thesis": "added by this study: real traffic (AIS)",
            "cases": cases}
-    counts = {"reports": len(rec.reports), "dropped": rec.dropped, "encounters": len(found), "kept": len(cases),
-              "skipped": skipped}
+    counts = {"reports": len(rec.reports), "dropped": rec.dropped, "outside": rec.outside, "fields": rec.fields,
+              "encounters": len(found), "kept": len(cases), "skipped": skipped,
+              "rules": {rule: len(c) for rule, (c, _) in kept.items()},
+              "both": len({c["name"] for c in kept["land"][0]} & {c["name"] for c in kept["water"][0]}),
+              "describe": ais.describe(rec)}
     return doc, counts
 
 
-# --- command line: python -m shipstudy ais-encounters FILE --out DIR ------------------------------
-
-def add_arguments(parser) -> None:
-    """Arguments of ``python -m shipstudy ais-encounters``."""
-    parser.add_argument("file", help="an AIS CSV file (columns: see shipstudy.sim.ais.COLUMNS)")
-    parser.add_argument("--out", required=True, help="folder the family file NAME.yaml is written to")
-    parser.add_argument("--name", default=None, help="the family's name (default: FILE's name, -encounters)")
-
-
-def ais_reference(path: Path) -> str:
-    """How a scenario names an AIS file: relative to the real-data folder (:data:`config.REAL_DATA`)
-    when under it, so that the family reads the repository's copy wherever it is cloned; else absolute."""
-    from shipstudy import config
-
-    path = Path(path).resolve()
-    real = Path(config.REAL_DATA).resolve()
-    return str(path.relative_to(real)) if path.is_relative_to(real) else str(path)
-
-
-def _shown(path: Path) -> str:
-    """``path`` as the family's header names it: relative to the repository when inside it."""
-    from shipstudy import config
-
-    path = path.resolve()
-    return path.relative_to(config.ROOT).as_posix() if path.is_relative_to(config.ROOT) else path.name
-
-
-def run(args) -> int:
-    """Find the encounters of ``args.file`` and write them as the family ``args.name``."""
-    import yaml
-
-    name = args.name or f"{Path(args.file).stem.lower()}-encounters"
-    doc, counts = family(args.file, name, ais_reference(Path(args.file)))
-    out = Path(args.out) / f"{name}.yaml"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    header = (f"# Scenario family of cases (format: shipstudy/evaluation/families.py), written by\n"
-              f"# `python -m shipstudy ais-encounters {_shown(Path(args.file))} --name {name}`\n"
-              f"# (shipstudy/evaluation/real_encounters.py); AIS data from the Stone Soup project demos\n"
-              f"# when the file is the Solent recording. Do not edit by hand: run the command again.\n")
-    out.write_text(header + yaml.safe_dump(doc, sort_keys=False, width=110))
-    skipped = ", ".join(f"{n} {why}" for why, n in counts["skipped"].items()) or "none"
-    dropped = ", ".join(f"{n} {r}" for r, n in counts["dropped"].items() if n) or "none"
-    print(f"{counts['reports']} reports kept ({dropped} dropped); {counts['encounters']} encounters "
-          f"(both roles) found, {counts['kept']} written to {out}; skipped: {skipped}")
-    return 0
+def _start_speed(case: dict, frame: geo.Frame) -> tuple[np.ndarray, float]:
+    x, y = frame.to_local(*case["agent"]["position"])
+    return np.array([float(x), float(y)]), float(case["agent"]["speed"])

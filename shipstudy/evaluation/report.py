@@ -58,7 +58,7 @@ def summary_row(agg: dict) -> dict[str, str]:
     """One table row of display strings from :func:`aggregate`'s output."""
     row = {"episodes": str(agg["episodes"]), "success": format_rate(agg["success"]),
            "reached": format_rate(agg["reached"]), "collided": format_rate(agg["collided"]),
-           "left channel": format_rate(agg["left_channel"])}
+           "left channel": format_rate(agg["left_channel"]), "grounded": format_rate(agg["grounded"])}
     for key, (label, digits) in MEAN_COLUMNS.items():
         row[label] = format_mean(agg[key], digits)
     row["COLREGs"] = format_rate(agg["colregs"]["all"]["compliant"])
@@ -114,7 +114,7 @@ def table(results: list[dict]):
 
 
 def pivot(results: list[dict], key: str = "success"):
-    """One rate (``success``, ``reached``, ``collided``, ``left_channel``) by agent and family, the
+    """One rate (``success``, ``reached``, ``collided``, ``left_channel``, ``grounded``) by agent and family, the
     thesis's families first."""
     import pandas as pd
 

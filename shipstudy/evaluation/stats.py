@@ -22,7 +22,7 @@ CONFIDENCE = 0.95
 """Level of every confidence interval."""
 N_BOOTSTRAP = 2000
 """Bootstrap resamples of a mean."""
-RATES = ("reached", "collided", "left_channel")
+RATES = ("reached", "collided", "left_channel", "grounded")
 """Per-episode flags aggregated as rates."""
 MEANS = ("min_distance_m", "min_dcpa_m", "time_to_destination_s", "path_ratio",
          "rudder_changes_per_min")
@@ -101,7 +101,7 @@ def aggregate(records: list[dict], seed: int = 0) -> dict:
     """Rates (Wilson) and means (bootstrap, seeded) over episode records, plus the COLREGs summary."""
     out = {"episodes": len(records), "success": rate(success(r) for r in records)}
     for key in RATES:
-        out[key] = rate(r[key] for r in records)
+        out[key] = rate(r.get(key, False) for r in records)  # records written before grounding: none
     for key in MEANS:
         out[key] = mean([r[key] for r in records], seed=zlib.crc32(f"{seed}:{key}".encode()))
     out["colregs"] = colregs_summary(records)

@@ -143,6 +143,13 @@ def tile_path(frame: geo.Frame, folder: Path) -> Path:
     return Path(folder) / f"coastline-{frame.lat0:+.4f}{frame.lon0:+.4f}-{CELL_M:g}m.npz"
 
 
+def library_version() -> str:
+    """The land library and its version, as tile files record them (tiles of another are built again)."""
+    from importlib.metadata import version
+
+    return f"roaring-landmask {version('roaring-landmask')} OSM"
+
+
 def _folders() -> tuple[Path, Path]:
     """Where tiles are looked for (shipped, then built) and where new ones are written (the second)."""
     return config.REAL_DATA / "land", config.INTERIM / "land"
@@ -165,6 +172,8 @@ class _Tiles:
             path = tile_path(frame, folder)
             if path.exists():
                 with np.load(path) as f:
+                    if str(f["source"]) != library_version():
+                        continue
                     for key, bits in zip(map(tuple, f["keys"]), f["bits"]):
                         self.tiles.setdefault(key, np.unpackbits(bits)[: TILE_CELLS**2].reshape(TILE_CELLS, -1))
 
@@ -188,7 +197,7 @@ class _Tiles:
         path.parent.mkdir(parents=True, exist_ok=True)
         keys = sorted(self.tiles)
         tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-        np.savez_compressed(tmp, keys=np.array(keys, np.int32).reshape(-1, 2),
+        np.savez_compressed(tmp, source=np.array(library_version()), keys=np.array(keys, np.int32).reshape(-1, 2),
                             bits=np.array([np.packbits(self.tiles[k]) for k in keys]))
         os.replace(tmp, path)
         self.new = 0
