@@ -59,8 +59,8 @@ def _positions(f: dict, v: np.ndarray, t: np.ndarray):
     return lat, lon, course, f["speed"][v] / KNOT
 
 
-def _hour(f: dict, hour: int, interval: float, rng) -> dict[str, np.ndarray]:
-    """Every report of the hour ``hour``, time-ordered."""
+def _hour(f: dict, hour: int, interval: float, rng, clean: bool = False) -> dict[str, np.ndarray]:
+    """Every report of the hour ``hour``, time-ordered (``clean``: vessels only, no defect)."""
     k0 = np.ceil((hour * 3600 - f["offset"] * interval) / interval).astype(np.int64)
     k1 = np.ceil(((hour + 1) * 3600 - f["offset"] * interval) / interval).astype(np.int64)
     counts = k1 - k0
@@ -70,15 +70,16 @@ def _hour(f: dict, hour: int, interval: float, rng) -> dict[str, np.ndarray]:
     lat, lon, cog, sog = _positions(f, v, t)
     mmsi, mobile = f["mmsi"][v], np.zeros(len(v), np.int8)
     st = np.arange(hour * 3600, (hour + 1) * 3600, STATION_INTERVAL_S)
-    sid = np.repeat(np.arange(N_STATIONS), len(st))
-    t = np.concatenate([t, np.tile(st, N_STATIONS) + sid * 0.37])
+    n_stations = 0 if clean else N_STATIONS
+    sid = np.repeat(np.arange(n_stations), len(st))
+    t = np.concatenate([t, np.tile(st, n_stations) + sid * 0.37])
     mmsi = np.concatenate([mmsi, np.where(sid % 2 == 0, 2_190_000 + sid, 992_190_000 + sid)])
     mobile = np.concatenate([mobile, np.where(sid % 2 == 0, 1, 2).astype(np.int8)])
     lat = np.concatenate([lat, BOX[0] + 0.05 * sid])
     lon = np.concatenate([lon, np.full(len(sid), BOX[2])])
     sog = np.concatenate([sog, np.full(len(sid), np.nan)])
-    cog = np.concatenate([np.where(sog[: len(v)] == 0, 360.0, cog), np.full(len(sid), np.nan)])
-    n = len(v)
+    cog = np.concatenate([np.where(sog[: len(v)] == 0, 0.0 if clean else 360.0, cog), np.full(len(sid), np.nan)])
+    n = 0 if clean else len(v)
     sog[:n][rng.random(n) < RATES["sog empty"]] = np.nan
     cog[:n][rng.random(n) < RATES["cog empty"]] = np.nan
     bad = rng.random(n) < RATES["position not available"]
@@ -112,14 +113,16 @@ def _table(r: dict) -> pa.Table:
     return pa.table({c: cols[c] for c in COLUMNS})
 
 
-def write(path, n_reports: int, seed: int = 0) -> Path:
-    """Write the synthetic day of about ``n_reports`` vessel reports (plus the stations') to ``path``."""
+def write(path, n_reports: int, seed: int = 0, clean: bool = False) -> Path:
+    """Write the synthetic day of about ``n_reports`` vessel reports (plus the stations') to ``path``
+    (``clean``: the vessels' reports alone, with no empty field or "not available" value: a file the
+    reader before issue 24 could read)."""
     path = Path(path)
     f, rng = fleet(seed), np.random.default_rng(seed + 1)
     interval = N_VESSELS * DAY_S / n_reports
     with open(path, "wb") as sink:
         sink.write((",".join(COLUMNS) + "\n").encode())  # the DMA's header, unquoted
         for hour in range(24):
-            pv.write_csv(_table(_hour(f, hour, interval, rng)), sink,
+            pv.write_csv(_table(_hour(f, hour, interval, rng, clean)), sink,
                          write_options=pv.WriteOptions(include_header=False, quoting_style="none"))
     return path

@@ -157,7 +157,8 @@ def test_a_replayed_ship_is_where_the_recording_says_every_second(tmp_path):
     doc = {"frame": "latlon", "centre": [50.8, -1.2], "max_steps": 120,
            "agent": {"position": [float(v) for v in frame.to_latlon(0.0, 0.0)], "heading": 0.0, "speed": 9.26,
                      "destination": [float(v) for v in frame.to_latlon(0.0, 5000.0)]},
-           "vessels": [{"track": {"ais": str(path), "mmsi": V9, "start": 30}}, {"track": {"ais": str(path), "mmsi": V4}},
+           "vessels": [{"track": {"ais": str(path), "mmsi": V9, "start": 30}},
+                       {"track": {"ais": str(path), "mmsi": V4}},
                        {"position": [float(v) for v in frame.to_latlon(900.0, 900.0)], "heading": 270.0, "speed": 2.0}]}
     sc = S.parse(doc)
     recorded = ais.tracks(ais.read(path), frame)[V9]

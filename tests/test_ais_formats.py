@@ -172,3 +172,18 @@ def test_a_bounding_box_and_a_time_window_are_applied_while_reading(tmp_path):
     rec = ais.read(path, window=ais_csv.Window(start=pd.Timestamp("2020-01-01T01:30", tz="UTC"), hours=2.0))
     assert len(rec.reports) == 2 and rec.outside["outside the time window"] == 4
     assert rec.start == pd.Timestamp("2020-01-01T02:00", tz="UTC")
+
+
+def test_a_time_ordered_file_is_read_up_to_the_window_and_the_rest_counted(tmp_path, monkeypatch):
+    monkeypatch.setattr(ais_csv, "BLOCK_BYTES", 200)  # blocks of a few rows
+    text = GENERIC + "".join(f"244000001,2020-01-01T{h:02d}:{m:02d}:00,52.0,4.0,10,90\n"
+                             for h in range(6) for m in range(0, 60, 10))
+    path = write(tmp_path, text)
+    window = ais_csv.Window(start=pd.Timestamp("2020-01-01T01:00", tz="UTC"), hours=1.0)
+    whole = ais.read(path, window=window)
+    ordered = ais.read(path, window=ais_csv.Window(window.bbox, window.start, window.hours, ordered=True))
+    assert len(whole.reports) == len(ordered.reports) == 6
+    assert whole.outside == ordered.outside == {"outside the area": 0, "outside the time window": 30}
+    shuffled = write(tmp_path, GENERIC + "".join(reversed(text.splitlines(True)[1:])), "back.csv")
+    with pytest.raises(InputError, match="not in time order"):
+        ais.read(shuffled, window=ais_csv.Window(window.bbox, window.start, window.hours, ordered=True))

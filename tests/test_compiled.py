@@ -111,7 +111,7 @@ def gym_rollout(compiled, scenario, navigation, seed, steps=1500):
     for _ in range(steps):
         obs, r, term, trunc, info = env.step(int(rng.integers(0, 3)))
         out.append((obs, r, info["state"], info["min_distance"], info["waypoint"], term, trunc,
-                    info["arrived"], info["collided"], info["left_channel"]))
+                    info["arrived"], info["collided"], info["left_channel"], info["grounded"]))
         if term or trunc:
             break
     return out
@@ -129,6 +129,24 @@ def test_gym_env_rollouts_are_the_reference(family, navigation):
             assert_same(x[0], y[0])
             assert x[1:] == y[1:] or not LIBM and np.allclose(np.array(x[1:], float), np.array(y[1:], float),
                                                                rtol=1e-9)
+
+
+def test_grounding_rollouts_are_the_reference():
+    """A made-up coast 300 m off the start, random rudder: the compiled and NumPy environments run
+    aground at the same second (and some seeds do not)."""
+    coast = {"name": "coast", "max_steps": 900, "vessels": [],
+             "land": [[[-9000.0, 300.0], [9000.0, 300.0], [9000.0, 6000.0], [-9000.0, 6000.0]]],
+             "agent": {"position": [0.0, 0.0], "heading": 80.0, "speed": 9.26, "destination": [3000.0, 0.0]}}
+    ends = []
+    for seed in range(6):
+        a, b = gym_rollout(True, coast, "channel", seed), gym_rollout(False, coast, "channel", seed)
+        assert len(a) == len(b) > 1
+        for x, y in zip(a, b):
+            assert_same(x[0], y[0])
+            assert x[1:] == y[1:] or not LIBM and np.allclose(np.array(x[1:], float), np.array(y[1:], float),
+                                                               rtol=1e-9)
+        ends.append(a[-1][-1])
+    assert any(ends) and not all(ends)
 
 
 def test_batched_env_rollouts_are_the_reference():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from shipstudy import config, geo
+from shipstudy import config, features, geo
 from shipstudy.__main__ import main
 from shipstudy.evaluation import families, real_encounters as R, traffic
 from shipstudy.sim import ais
@@ -37,14 +37,55 @@ def test_a_pass_that_stays_wide_is_no_encounter():
     assert R.find(tracks) == []
 
 
+def all_pairs(tracks):
+    """The encounters by the plain test of every pair of vessels under way at every scan (the
+    search before the k-d tree), to check :func:`real_encounters.find` against."""
+    out, busy = [], {}
+    end = max(int(tr.t[-1]) for tr in tracks.values())
+    for t in range(0, end + 1, R.SCAN_S):
+        here = sorted(m for m, tr in tracks.items() if tr.t[0] <= t <= tr.t[-1])
+        state = {m: tracks[m].at(np.array([t]))[:3] for m in here}
+        moving = [m for m in here if state[m][2][0] >= R.MIN_SPEED_KN * ais.KNOT]
+        for i, a in enumerate(moving):
+            for b in moving[i + 1:]:
+                if busy.get((a, b), -1) >= t:
+                    continue
+                (pa, ca, va), (pb, cb, vb) = state[a], state[b]
+                dcpa, tcpa = features.cpa(pa[0], ca[0], va[0], pb[0], cb[0], vb[0])
+                apart = np.hypot(*(pb[0] - pa[0]))
+                if dcpa < R.CPA_BELOW_M and 0.0 < tcpa <= R.TCPA_WITHIN_S and apart > R.MIN_RANGE_M:
+                    out += [(a, b, t), (b, a, t)]
+                    busy[(a, b)] = t + int(tcpa)
+    return out
+
+
+def test_the_k_d_tree_search_finds_what_testing_every_pair_finds():
+    """60 vessels on random straight and turning courses in 8 km: the same encounters, in order."""
+    rng = np.random.default_rng(3)
+    tracks = {}
+    for m in range(1, 61):
+        t = np.arange(int(rng.integers(0, 300)), int(rng.integers(900, 1500)))
+        turn = rng.choice([0.0, rng.uniform(-0.3, 0.3)])
+        course = (rng.uniform(0, 360) + turn * t) % 360.0
+        speed = np.full(len(t), rng.uniform(0.0, 9.0))
+        pos = rng.uniform(-4000, 4000, 2) + np.cumsum(geo.heading_vector(course, speed), axis=0)
+        tracks[m] = ais.VesselTrack(m, t, pos, course, speed)
+    found = [(e.own, e.other, e.t0) for e in R.find(tracks)]
+    assert len(found) > 20 and found == all_pairs(tracks)
+
+
 def test_the_solent_family_is_written_the_same_way_twice(tmp_path, capsys):
+    source = "AIS data from the Stone Soup project demos (dstl/Stone-Soup, MIT licence, Crown Copyright Dstl)"
     for out in ("a", "b"):
-        assert main(["ais-encounters", str(SOLENT), "--out", str(tmp_path / out), "--name", "solent-ais"]) == 0
+        assert main(["ais-encounters", str(SOLENT), "--out", str(tmp_path / out), "--name", "solent-ais",
+                     "--source", source]) == 0
     a, b = (tmp_path / d / "solent-ais.yaml" for d in "ab")
     assert a.read_bytes() == b.read_bytes()
+    assert f"# Data: {source}\n" in a.read_text() and "SolentAIS_20160112_130211.csv" in a.read_text().splitlines()[1]
     doc = yaml.safe_load(a.read_text())
-    assert len(doc["cases"]) >= 20
-    assert "1 jump" in capsys.readouterr().out
+    assert len(doc["cases"]) >= 20 and all(c["land"] == "coastline" for c in doc["cases"])
+    printed = capsys.readouterr().out
+    assert "1 jump" in printed and "The land mask keeps" in printed and "the sailed-water rule" in printed
     shipped = config.SCENARIOS / "solent-ais.yaml"
     assert yaml.safe_load(shipped.read_text()) == doc  # the shipped family is the command's output
 

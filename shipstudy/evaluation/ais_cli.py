@@ -36,6 +36,8 @@ def add_arguments(parser) -> None:
                         help="read only reports in this box: west, south, east, north [deg]")
     parser.add_argument("--start", default=None, metavar="TIME", help="read only reports from this time (UTC)")
     parser.add_argument("--hours", type=float, default=None, help="... over this many hours (default: to the end)")
+    parser.add_argument("--ordered", action="store_true",
+                        help="the file is in time order (the archives' daily files are): stop reading past the window")
     order = parser.add_mutually_exclusive_group()
     order.add_argument("--dayfirst", dest="order", action="store_const", const="dayfirst",
                        help="dates written as numbers give the day first (01/06/2018: 1 June)")
@@ -66,7 +68,7 @@ def window(args) -> ais_csv.Window:
         start = start.tz_localize("UTC") if start.tzinfo is None else start.tz_convert("UTC")
     if args.hours is not None and args.hours <= 0:
         raise InputError(f"--hours must be positive, got {args.hours}")
-    return ais_csv.Window(bbox, start, args.hours)
+    return ais_csv.Window(bbox, start, args.hours, args.ordered)
 
 
 def ais_reference(path: Path) -> str:
@@ -90,6 +92,7 @@ def command(args, name: str) -> str:
         if getattr(args, flag) is not None:
             words += [f"--{flag}", shlex.quote(str(getattr(args, flag)))]
     words += [f"--{args.order}"] if args.order else []
+    words += ["--ordered"] if args.ordered else []
     words += ["--land", "none"] if args.land == "none" else []
     return " ".join(words)
 
@@ -113,7 +116,8 @@ def run(args) -> int:
     doc, counts = R.family(args.file, name, ais_reference(Path(args.file)), land, args.order, window(args))
     out = Path(args.out) / f"{name}.yaml"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(header(args, name) + yaml.safe_dump(doc, sort_keys=False, width=110))
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml when built: a day's cases in seconds
+    out.write_text(header(args, name) + yaml.dump(doc, Dumper=dumper, sort_keys=False, width=110))
     skipped = ", ".join(f"{n} {why}" for why, n in counts["skipped"].items()) or "none"
     rules = counts["rules"]
     print(counts["describe"])

@@ -35,6 +35,8 @@ def draw_moment(ax, track: Track, step: int | None = None, title: str | None = N
 
     step = len(track.own_pos) - 1 if step is None else int(np.clip(step, 0, len(track.own_pos) - 1))
     part = track.until(step)
+    if track.land is not None:
+        draw_land(ax, track.land)
     render.draw(ax, part.own_pos, part.own_heading[-1], part.others_pos, part.others_heading[-1],
                 track.destination, track.channel, scale, title)
     if half_width_m is not None:
@@ -47,6 +49,15 @@ def draw_moment(ax, track: Track, step: int | None = None, title: str | None = N
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.locator_params(nbins=5)
     return ax
+
+
+def draw_land(ax, land, km: float = 1.0) -> None:
+    """Shade the land cells of a :class:`shipstudy.sim.land.LandMask` (axes in metres / ``km``)."""
+    from matplotlib.colors import ListedColormap
+
+    west, east, south, north = land.extent
+    ax.imshow(np.ma.masked_equal(land.grid, 0), origin="lower", extent=(west / km, east / km, south / km, north / km),
+              cmap=ListedColormap(["#d9c9a3"]), interpolation="nearest", zorder=0)
 
 
 def situations_figure(agent, seed: int = 0, names=SITUATIONS, variant: int | None = None):
@@ -139,9 +150,10 @@ def rotterdam_figure(episode: Episode, family, lead_s: float = 180.0, half_width
 
 # --- real traffic (notebook 07) --------------------------------------------------------------------
 
-def ais_picture(tracks: dict, found=None, title: str = "", km: float = 1000.0):
+def ais_picture(tracks: dict, found=None, title: str = "", km: float = 1000.0, land=None):
     """Every vessel's recorded track, coloured by speed, moored ones grey; the encounters' first
-    detections (``found``: a list of :class:`shipstudy.evaluation.real_encounters.Encounter`) marked."""
+    detections (``found``: a list of :class:`shipstudy.evaluation.real_encounters.Encounter`) marked;
+    ``land`` (a :class:`shipstudy.sim.land.LandMask` in the tracks' frame) shaded."""
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
 
@@ -166,6 +178,11 @@ def ais_picture(tracks: dict, found=None, title: str = "", km: float = 1000.0):
         ax.plot([], [], "o", mfc="none", mec="crimson", label="an encounter found (first detection)")
         ax.legend(loc="upper right", fontsize=8)
     ax.autoscale()
+    if land is not None:
+        x0, x1, y0, y1 = ax.get_xlim() + ax.get_ylim()
+        draw_land(ax, land, km)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
     ax.set_xlabel("x east [km]")
     ax.set_ylabel("y north [km]")

@@ -153,12 +153,13 @@ def find(tracks: dict[int, ais.VesselTrack]) -> list[Encounter]:
 
 
 def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Frame, ais_name: str,
-             land: str | None = "coastline") -> dict:
+             land: str | None = "coastline", index: "_Index | None" = None) -> dict:
     """The scenario mapping of an encounter, or why it cannot be one (``{"skip": reason}``).
 
     Args:
         land: ``"coastline"``: the case carries the coastline's mask (``land: coastline``);
             None: no land.
+        index: the tracks' :class:`_Index` (built when None).
 
     Returns:
         A scenario in the format of :mod:`shipstudy.sim.scenario` (``frame: latlon`` with its
@@ -166,7 +167,6 @@ def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Fram
         by each of :data:`RULES` (:func:`line_rules`); or ``{"skip": reason}``.
     """
     own = tracks[enc.own]
-    end = enc.t0 + MAX_STEPS
     if own.t[-1] < enc.t0 + LEG_S:
         return {"skip": "own vessel's recording ends before the leg does"}
     pos, course, speed, _ = own.at(np.array([enc.t0, enc.t0 + LEG_S]))
@@ -175,24 +175,13 @@ def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Fram
     if np.hypot(*(pos[1] - pos[0])) < MADE_GOOD * speed[0] * LEG_S:
         return {"skip": "the vessel did not hold her way over the leg"}
     rules = line_rules(own, enc.t0, pos, frame)
-    vessels, partial, alongside = [], 0, 0
-    window = np.arange(enc.t0, min(end, int(own.t[-1])) + 1)
-    for m in sorted(tracks):
-        if m == enc.own:
-            continue
-        tr = tracks[m]
-        near = tr.t[0] <= enc.t0 <= tr.t[-1] and np.hypot(*(tr.at(np.array([enc.t0]))[0][0] - pos[0])) <= RADIUS_M
-        if not near:
-            continue
-        if tr.t[-1] < end or tr.t[0] > enc.t0:
-            partial += 1
-            if m == enc.other:
-                return {"skip": "the other vessel's recording ends before the scenario does"}
-            continue
-        if m != enc.other and np.hypot(*(tr.at(window)[0] - own.at(window)[0]).T).min() < dynamics.COLLISION_DISTANCE:
-            alongside += 1
-            continue
-        vessels.append({"name": f"MMSI {m}", "track": {"ais": ais_name, "mmsi": int(m), "start": int(enc.t0)}})
+    index = index or _Index(tracks)
+    near, complete, alongside = _around(index, own, enc, pos[0])
+    if enc.other in near[~complete]:
+        return {"skip": "the other vessel's recording ends before the scenario does"}
+    vessels = [{"name": f"MMSI {m}", "track": {"ais": ais_name, "mmsi": int(m), "start": int(enc.t0)}}
+               for m in near[complete & ~alongside]]
+    partial, alongside = int((~complete).sum()), int((complete & alongside).sum())
     lat, lon = frame.to_latlon(pos[:, 0], pos[:, 1])
     heading = float(frame.true_heading(lat[0], lon[0], course[0]))
     return {
@@ -208,6 +197,24 @@ def scenario(enc: Encounter, tracks: dict[int, ais.VesselTrack], frame: geo.Fram
                   "destination": [round(float(lat[1]), 7), round(float(lon[1]), 7)]},
         "vessels": vessels, "rules": rules,
     }
+
+
+def _around(index: _Index, own: ais.VesselTrack, enc: Encounter, start: np.ndarray):
+    """The other vessels recorded within :data:`RADIUS_M` of own ship's ``start`` at the encounter
+    (MMSIs ``(k,)``, in order), whether each is recorded over the whole scenario, and whether each
+    came within the collision distance of the vessel own ship stands for while she sailed (the
+    other of the pair never counts as alongside)."""
+    here, pos, _, _ = index.at(enc.t0)
+    ids = index.ids[here]
+    keep = (np.hypot(*(pos - start).T) <= RADIUS_M) & (ids != enc.own)
+    here, ids = here[keep], ids[keep]
+    complete = index.t1[here] >= enc.t0 + MAX_STEPS
+    window = np.arange(enc.t0, min(enc.t0 + MAX_STEPS, int(own.t[-1])) + 1)
+    own_pos = own.at(window)[0]
+    k = index.offset[here][:, None] + np.minimum(window[None, :], index.t1[here][:, None]) - index.t0[here][:, None]
+    closest = np.hypot(*np.moveaxis(index.pos[k] - own_pos[None], -1, 0)).min(axis=1) if len(here) else np.zeros(0)
+    alongside = (closest < dynamics.COLLISION_DISTANCE) & (ids != enc.other)
+    return ids, complete, alongside
 
 
 def line_rules(own: ais.VesselTrack, t0: int, ends: np.ndarray, frame: geo.Frame) -> dict[str, bool]:
@@ -271,7 +278,8 @@ def family(path, name: str, ais_name: str | None = None, land: str | None = "coa
     frame = geo.Frame.centred_on(rec.reports["lat"], rec.reports["lon"])
     tracks = ais.tracks(rec, frame)
     found = find(tracks)
-    made = [scenario(enc, tracks, frame, ais_name or str(path), land) for enc in found]
+    index = _Index(tracks)
+    made = [scenario(enc, tracks, frame, ais_name or str(path), land, index) for enc in found]
     kept = {rule: _select(found, made, rule) for rule in RULES}
     cases, skipped = kept["land" if land else "water"]
     for case in cases if land else []:  # build (and keep) the land each case sails on

@@ -138,9 +138,9 @@ def read(path, order: str | None = None, window: ais_csv.Window = ais_csv.Window
         scan = ais_nmea.scan(path, window)
     else:
         scan = ais_csv.scan(path, order, window)
-    a = scan.arrays
-    order_ = _sort_order(a["mmsi"], a["time"])
-    a = {k: v[order_] for k, v in a.items()}
+    order_ = _sort_order(scan.arrays["mmsi"], scan.arrays["time"])
+    a = {k: scan.arrays.pop(k)[order_] for k in list(scan.arrays)}  # each column sorted, its unsorted copy freed
+    del order_
     code = np.full(len(a["mmsi"]), -1, np.int8)
     speed = (a["sog"] < 0) | (a["sog"] > MAX_SOG_KN) & (a["sog"] != F.NOT_AVAILABLE["sog"])
     code[speed] = REASONS.index("speed")
@@ -234,12 +234,12 @@ def _recording(scan: ais_csv.Scan, a: dict, code: np.ndarray) -> Recording:
     dropped_rows = pd.DataFrame({"row": drop_rows[by_row], "mmsi": drop_mmsi[by_row],
                                  "reason": pd.Categorical.from_codes(drop_code[by_row], REASONS)})
     fields = {}
-    kept = {k: v[keep] for k, v in a.items()}
+    kept = {k: a.pop(k)[keep] for k in list(a)}  # each sorted column freed once filtered
     for name in ("cog", "sog"):
         kept[name], fields[name] = _field_reasons(kept[name], name)
     start_ms = int(kept["time"].min())
-    reports = pd.DataFrame({"mmsi": kept["mmsi"], "t": (kept["time"] - start_ms) / 1000.0, "lat": kept["lat"],
-                            "lon": kept["lon"], "cog": kept["cog"], "sog": kept["sog"], "row": kept["row"]})
+    kept["t"] = (kept.pop("time") - start_ms) / 1000.0
+    reports = pd.DataFrame({k: kept.pop(k) for k in ("mmsi", "t", "lat", "lon", "cog", "sog", "row")}, copy=False)
     return Recording(scan.path, reports, pd.Timestamp(start_ms, unit="ms", tz="UTC"), counts, dropped_rows,
                      outside, fields, scan.archive, _times(scan))
 

@@ -33,7 +33,7 @@ import pyarrow.csv as pv
 from shipstudy.errors import InputError
 from shipstudy.sim import ais_formats as F
 
-BLOCK_BYTES = 4 << 20
+BLOCK_BYTES = 1 << 20
 """Bytes of the file read per block [B]."""
 SNIFF_ROWS = 20_000
 """Rows of the first block whose times tell the time format."""
@@ -54,6 +54,10 @@ class Window:
     """The window's start (UTC); None with ``hours``: the file's first report."""
     hours: float | None = None
     """The window's length [h]."""
+    ordered: bool = False
+    """The file is in time order (the archives' daily files are): reading stops at the first block
+    past the window, and the rows after it are counted (as outside the window), not read. The
+    order is the caller's word; a block out of order is an error."""
 
 
 @dataclass
@@ -227,6 +231,9 @@ class _Reader:
         self.ruled: set[str] = set()
         self.rows = 0
         self.start_ms = None if window.start is None else int(window.start.value // 1_000_000)
+        self.last_ms = None
+        self.past = False
+        """A block wholly after the window was read (in a time-ordered file: stop)."""
 
     def block(self, batch: pa.RecordBatch) -> None:
         c, n, offset = self.cols, batch.num_rows, self.rows
@@ -265,17 +272,30 @@ class _Reader:
             self.counts[OUTSIDE[0]] += int((good & ~inside).sum())
         if w.hours is not None and "time_monthfirst" not in times:
             t = times["time"]
+            if w.ordered:
+                self._check_order(t[good])
             if self.start_ms is None and (good & inside).any():
                 self.start_ms = int(t[good & inside][0])
             if self.start_ms is not None:
                 within = (t >= self.start_ms) & (t < self.start_ms + w.hours * 3_600_000)
                 self.counts[OUTSIDE[1]] += int((good & inside & ~within).sum())
                 inside &= within
+                self.past = bool(good.any()) and int(t[good].min()) >= self.start_ms + w.hours * 3_600_000
         return inside
+
+    def _check_order(self, t: np.ndarray) -> None:
+        """A file said to be in time order must be (see :attr:`Window.ordered`)."""
+        if not len(t):
+            return
+        back = np.flatnonzero(np.diff(np.r_[t[:1] if self.last_ms is None else self.last_ms, t]) < 0)
+        if len(back):
+            raise InputError(f"{self.path}: a report at row {self.rows - len(t) + int(back[0]) + 2} or near it is "
+                             "earlier than the one before: the file is not in time order (leave out --ordered)")
+        self.last_ms = int(t[-1])
 
     def finish(self, archive: str, settled_by: str) -> Scan:
         """The :class:`Scan` of the blocks read (numeric dates of unknown order settled here)."""
-        arrays = {k: np.concatenate([b[k] for b in self.kept]) for k in self.kept[0]}
+        arrays = {k: np.concatenate([b.pop(k) for b in self.kept]) for k in list(self.kept[0])}  # block by block freed
         order = self.order
         if self.fmt.kind == "numeric" and order is None:
             order, settled_by = self._settle(arrays)
@@ -338,6 +358,15 @@ def _conversion_error(path: Path, names: list[str], delimiter: str, err: pa.Arro
     return InputError(f"{path}: {where}column {column!r}: {value!r} is not {what}{hint}")
 
 
+def _lines(path: Path) -> int:
+    """Lines in the file (newlines, and a last line without one)."""
+    n, last = 0, b"\n"
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 24):
+            n, last = n + chunk.count(b"\n"), chunk[-1:]
+    return n + (last != b"\n")
+
+
 def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
     """Read the needed columns of an AIS CSV file, block by block (see the module docstring).
 
@@ -371,8 +400,11 @@ def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
                 convert_options=pv.ConvertOptions(include_columns=list(types), column_types=types,
                                                   timestamp_parsers=parsers or None, strings_can_be_null=True))
     try:
-        for batch in pv.open_csv(path, **opts):
+        for batch in pv.open_csv(path, memory_pool=pa.system_memory_pool(), **opts):
             reader.block(batch)
+            if window.ordered and reader.past:
+                reader.counts[OUTSIDE[1]] += _lines(path) - 1 - reader.rows - reader.counts["malformed row"]
+                break
     except pa.ArrowInvalid as err:
         raise _conversion_error(path, names, delimiter, err, fmt) from None
     if not reader.kept or reader.rows == 0:

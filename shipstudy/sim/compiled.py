@@ -233,8 +233,8 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None, 
 
 
 STEP_FINGERPRINT = kernels.fingerprint(
-    Path(__file__), Path(L.__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K, dynamics.NOMOTO_T,
-    dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
+    Path(__file__), Path(L.__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K,
+    dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
 """What this module's compiled functions are made from (its source, the kernels', the constants they
 freeze): a module whose compiled code calls :func:`own_ship_step` includes it in its own stamp."""
 

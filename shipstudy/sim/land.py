@@ -219,4 +219,21 @@ def coastline(frame: geo.Frame, box) -> LandMask:
     return LandMask(np.ascontiguousarray(grid, np.uint8), j0 * side, i0 * side, CELL_M, SOURCE)
 
 
+
+def coastline_held(frame: geo.Frame) -> LandMask | None:
+    """For figures: the coastline of every tile held for ``frame`` (shipped or built), over their
+    bounding box, the tiles not held left as sea; None when none is."""
+    tiles = _tiles(frame)
+    if not tiles.tiles:
+        return None
+    keys = np.array(sorted(tiles.tiles))
+    (i0, j0), (i1, j1) = keys.min(axis=0), keys.max(axis=0)
+    grid = np.zeros(((i1 - i0 + 1) * TILE_CELLS, (j1 - j0 + 1) * TILE_CELLS), np.uint8)
+    for i, j in keys:
+        grid[(i - i0) * TILE_CELLS:(i - i0 + 1) * TILE_CELLS, (j - j0) * TILE_CELLS:(j - j0 + 1) * TILE_CELLS] = \
+            tiles.tiles[(int(i), int(j))]
+    side = TILE_CELLS * CELL_M
+    return LandMask(grid, float(j0 * side), float(i0 * side), CELL_M, SOURCE)
+
+
 kernels.refresh_caches(globals(), kernels.fingerprint(Path(__file__)))
