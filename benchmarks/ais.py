@@ -12,7 +12,8 @@ process of its own (wall and CPU seconds, peak resident memory above the process
   same file: the ratio of their rates and of their memory per report;
 * **ais-encounters** on a 2-hour window of about 200 vessels (``--bbox``, ``--start``,
   ``--hours``, ``--ordered``; the bar is 10 s): with the land mask (its tiles built first in a run
-  of its own, then read; and once reading the whole file, without ``--ordered``), and without it; and :func:`shipstudy.evaluation.real_encounters.find` against the
+  of its own, then read; and once reading the whole file, without ``--ordered``), and without it;
+  and :func:`shipstudy.evaluation.real_encounters.find` against the
   search of every pair before it (the tests' ``all_pairs``) on the same tracks (the window's first
   :data:`SEARCH_S` seconds);
 * **land masks against the Solent recording**: the share of its reports of vessels under way
@@ -192,7 +193,8 @@ def main() -> None:
     n = sum(1 for _ in open(clean, "rb")) - 1
     print(f"against the reader before issue 24, {n:,} clean reports: new {new['wall_s']:.2f} s "
           f"({new['cpu_s']:.2f} s CPU, {new['peak_mb'] - new['base_mb']:.0f} MB), old {old['wall_s']:.2f} s "
-          f"({old['cpu_s']:.2f} s CPU, {old['peak_mb'] - old['base_mb']:.0f} MB): {old['wall_s'] / new['wall_s']:.0f} x "
+          f"({old['cpu_s']:.2f} s CPU, {old['peak_mb'] - old['base_mb']:.0f} MB): "
+          f"{old['wall_s'] / new['wall_s']:.0f} x "
           f"faster, {(old['peak_mb'] - old['base_mb']) / max(new['peak_mb'] - new['base_mb'], 1.0):.0f} x less memory")
     flags = [f"--{k}={v}" for k, v in WINDOW.items()]
     out = folder / "families"
@@ -205,7 +207,8 @@ def main() -> None:
         print(f"ais-encounters, 2-hour window, {label}: {e['wall_s']:.1f} s wall ({e['cpu_s']:.1f} s CPU), "
               f"peak memory {e['peak_mb'] - e['base_mb']:.0f} MB\n  " + "\n  ".join(e["printed"]))
     s = measure("search", day)
-    print(f"encounter search, the window's first {SEARCH_S // 60} min, {s['vessels']} vessels: k-d tree {s['kd_s']:.2f} s, every pair "
+    print(f"encounter search, the window's first {SEARCH_S // 60} min, {s['vessels']} vessels: "
+          f"k-d tree {s['kd_s']:.2f} s, every pair "
           f"{s['all_pairs_s']:.2f} s ({s['all_pairs_s'] / s['kd_s']:.0f} x); the same {s['encounters']} encounters: "
           f"{s['same']}")
     for name, (k, total) in land_providers().items():

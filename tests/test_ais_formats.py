@@ -187,3 +187,28 @@ def test_a_time_ordered_file_is_read_up_to_the_window_and_the_rest_counted(tmp_p
     shuffled = write(tmp_path, GENERIC + "".join(reversed(text.splitlines(True)[1:])), "back.csv")
     with pytest.raises(InputError, match="not in time order"):
         ais.read(shuffled, window=ais_csv.Window(window.bbox, window.start, window.hours, ordered=True))
+
+
+def test_raw_nmea_sentences_with_their_three_kinds_of_time_stamp(tmp_path):
+    """Position reports written by pyais's encoder, their times in a tag block, before the sentence
+    and after it; a two-fragment static message, a base station's report and a damaged line counted."""
+    from pyais.encode import encode_dict
+
+    def sentence(**fields):
+        return encode_dict(fields, radio_channel="A", talker_id="AI")
+
+    frame = geo.Frame(52.0, 4.0)
+    pts = [frame.to_latlon(0.0, 50.0 * k) for k in range(3)]
+    reports = [sentence(type=1, mmsi=244000001, lat=float(a), lon=float(o), speed=9.7, course=0.0)[0] for a, o in pts]
+    lines = [f"\\c:{1671620000 + 0}*00\\{reports[0]}", f"2022-12-21T10:53:30Z,{reports[1]}", f"{reports[2]},1671620020"]
+    lines += sentence(type=5, mmsi=244000001, shipname="TEST", destination="ROTTERDAM")  # two fragments
+    lines += [f"\\c:1671620030*00\\{sentence(type=4, mmsi=2442000, lat=52.1, lon=4.1)[0]}", "garbage line",
+              f"\\c:1671620040*00\\{sentence(type=18, mmsi=244000002, lat=91.0, lon=181.0, speed=0.0)[0]}"]
+    rec = ais.read(write(tmp_path, "\n".join(lines) + "\n", "receiver.nmea"))
+    assert rec.vessels == [244000001] and list(rec.reports["t"]) == [0.0, 10.0, 20.0]
+    assert rec.start == pd.Timestamp(1671620000, unit="s", tz="UTC") and rec.times == "NMEA time stamps"
+    np.testing.assert_allclose(rec.reports["sog"], 9.7) and np.testing.assert_allclose(rec.reports["cog"], 0.0)
+    assert {r: n for r, n in rec.dropped.items() if n} == {"malformed row": 1, "not a position report": 2,
+                                                           "position not available": 1}
+    track = ais.tracks(rec, frame)[244000001]
+    np.testing.assert_allclose(track.pos[10], [0.0, 50.0], atol=1.0)  # positions to 1/10000 min: under a metre

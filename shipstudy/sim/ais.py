@@ -220,7 +220,7 @@ def _field_reasons(values: np.ndarray, name: str) -> tuple[np.ndarray, dict[str,
 def _recording(scan: ais_csv.Scan, a: dict, code: np.ndarray) -> Recording:
     """The :class:`Recording` of a scan's sorted reports and their codes."""
     keep = code < 0
-    counts = dict.fromkeys(REASONS, 0) | {k: scan.counts[k] for k in ais_csv.READ_REASONS}
+    counts = dict.fromkeys(REASONS, 0) | {k: n for k, n in scan.counts.items() if k not in ais_csv.OUTSIDE}
     for k in ("speed", "duplicate", "jump"):
         counts[k] = int((code == REASONS.index(k)).sum())
     outside = {k: scan.counts[k] for k in ais_csv.OUTSIDE}

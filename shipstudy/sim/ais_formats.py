@@ -78,6 +78,7 @@ ARCHIVES = {
     "marinecadastre": Archive("MarineCadastre / NOAA", ("basedatetime", "vesseltype", "status")),
     "kystverket": Archive("Norwegian Coastal Administration (Kystverket)", ("date_time_utc",)),
     "generic": Archive("a generic AIS table", ()),
+    "nmea": Archive("raw NMEA sentences", ("!aivdm",)),
 }
 """The archives known by their column sets, in the order they are tried (``generic`` last)."""
 
@@ -88,9 +89,9 @@ ORDERS = ("dayfirst", "monthfirst")
 
 
 def archive(columns) -> str:
-    """The archive a file's columns tell (a key of :data:`ARCHIVES`)."""
+    """The archive a file's columns tell (a key of :data:`ARCHIVES`, but ``nmea``, which has none)."""
     names = {str(c).strip().lower() for c in columns}
-    return next(k for k, a in ARCHIVES.items() if set(a.signature) <= names)
+    return next(k for k, a in ARCHIVES.items() if k != "nmea" and set(a.signature) <= names)
 
 
 def find_columns(columns, table: dict[str, tuple[str, ...]]) -> dict[str, str]:
