@@ -77,8 +77,10 @@ REASONS = ais_csv.READ_REASONS + ("speed", "duplicate", "jump")
 FIELD_REASONS = ("missing", "not available", "out of range")
 """Why a field of a kept report is dropped."""
 EARTH_RADIUS_M = 6_371_008.8
-"""Mean radius of the Earth [m], for the jump test's quick spherical distance (checked on the
-ellipsoid where it matters, :func:`_jumps`)."""
+"""Mean radius of the Earth [m], for the jump test's quick distance (checked on the ellipsoid where
+it matters, :func:`_jumps`)."""
+QUICK_LEG_DEG = 0.5
+"""Legs shorter than this in latitude and longitude [deg] are screened by the quick distance."""
 
 
 @dataclass
@@ -171,8 +173,8 @@ def _jumps(a: dict, code: np.ndarray) -> None:
     """Mark the reports no vessel could reach from its last kept one below :data:`MAX_JUMP_KN` (in place).
 
     The rule runs report by report (a dropped report is not the next one's "last"), but only where
-    it can matter: a quick spherical distance between consecutive reports finds the legs that may be
-    too fast (within 1 % of the limit), the ellipsoid's distance (pyproj) decides them, and a vessel
+    it can matter: a quick distance between consecutive reports finds the legs that may be too fast
+    (within 3 % of the limit, :func:`_quick_m`), the ellipsoid's distance (pyproj) decides them, and a vessel
     with none keeps every report; the others are walked from their first fast leg.
     """
     good = np.flatnonzero(code < 0)
@@ -180,7 +182,7 @@ def _jumps(a: dict, code: np.ndarray) -> None:
     lat, lon = a["lat"][good], a["lon"][good]
     same = m[1:] == m[:-1]
     limit = MAX_JUMP_KN * KNOT * (t[1:] - t[:-1]) + JUMP_SLACK_M
-    maybe = np.flatnonzero(same & (_sphere_m(lat[:-1], lon[:-1], lat[1:], lon[1:]) > 0.99 * limit))
+    maybe = np.flatnonzero(same & (_quick_m(lat[:-1], lon[:-1], lat[1:], lon[1:]) > 0.97 * limit))
     if not len(maybe):
         return
     _, _, dist = geo._GEOD.inv(lon[maybe], lat[maybe], lon[maybe + 1], lat[maybe + 1])
@@ -201,11 +203,14 @@ def _jumps(a: dict, code: np.ndarray) -> None:
                 last = j
 
 
-def _sphere_m(lat0, lon0, lat1, lon1) -> np.ndarray:
-    """Great-circle distance [m] on a sphere of :data:`EARTH_RADIUS_M` (haversine)."""
-    p0, p1 = np.radians(lat0), np.radians(lat1)
-    h = np.sin((p1 - p0) / 2) ** 2 + np.cos(p0) * np.cos(p1) * np.sin(np.radians(lon1 - lon0) / 2) ** 2
-    return 2.0 * EARTH_RADIUS_M * np.arcsin(np.sqrt(np.minimum(h, 1.0)))
+def _quick_m(lat0, lon0, lat1, lon1) -> np.ndarray:
+    """A quick distance [m]: equirectangular on a sphere of :data:`EARTH_RADIUS_M` (within 1.5 % of
+    the ellipsoid's for legs under :data:`QUICK_LEG_DEG`), infinite for longer legs, which the
+    ellipsoid then decides."""
+    dlat, dlon = lat1 - lat0, lon1 - lon0
+    east = dlon * np.cos(np.radians(lat0))
+    d = np.radians(np.hypot(dlat, east)) * EARTH_RADIUS_M
+    return np.where((np.abs(dlat) < QUICK_LEG_DEG) & (np.abs(dlon) < QUICK_LEG_DEG), d, np.inf)
 
 
 def _field_reasons(values: np.ndarray, name: str) -> tuple[np.ndarray, dict[str, int]]:

@@ -55,9 +55,10 @@ class Window:
     hours: float | None = None
     """The window's length [h]."""
     ordered: bool = False
-    """The file is in time order (the archives' daily files are): reading stops at the first block
-    past the window, and the rows after it are counted (as outside the window), not read. The
-    order is the caller's word; a block out of order is an error."""
+    """The file is in time order (the archives' daily files are): reading starts a little before the
+    window (found by bisection on the file's bytes) and stops at the first block past it; the rows
+    before and after are counted (as outside the window), not read. The order is the caller's
+    word; a block read out of order is an error."""
 
 
 @dataclass
@@ -144,7 +145,7 @@ def _types(cols: dict[str, str], fmt: F.TimeFormat, order: str | None) -> tuple[
     types = {cols[k]: pa.float64() for k in ("lat", "lon", "cog", "sog")}
     types[cols["mmsi"]] = pa.int64()
     if "mobile" in cols:
-        types[cols["mobile"]] = pa.string()
+        types[cols["mobile"]] = pa.dictionary(pa.int32(), pa.string())  # a few kinds: encoded as read
     parsers = []
     if fmt.kind == "iso":
         types[cols["time"]] = pa.timestamp("ms", tz="UTC" if fmt.zone else None)
@@ -210,10 +211,10 @@ def _reasons(mmsi, mmsi_missing, mobile, time_missing, lat, lon) -> np.ndarray:
 def _mobile_kinds(arr: pa.Array) -> np.ndarray:
     """The station kind (index into :data:`~shipstudy.sim.ais_formats.STATION_KINDS`, -1: a vessel or
     not said) of each ``Type of mobile`` value."""
-    enc = pc.dictionary_encode(arr.fill_null(""))
+    enc = arr if pa.types.is_dictionary(arr.type) else pc.dictionary_encode(arr)
     lookup = np.array([F.MOBILE_KINDS.get(str(v).strip().lower(), -1) for v in enc.dictionary.to_pylist()] + [-1],
                       np.int8)
-    return lookup[enc.indices.to_numpy()]
+    return lookup[enc.indices.fill_null(len(lookup) - 1).to_numpy()]
 
 
 def _numbers(batch: pa.RecordBatch, name: str) -> np.ndarray:
@@ -358,13 +359,61 @@ def _conversion_error(path: Path, names: list[str], delimiter: str, err: pa.Arro
     return InputError(f"{path}: {where}column {column!r}: {value!r} is not {what}{hint}")
 
 
-def _lines(path: Path) -> int:
-    """Lines in the file (newlines, and a last line without one)."""
-    n, last = 0, b"\n"
+def _seek(path: Path, delimiter: str, column: int, fmt: F.TimeFormat, order: str | None, start_ms: int):
+    """In a time-ordered file, ``(byte offset, data rows before it)`` of a line a little before the
+    first report at ``start_ms`` (bisection on the file's bytes; ``(0, 0)`` when a line on the way
+    does not read)."""
+    def time_at(pos: int, f) -> tuple[int, int | None]:
+        f.seek(pos)
+        if pos:
+            f.readline()  # to the next line's start
+        here = f.tell()
+        line = f.readline().decode("utf-8", errors="replace").rstrip("\r\n")
+        if not line:
+            return here, None
+        value = next(csv.reader([line], delimiter=delimiter))[column].strip()
+        if fmt.kind == "unix":
+            return here, int(float(value) * 1000)
+        text = value if fmt.kind == "iso" else pd.to_datetime(value, format=fmt.strptime(order)).isoformat()
+        return here, int(pd.Timestamp(text).tz_localize(None).value // 1_000_000)
+
     with open(path, "rb") as f:
-        while chunk := f.read(1 << 24):
+        f.readline()
+        lo, hi = f.tell(), path.stat().st_size
+        try:
+            while hi - lo > SEEK_BYTES:
+                mid = (lo + hi) // 2
+                here, ms = time_at(mid, f)
+                if ms is not None and ms < start_ms - SEEK_MARGIN_MS:
+                    lo = here
+                else:
+                    hi = mid
+        except (ValueError, IndexError):
+            return 0, 0
+    if lo == len(_first_line(path)):
+        return 0, 0
+    return lo, _lines(path, lo) - 1
+
+
+def _first_line(path: Path) -> bytes:
+    with open(path, "rb") as f:
+        return f.readline()
+
+
+SEEK_BYTES = 1 << 16
+"""The bisection of :func:`_seek` stops within this many bytes [B]."""
+SEEK_MARGIN_MS = 60_000
+"""It looks for a line this long before the window's start [ms] (times of reception jitter)."""
+
+
+def _lines(path: Path, end: int | None = None) -> int:
+    """Lines in the file, or in its first ``end`` bytes (newlines, and a last line without one)."""
+    n, last, left = 0, b"\n", end
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 24 if left is None else min(1 << 24, left)):
             n, last = n + chunk.count(b"\n"), chunk[-1:]
-    return n + (last != b"\n")
+            left = None if left is None else left - len(chunk)
+    return n + (last != b"\n" and end is None)
 
 
 def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
@@ -395,16 +444,23 @@ def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
         reader.counts["malformed row"] += 1
         return "skip"
 
-    opts = dict(read_options=pv.ReadOptions(block_size=BLOCK_BYTES),
+    offset, skipped = 0, 0
+    if window.ordered and window.start is not None and (fmt.kind != "numeric" or order_used):
+        offset, skipped = _seek(path, delimiter, names.index(cols["time"]), fmt, order_used,
+                                int(window.start.value // 1_000_000))
+    reader.rows = reader.counts[OUTSIDE[1]] = skipped  # the rows before the window: counted, not read
+    opts = dict(read_options=pv.ReadOptions(block_size=BLOCK_BYTES, column_names=names if offset else None),
                 parse_options=pv.ParseOptions(delimiter=delimiter, invalid_row_handler=malformed),
                 convert_options=pv.ConvertOptions(include_columns=list(types), column_types=types,
                                                   timestamp_parsers=parsers or None, strings_can_be_null=True))
     try:
-        for batch in pv.open_csv(path, memory_pool=pa.system_memory_pool(), **opts):
-            reader.block(batch)
-            if window.ordered and reader.past:
-                reader.counts[OUTSIDE[1]] += _lines(path) - 1 - reader.rows - reader.counts["malformed row"]
-                break
+        with open(path, "rb") as raw:
+            raw.seek(offset)
+            for batch in pv.open_csv(raw, memory_pool=pa.system_memory_pool(), **opts):
+                reader.block(batch)
+                if window.ordered and reader.past:
+                    reader.counts[OUTSIDE[1]] += _lines(path) - 1 - reader.rows - reader.counts["malformed row"]
+                    break
     except pa.ArrowInvalid as err:
         raise _conversion_error(path, names, delimiter, err, fmt) from None
     if not reader.kept or reader.rows == 0:

@@ -185,9 +185,14 @@ def station_kind(mmsi) -> np.ndarray:
     """The kind of station each MMSI ``(n,)`` (int) is by its structure: an index into
     :data:`STATION_KINDS`, or -1 for a vessel."""
     m = np.asarray(mmsi, np.int64)
-    kind = np.full(m.shape, 4, np.int8)
-    for lo, hi in _VESSELS:
-        kind[(m >= lo) & (m < hi)] = -1
-    for lo, hi, k in _RANGES:
-        kind[(m >= lo) & (m < hi)] = k
+    kind = np.full(m.shape, -1, np.int8)
+    rest = np.flatnonzero((m < _VESSELS[0][0]) | (m >= _VESSELS[0][1]))  # most reports are ships': test the rest
+    if not len(rest):
+        return kind
+    r = m[rest]
+    k = np.full(r.shape, 4, np.int8)
+    k[(r >= _VESSELS[1][0]) & (r < _VESSELS[1][1])] = -1
+    for lo, hi, code in _RANGES:
+        k[(r >= lo) & (r < hi)] = code
+    kind[rest] = k
     return kind
