@@ -7,7 +7,7 @@ import pytest
 from shipstudy import geo
 from shipstudy.__main__ import main
 from shipstudy.errors import InputError
-from shipstudy.sim import ais, ais_csv, ais_formats as F
+from shipstudy.sim import ais, ais_csv, ais_formats as F, ais_seek
 
 DMA = ("# Timestamp,Type of mobile,MMSI,Latitude,Longitude,Navigational status,ROT,SOG,COG,Heading,IMO,Callsign,Name,"
        "Ship type,Cargo type,Width,Length,Type of position fixing device,Draught,Destination,ETA,Data source type,"
@@ -215,12 +215,12 @@ def test_raw_nmea_sentences_with_their_three_kinds_of_time_stamp(tmp_path):
 
 
 def test_an_ordered_read_starts_near_the_window(tmp_path, monkeypatch):
-    monkeypatch.setattr(ais_csv, "SEEK_BYTES", 64)
+    monkeypatch.setattr(ais_seek, "SEEK_BYTES", 64)
     text = GENERIC + "".join(f"244000001,2020-01-01T{h:02d}:{m:02d}:00,52.0,4.0,10,90\n"
                              for h in range(12) for m in range(0, 60, 5))
     path = write(tmp_path, text)
     window = ais_csv.Window(start=pd.Timestamp("2020-01-01T07:00", tz="UTC"), hours=1.0, ordered=True)
-    offset, before = ais_csv._seek(path, ",", 1, F.TimeFormat("iso"), None, int(window.start.value // 1_000_000))
+    offset, before = ais_seek.seek(path, ",", 1, F.TimeFormat("iso"), None, int(window.start.value // 1_000_000))
     assert 0 < offset and 60 < before < 84  # a little before 07:00, the 84th row
     rec = ais.read(path, window=window)
     assert list(rec.reports["row"]) == list(range(86, 98)) and rec.outside["outside the time window"] == 144 - 12

@@ -31,7 +31,7 @@ import pyarrow.compute as pc
 import pyarrow.csv as pv
 
 from shipstudy.errors import InputError
-from shipstudy.sim import ais_formats as F
+from shipstudy.sim import ais_formats as F, ais_seek
 
 BLOCK_BYTES = 1 << 20
 """Bytes of the file read per block [B]."""
@@ -359,63 +359,6 @@ def _conversion_error(path: Path, names: list[str], delimiter: str, err: pa.Arro
     return InputError(f"{path}: {where}column {column!r}: {value!r} is not {what}{hint}")
 
 
-def _seek(path: Path, delimiter: str, column: int, fmt: F.TimeFormat, order: str | None, start_ms: int):
-    """In a time-ordered file, ``(byte offset, data rows before it)`` of a line a little before the
-    first report at ``start_ms`` (bisection on the file's bytes; ``(0, 0)`` when a line on the way
-    does not read)."""
-    def time_at(pos: int, f) -> tuple[int, int | None]:
-        f.seek(pos)
-        if pos:
-            f.readline()  # to the next line's start
-        here = f.tell()
-        line = f.readline().decode("utf-8", errors="replace").rstrip("\r\n")
-        if not line:
-            return here, None
-        value = next(csv.reader([line], delimiter=delimiter))[column].strip()
-        if fmt.kind == "unix":
-            return here, int(float(value) * 1000)
-        text = value if fmt.kind == "iso" else pd.to_datetime(value, format=fmt.strptime(order)).isoformat()
-        return here, int(pd.Timestamp(text).tz_localize(None).value // 1_000_000)
-
-    with open(path, "rb") as f:
-        f.readline()
-        lo, hi = f.tell(), path.stat().st_size
-        try:
-            while hi - lo > SEEK_BYTES:
-                mid = (lo + hi) // 2
-                here, ms = time_at(mid, f)
-                if ms is not None and ms < start_ms - SEEK_MARGIN_MS:
-                    lo = here
-                else:
-                    hi = mid
-        except (ValueError, IndexError):
-            return 0, 0
-    if lo == len(_first_line(path)):
-        return 0, 0
-    return lo, _lines(path, lo) - 1
-
-
-def _first_line(path: Path) -> bytes:
-    with open(path, "rb") as f:
-        return f.readline()
-
-
-SEEK_BYTES = 1 << 16
-"""The bisection of :func:`_seek` stops within this many bytes [B]."""
-SEEK_MARGIN_MS = 60_000
-"""It looks for a line this long before the window's start [ms] (times of reception jitter)."""
-
-
-def _lines(path: Path, end: int | None = None) -> int:
-    """Lines in the file, or in its first ``end`` bytes (newlines, and a last line without one)."""
-    n, last, left = 0, b"\n", end
-    with open(path, "rb") as f:
-        while chunk := f.read(1 << 24 if left is None else min(1 << 24, left)):
-            n, last = n + chunk.count(b"\n"), chunk[-1:]
-            left = None if left is None else left - len(chunk)
-    return n + (last != b"\n" and end is None)
-
-
 def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
     """Read the needed columns of an AIS CSV file, block by block (see the module docstring).
 
@@ -446,8 +389,8 @@ def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
 
     offset, skipped = 0, 0
     if window.ordered and window.start is not None and (fmt.kind != "numeric" or order_used):
-        offset, skipped = _seek(path, delimiter, names.index(cols["time"]), fmt, order_used,
-                                int(window.start.value // 1_000_000))
+        offset, skipped = ais_seek.seek(path, delimiter, names.index(cols["time"]), fmt, order_used,
+                                        int(window.start.value // 1_000_000))
     reader.rows = reader.counts[OUTSIDE[1]] = skipped  # the rows before the window: counted, not read
     opts = dict(read_options=pv.ReadOptions(block_size=BLOCK_BYTES, column_names=names if offset else None),
                 parse_options=pv.ParseOptions(delimiter=delimiter, invalid_row_handler=malformed),
@@ -459,7 +402,7 @@ def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
             for batch in pv.open_csv(raw, memory_pool=pa.system_memory_pool(), **opts):
                 reader.block(batch)
                 if window.ordered and reader.past:
-                    reader.counts[OUTSIDE[1]] += _lines(path) - 1 - reader.rows - reader.counts["malformed row"]
+                    reader.counts[OUTSIDE[1]] += ais_seek.lines(path) - 1 - reader.rows - reader.counts["malformed row"]
                     break
     except pa.ArrowInvalid as err:
         raise _conversion_error(path, names, delimiter, err, fmt) from None
