@@ -107,3 +107,17 @@ def test_a_bad_file_is_exit_status_2(tmp_path, capsys, text):
     assert main(["ais-encounters", str(path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert str(path) in err and err.count("\n") == 1
+
+
+def test_the_command_reads_a_window_and_says_so_in_the_header(tmp_path, capsys):
+    args = ["ais-encounters", str(SOLENT), "--out", str(tmp_path), "--name", "w", "--bbox=-1.4,50.7,-1.0,50.9",
+            "--start", "2016-01-12T13:10:00", "--hours", "0.5", "--ordered", "--land", "none"]
+    assert main(args) == 0
+    text = (tmp_path / "w.yaml").read_text()
+    assert "--bbox=-1.4,50.7,-1.0,50.9 --start=2016-01-12T13:10:00 --hours=0.5 --ordered --land none" in text
+    assert "# Data: not given (--source names it)" in text
+    printed = capsys.readouterr().out
+    assert "outside the area" in printed and "outside the time window" in printed
+    for bad in (["--bbox", "1,2"], ["--bbox=0,0,-1,1"], ["--start", "soon"], ["--hours=-1"]):
+        assert main(["ais-encounters", str(SOLENT), "--out", str(tmp_path)] + bad) == 2
+        assert capsys.readouterr().err.count("\n") == 1

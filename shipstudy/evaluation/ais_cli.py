@@ -33,7 +33,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--name", default=None, help="the family's name (default: FILE's name, -encounters)")
     parser.add_argument("--source", default=None, help="where the data comes from and its terms, for the header")
     parser.add_argument("--bbox", default=None, metavar="W,S,E,N",
-                        help="read only reports in this box: west, south, east, north [deg]")
+                        help="read only reports in this box: west, south, east, north [deg]; write --bbox=W,S,E,N "
+                             "when west is negative")
     parser.add_argument("--start", default=None, metavar="TIME", help="read only reports from this time (UTC)")
     parser.add_argument("--hours", type=float, default=None, help="... over this many hours (default: to the end)")
     parser.add_argument("--ordered", action="store_true",
@@ -90,7 +91,7 @@ def command(args, name: str) -> str:
     words = ["python -m shipstudy ais-encounters", shlex.quote(_shown(Path(args.file))), "--name", name]
     for flag in ("bbox", "start", "hours"):
         if getattr(args, flag) is not None:
-            words += [f"--{flag}", shlex.quote(str(getattr(args, flag)))]
+            words += [f"--{flag}={shlex.quote(str(getattr(args, flag)))}"]  # "=": a west longitude is negative
     words += [f"--{args.order}"] if args.order else []
     words += ["--ordered"] if args.ordered else []
     words += ["--land", "none"] if args.land == "none" else []
