@@ -65,6 +65,13 @@ def test_the_solent_file_loads_with_its_corrupt_row_reported_and_dropped():
     assert "1 jump" in ais.describe(rec) and "3 duplicate" in ais.describe(rec)
 
 
+def test_the_jump_screen_by_chunks_is_the_same(monkeypatch):
+    whole = ais.read(SOLENT)
+    monkeypatch.setattr(ais, "JUMP_CHUNK", 7)  # chunks that split vessels and the corrupt row's legs
+    chunked = ais.read(SOLENT)
+    assert chunked.dropped == whole.dropped and chunked.reports.equals(whole.reports)
+
+
 def test_impossible_rows_are_counted_by_reason(tmp_path):
     rows = [
         "2016-01-12 13:00:00,235000001,50.80,-1.20,90,10",

@@ -81,6 +81,8 @@ EARTH_RADIUS_M = 6_371_008.8
 it matters, :func:`_jumps`)."""
 QUICK_LEG_DEG = 0.5
 """Legs shorter than this in latitude and longitude [deg] are screened by the quick distance."""
+JUMP_CHUNK = 1 << 18
+"""Reports screened for jumps at a time."""
 
 
 @dataclass
@@ -174,33 +176,43 @@ def _jumps(a: dict, code: np.ndarray) -> None:
 
     The rule runs report by report (a dropped report is not the next one's "last"), but only where
     it can matter: a quick distance between consecutive reports finds the legs that may be too fast
-    (within 3 % of the limit, :func:`_quick_m`), the ellipsoid's distance (pyproj) decides them, and a vessel
-    with none keeps every report; the others are walked from their first fast leg.
+    (within 3 % of the limit, :func:`_quick_m`; by chunks of :data:`JUMP_CHUNK` reports, to bound
+    the memory), the ellipsoid's distance (pyproj) decides them, and a vessel with none keeps every
+    report; the others are walked from their first fast leg.
     """
     good = np.flatnonzero(code < 0)
-    m, t = a["mmsi"][good], a["time"][good] / 1000.0
-    lat, lon = a["lat"][good], a["lon"][good]
-    same = m[1:] == m[:-1]
-    limit = MAX_JUMP_KN * KNOT * (t[1:] - t[:-1]) + JUMP_SLACK_M
-    maybe = np.flatnonzero(same & (_quick_m(lat[:-1], lon[:-1], lat[1:], lon[1:]) > 0.97 * limit))
-    if not len(maybe):
+    fast = [_fast_legs(a, good[c0: c0 + JUMP_CHUNK + 1]) + c0 for c0 in range(0, max(len(good) - 1, 0), JUMP_CHUNK)]
+    fast = np.concatenate(fast) if fast else np.zeros(0, np.int64)
+    if not len(fast):
         return
-    _, _, dist = geo._GEOD.inv(lon[maybe], lat[maybe], lon[maybe + 1], lat[maybe + 1])
-    fast = maybe[np.asarray(dist) > limit[maybe]] + 1  # the later report of each fast leg
-    starts = np.r_[0, np.flatnonzero(~same) + 1]
+    m = a["mmsi"][good]
     first_fast: dict[int, int] = {}
-    vessel_of = np.searchsorted(starts, fast, side="right") - 1
-    for v, k in zip(vessel_of, fast):
-        first_fast.setdefault(int(v), int(k))
-    ends = np.r_[starts[1:], len(m)]
-    for v, k in first_fast.items():
-        last = k - 1
-        for j in range(k, int(ends[v])):
+    for k in fast:  # in order: the first fast leg of each vessel
+        first_fast.setdefault(int(m[k]), int(k))
+    for vessel, k in first_fast.items():
+        end = int(np.searchsorted(m, vessel, side="right"))
+        idx = good[k - 1: end]
+        t, lat, lon = a["time"][idx] / 1000.0, a["lat"][idx], a["lon"][idx]
+        last = 0
+        for j in range(1, len(idx)):
             _, _, d = geo._GEOD.inv(lon[last], lat[last], lon[j], lat[j])
             if d > MAX_JUMP_KN * KNOT * (t[j] - t[last]) + JUMP_SLACK_M:
-                code[good[j]] = REASONS.index("jump")
+                code[idx[j]] = REASONS.index("jump")
             else:
                 last = j
+
+
+def _fast_legs(a: dict, idx: np.ndarray) -> np.ndarray:
+    """The legs between consecutive reports ``idx`` of the same vessel that are too fast on the
+    ellipsoid: the positions in ``idx`` of their later reports."""
+    m, t = a["mmsi"][idx], a["time"][idx] / 1000.0
+    lat, lon = a["lat"][idx], a["lon"][idx]
+    limit = MAX_JUMP_KN * KNOT * (t[1:] - t[:-1]) + JUMP_SLACK_M
+    maybe = np.flatnonzero((m[1:] == m[:-1]) & (_quick_m(lat[:-1], lon[:-1], lat[1:], lon[1:]) > 0.97 * limit))
+    if not len(maybe):
+        return maybe
+    _, _, dist = geo._GEOD.inv(lon[maybe], lat[maybe], lon[maybe + 1], lat[maybe + 1])
+    return maybe[np.asarray(dist) > limit[maybe]] + 1
 
 
 def _quick_m(lat0, lon0, lat1, lon1) -> np.ndarray:
