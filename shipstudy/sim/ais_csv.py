@@ -10,6 +10,9 @@ pandas, which the study already uses, reads through it (``engine="pyarrow"``) an
 tables over without a copy, and its stream of typed blocks is all this needs; polars would bring a
 second dataframe library for the same reading.
 
+A time-ordered file (:attr:`Window.ordered`) is read from a little before the window's start,
+found by :mod:`shipstudy.sim.ais_seek`, up to the first block past its end.
+
 Reports left out while reading are counted by reason (:data:`READ_REASONS`, in the order they are
 tested; the first that applies is the report's), and those outside the box or the window
 apart (:data:`OUTSIDE`). A value that is not a number (or not a time) in a needed column is an
