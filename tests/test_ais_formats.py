@@ -172,6 +172,8 @@ def test_a_bounding_box_and_a_time_window_are_applied_while_reading(tmp_path):
     rec = ais.read(path, window=ais_csv.Window(start=pd.Timestamp("2020-01-01T01:30", tz="UTC"), hours=2.0))
     assert len(rec.reports) == 2 and rec.outside["outside the time window"] == 4
     assert rec.start == pd.Timestamp("2020-01-01T02:00", tz="UTC")
+    rec = ais.read(path, window=ais_csv.Window(start=pd.Timestamp("2020-01-01T03:30", tz="UTC")))  # to the end
+    assert len(rec.reports) == 2 and rec.outside["outside the time window"] == 4
 
 
 def test_a_time_ordered_file_is_read_up_to_the_window_and_the_rest_counted(tmp_path, monkeypatch):

@@ -274,18 +274,23 @@ class _Reader:
             west, south, east, north = w.bbox
             inside = (lon >= west) & (lon <= east) & (lat >= south) & (lat <= north)
             self.counts[OUTSIDE[0]] += int((good & ~inside).sum())
-        if w.hours is not None and "time_monthfirst" not in times:
+        if (w.hours is not None or w.start is not None) and "time_monthfirst" not in times:
             t = times["time"]
             if w.ordered:
                 self._check_order(t[good])
             if self.start_ms is None and (good & inside).any():
                 self.start_ms = int(t[good & inside][0])
             if self.start_ms is not None:
-                within = (t >= self.start_ms) & (t < self.start_ms + w.hours * 3_600_000)
+                end = self._end()
+                within = (t >= self.start_ms) & (t < end)
                 self.counts[OUTSIDE[1]] += int((good & inside & ~within).sum())
                 inside &= within
-                self.past = bool(good.any()) and int(t[good].min()) >= self.start_ms + w.hours * 3_600_000
+                self.past = bool(good.any()) and int(t[good].min()) >= end
         return inside
+
+    def _end(self) -> float:
+        """The window's end [ms] (infinite without ``hours``)."""
+        return np.inf if self.window.hours is None else self.start_ms + self.window.hours * 3_600_000
 
     def _check_order(self, t: np.ndarray) -> None:
         """A file said to be in time order must be (see :attr:`Window.ordered`)."""
@@ -305,7 +310,7 @@ class _Reader:
             order, settled_by = self._settle(arrays)
             arrays["time"] = arrays.pop("time") if order == "dayfirst" else arrays.pop("time_monthfirst")
             arrays.pop("time_monthfirst", None)
-            if self.window.hours is not None:
+            if self.window.hours is not None or self.window.start is not None:
                 self._late_window(arrays)
         rows, mmsi, code = (np.concatenate(x) if self.dropped else np.zeros(0, np.int64)
                             for x in zip(*self.dropped)) if self.dropped else (np.zeros(0, np.int64),) * 3
@@ -328,8 +333,8 @@ class _Reader:
 
     def _late_window(self, arrays: dict) -> None:
         t = arrays["time"]
-        start = self.start_ms if self.start_ms is not None else int(t[0]) if len(t) else 0
-        within = (t >= start) & (t < start + self.window.hours * 3_600_000)
+        self.start_ms = self.start_ms if self.start_ms is not None else int(t[0]) if len(t) else 0
+        within = (t >= self.start_ms) & (t < self._end())
         self.counts[OUTSIDE[1]] += int((~within).sum())
         for k in arrays:
             arrays[k] = arrays[k][within]
