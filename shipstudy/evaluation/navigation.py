@@ -67,7 +67,7 @@ def compare(prof: config.Profile | None = None, agents=AGENTS, family_names=None
 
 def completion(results: list[dict], family: str = "rotterdam"):
     """The channel run by agent and mode: completed (reached, no collision, never left the channel),
-    collided, left the channel, timed out, each as a rate with its 95 % interval (DataFrame)."""
+    collided, left the channel, grounded, timed out, each as a rate with its 95 % interval (DataFrame)."""
     import pandas as pd
 
     from shipstudy.evaluation import report, stats
@@ -82,6 +82,7 @@ def completion(results: list[dict], family: str = "rotterdam"):
             "completed": report.format_rate(res["aggregates"]["success"]),
             "collided": report.format_rate(res["aggregates"]["collided"]),
             "left channel": report.format_rate(res["aggregates"]["left_channel"]),
+            "grounded": report.format_rate(res["aggregates"]["grounded"]),
             "timed out": report.format_rate(stats.rate(r["truncated"] for r in recs)),
         }
     return pd.DataFrame.from_dict(rows, orient="index").rename_axis("agent · navigation")
