@@ -267,3 +267,10 @@ def load_or_build(
     arrays, meta = build()
     save(path, arrays, params, meta)
     return load(path)
+
+
+def save_built(path: Path, params: dict, arrays: dict[str, np.ndarray], meta: dict, code: str,
+               data: Iterable[str] = ()) -> None:
+    """Store an artifact made outside :func:`load_or_build` (by a build that makes several at once)
+    with the record :func:`load_or_build` writes: ``params`` and the code's fingerprint."""
+    save(Path(path), arrays, {**params, "code": code_params(code, data)}, meta)

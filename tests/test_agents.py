@@ -553,3 +553,25 @@ def test_replicates_train_on_their_own_seed_and_file():
                                                                ("bc", 0)]
     with pytest.raises(InputError, match="replicates"):
         registry._plan("bc", prof, replicate=1)
+
+
+def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, monkeypatch, tmp_path):
+    tiny = config.Profile(**{**tiny.to_dict(), "dqn_replicates": 2, "dqn_steps": 1600})
+    names = ["irl-dqn", "irl-dqn-thesis", "gt-dqn"]
+    jobs = registry.replicate_jobs(names, tiny)  # 2 + 2 + 1 trainings of one task
+    assert registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=1).keys() == \
+        {registry._label(j) for j in jobs}
+    alone = {j: artifacts.load(registry.artifact_path(j[0], tiny, j[1])) for j in jobs}
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "ensembles")
+    built = registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=3)
+    assert list(built) == ["irl-dqn-thesis + irl-dqn-thesis (replicate 1) + irl-dqn",
+                           "irl-dqn (replicate 1) + gt-dqn"]  # longest first, three at most
+    for j in jobs:
+        arrays, record = artifacts.load(registry.artifact_path(j[0], tiny, j[1]))
+        assert record["params"] == alone[j][1]["params"]  # code fingerprint included: fresh for load_or_build
+        assert arrays.keys() == alone[j][0].keys()
+        for key in arrays:
+            np.testing.assert_array_equal(arrays[key], alone[j][0][key], err_msg=f"{j}: {key}")
+        assert record["meta"]["evaluation"] == alone[j][1]["meta"]["evaluation"]
+        assert registry._label(j) in record["meta"]["ensemble"]
+    assert registry.build_all(names, tiny, progress=False, replicates=True) == {}  # all up to date

@@ -216,3 +216,101 @@ def test_td_update_is_the_joint_pass_bit_for_bit():
         nets.append(torch.cat([p.detach().flatten() for p in q.parameters()]))
     assert not torch.equal(nets[0], torch.cat([p.detach().flatten() for p in target.parameters()]))
     assert torch.equal(nets[0], nets[1])
+
+
+# --- the ensemble: several learners as one batched computation ------------------------------------------------
+
+
+class LateCorridor(corridor.Corridor):
+    """The corridor whose first ``late`` steps are not learned from (``info["learn"]`` False), so that its
+    learner's replay buffer fills later than another's."""
+
+    def __init__(self, late: int, **kw):
+        super().__init__(**kw)
+        self.late, self.t = late, 0
+
+    def step(self, actions):
+        out = super().step(actions)
+        self.t += 1
+        out[4]["learn"] = np.full(self.n_envs, self.t > self.late)
+        return out
+
+
+def same_training(a: dqn.TrainResult, b: dqn.TrainResult) -> None:
+    """Weights, curves, losses and validations equal bit for bit (and the last network, if kept)."""
+    x, y = dqn.to_arrays(a), dqn.to_arrays(b)
+    assert x.keys() == y.keys()
+    for key in x:
+        np.testing.assert_array_equal(x[key], y[key], err_msg=key)
+    assert (a.last_network is None) == (b.last_network is None)
+    if a.last_network is not None:
+        for k, v in a.last_network.state_dict().items():
+            assert torch.equal(v, b.last_network.state_dict()[k]), k
+
+
+@pytest.mark.parametrize("n_step, exploration", [(1, "boltzmann"), (3, "epsilon")])
+def test_each_ensemble_member_is_the_single_learner_bit_for_bit(n_step, exploration):
+    from shipstudy.agents import ensemble
+
+    configs = [corridor_config(seed=s, n_step=n_step, exploration=exploration, epsilon_end=0.05, max_grad_norm=0.5,
+                               validation_interval=400) for s in (0, 1, 2)]
+    validate = lambda net: float(net.q_values(np.arange(5, dtype=np.float32)[:, None])[:, 2].min())  # noqa: E731
+    make = lambda: corridor.Corridor(n_envs=8, length=CORRIDOR_LENGTH, step_cost=STEP_COST)  # noqa: E731
+    alone = [dqn.train(make(), c, progress=False, validate=validate) for c in configs]
+    together = ensemble.train([make() for _ in configs], configs, progress=False, validates=[validate] * 3)
+    for a, b in zip(alone, together):
+        same_training(a, b)
+    cells = np.arange(CORRIDOR_LENGTH - 1, dtype=np.float32)[:, None]
+    for res in together:  # and each learns the corridor (its exact optimal Q, found by value iteration)
+        q = res.q_network.q_values(cells)
+        assert (q.argmax(axis=1) == 2).all()
+        np.testing.assert_allclose(q[:, 2], exact_corridor_q()[:-1, 2], atol=0.08)
+    assert not np.array_equal(dqn.to_arrays(together[0])["q/mlp.0.weight"], dqn.to_arrays(together[1])["q/mlp.0.weight"])
+
+
+def test_an_ensemble_member_whose_buffer_fills_later_waits_as_it_would_alone():
+    from shipstudy.agents import ensemble
+
+    configs = [corridor_config(seed=s, total_steps=800, batch_size=64, learning_starts=16) for s in (3, 4)]
+    envs = lambda: [corridor.Corridor(n_envs=8, length=CORRIDOR_LENGTH), LateCorridor(30, n_envs=8)]  # noqa: E731
+    alone = [dqn.train(env, c, progress=False) for env, c in zip(envs(), configs)]
+    assert alone[1].losses["step"][0] > alone[0].losses["step"][0]  # the late one starts learning later
+    for a, b in zip(alone, ensemble.train(envs(), configs, progress=False)):
+        same_training(a, b)
+
+
+def test_stacked_adam_and_clipping_are_torch_adam_on_each_member_bit_for_bit():
+    from shipstudy.agents import ensemble
+
+    shapes, g = [(16, 4), (16,), (3, 16), (3,)], torch.Generator().manual_seed(0)
+    alone = [[torch.randn(s, generator=g).requires_grad_() for s in shapes] for _ in range(3)]
+    stacked = [torch.stack([alone[m][j].detach() for m in range(3)]).requires_grad_() for j in range(len(shapes))]
+    optimizers = [torch.optim.Adam(ps, lr=1e-2, foreach=True) for ps in alone]
+    adam = ensemble.StackedAdam(stacked, lr=1e-2)
+    for it in range(60):
+        members = [0, 1, 2] if it % 3 else [0, 2]  # member 1 skips every third step
+        for j, s in enumerate(shapes):
+            grads = torch.randn((3,) + s, generator=g) * 3
+            stacked[j].grad = grads.clone()
+            for m in members:
+                alone[m][j].grad = grads[m].clone()
+        for m in members:
+            torch.nn.utils.clip_grad_norm_(alone[m], 1.0, foreach=True)
+            optimizers[m].step()
+        ensemble.clip_grad_norms(stacked, members, 1.0)
+        adam.step(members)
+    for m in range(3):
+        for j in range(len(shapes)):
+            assert torch.equal(stacked[j][m], alone[m][j]), (m, j)
+    assert adam.steps.tolist() == [60, 40, 60]
+
+
+def test_an_ensemble_refuses_members_that_differ_in_more_than_the_seed():
+    from shipstudy.agents import ensemble
+
+    envs = [corridor.Corridor(n_envs=4), corridor.Corridor(n_envs=4)]
+    with pytest.raises(ValueError, match="more than the seed"):
+        ensemble.train(envs, [corridor_config(n_envs=4), corridor_config(n_envs=4, batch_size=32)], progress=False)
+    with pytest.raises(ValueError, match="environments differ"):
+        ensemble.train([corridor.Corridor(n_envs=4), corridor.Corridor(n_envs=8)],
+                       [corridor_config(n_envs=4, seed=0), corridor_config(n_envs=4, seed=1)], progress=False)

@@ -259,7 +259,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     B = env.n_envs
     k = getattr(env, "steps_per_action", 1)  # simulator steps per learner step, for the curves
     collector = NStepCollector(config.n_step, config.gamma, B, env.observation_size)
-    log, best = _Log(), _Best()
+    log, best = TrainingLog(), BestNetwork()
     n_iterations = math.ceil(config.total_steps / B)
     updates_due, n_updates, start = 0.0, 0, time.perf_counter()
     bar = tqdm(total=n_iterations * B * k, desc=description, disable=not progress, unit="step",
@@ -288,7 +288,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
                 n_updates += 1
         if (step + B) // config.target_update_interval > step // config.target_update_interval:
             target.load_state_dict(q_net.state_dict())
-        if validate is not None and (_crossed(step, B, config.validation_interval) or it == n_iterations - 1):
+        if validate is not None and (crossed(step, B, config.validation_interval) or it == n_iterations - 1):
             best.offer(q_net, validate(q_net), (step + B) * k)  # ... and once at the end
         bar.update(B * k)
         if progress and it % 50 == 0:
@@ -302,12 +302,12 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
                        time.perf_counter() - start, config.to_dict())
 
 
-def _crossed(step: int, n: int, interval: int) -> bool:
+def crossed(step: int, n: int, interval: int) -> bool:
     """Whether steps ``step .. step + n`` cross a multiple of ``interval`` (never for interval 0)."""
     return interval > 0 and (step + n) // interval > step // interval
 
 
-class _Best:
+class BestNetwork:
     """The best-validating network so far (the later one wins a tie)."""
 
     def __init__(self):
@@ -326,7 +326,7 @@ class _Best:
         return {"step": np.asarray(self.steps, float), "score": np.asarray(self.scores, float)} if self.steps else {}
 
 
-class _Log:
+class TrainingLog:
     """Collects finished episodes and sampled losses during training."""
 
     EPISODE_KEYS = ("step", "return", "length", "arrived", "collided", "left_channel", "success")

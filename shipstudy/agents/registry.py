@@ -76,6 +76,9 @@ REPLICATED = ("irl-dqn", "irl-dqn-thesis")
 """The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported)."""
 REPLICATE_SEED_STEP = 1000
 """Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
+ENSEMBLE_SIZE = 4
+"""Most ship DQN trainings :func:`build_all` runs as one ensemble (:mod:`shipstudy.agents.ensemble`): beyond a
+few members the ensemble gains little per member, and two ensembles keep two workers busy."""
 PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
 """The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
 
@@ -185,15 +188,20 @@ def _replicate_seed(name: str, prof: config.Profile, seed, replicate: int):
     return (task.training_seed(prof) if seed is None else int(seed)) + REPLICATE_SEED_STEP * int(replicate)
 
 
+def _ship_plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0) -> tuple[dict, np.ndarray]:
+    """``(params, reward table)`` of a ship DQN's artifact (:data:`SHIP_DQNS`)."""
+    reward_fn = {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
+                 "gt-dqn": ground_truth_reward}[name]
+    return _dqn_params(name, prof, steps, _replicate_seed(name, prof, seed, replicate), reward_fn)
+
+
 def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0):
     """``(params, build, module)`` of an agent's artifact: what determines it, how to make it
     (``build(progress) -> (arrays, meta)``) and the module whose code makes it."""
-    seed = _replicate_seed(name, prof, seed, replicate)
     if name in SHIP_DQNS:
-        reward_fn = {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
-                     "gt-dqn": ground_truth_reward}[name]
-        params, table = _dqn_params(name, prof, steps, seed, reward_fn)
+        params, table = _ship_plan(name, prof, steps, seed, replicate)
         return params, lambda progress: task.train_ship_dqn(name, table, params, prof, progress), task.__name__
+    seed = _replicate_seed(name, prof, seed, replicate)
     if name in PENTTINEN_RULES:
         params = _penttinen_params(name, prof, steps, seed)
         return params, lambda progress: task.train_penttinen(params, prof, progress), task.__name__
@@ -296,13 +304,56 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     return agent
 
 
-def _timed_build(job: tuple[str, int], prof: config.Profile, progress: bool) -> float:
-    """:func:`load_or_build` of ``job`` = ``(name, replicate)``, in this process or a worker's;
-    returns the seconds it took."""
-    name, replicate = job
+def _label(job: tuple[str, int]) -> str:
+    """``NAME`` of replicate 0, ``NAME (replicate r)`` of the others."""
+    return job[0] if job[1] == 0 else f"{job[0]} (replicate {job[1]})"
+
+
+def _timed_build(group: list[tuple[str, int]], prof: config.Profile, progress: bool, plans: dict) -> float:
+    """:func:`load_or_build` of the ``(name, replicate)`` jobs of ``group``, in this process or a
+    worker's: one training, or one ensemble of ship DQNs (:func:`build_ensemble`, their ``plans``
+    made by the caller); returns the seconds it took."""
     t0 = time.perf_counter()
-    load_or_build(prof, name, progress=progress, replicate=replicate)
+    if len(group) == 1:
+        load_or_build(prof, group[0][0], progress=progress, replicate=group[0][1])
+    else:
+        build_ensemble(group, prof, progress, {job: plans[job] for job in group})
     return time.perf_counter() - t0
+
+
+def build_ensemble(group: list[tuple[str, int]], prof: config.Profile, progress: bool = True,
+                   plans: dict | None = None) -> None:
+    """Train the ship DQNs ``group`` (``(name, replicate)``, :func:`ensemble_groups`) as one ensemble
+    (:func:`shipstudy.agents.task.train_ship_dqns`) and store each one's artifact as :func:`load_or_build`
+    would make it alone (its parameters, code fingerprint, and arrays bit for bit).
+
+    Args:
+        plans: ``{job: (params, reward table)}`` (:func:`_ship_plan`), made here when None.
+    """
+    plans = plans or {job: _ship_plan(job[0], prof, replicate=job[1]) for job in group}
+    made = task.train_ship_dqns([_label(j) for j in group], [plans[j][1] for j in group],
+                                [plans[j][0] for j in group], prof, progress)
+    for (name, r), (arrays, meta) in zip(group, made):
+        artifacts.save_built(artifact_path(name, prof, r), plans[(name, r)][0], arrays, meta, code=task.__name__)
+
+
+def ensemble_groups(jobs: list[tuple[str, int]], params: dict,
+                    size: int = ENSEMBLE_SIZE) -> list[list[tuple[str, int]]]:
+    """The ``(name, replicate)`` jobs as :func:`build_all`'s tasks: the ship DQNs (those in ``params``,
+    ``{job: artifact parameters}``) that share a task, training situations and DQN settings (all but
+    the seed and the reward) in ensembles of at most ``size``, in the order given; every other job
+    alone. The artifacts do not depend on the grouping."""
+    def key(job):
+        return repr({k: ({**v, "seed": None} if k == "dqn" else v) for k, v in params[job].items()
+                     if k not in ("agent", "reward")})
+
+    shared: dict[str, list] = {}
+    for job in jobs:
+        if job in params and size > 1:
+            shared.setdefault(key(job), []).append(job)
+    groups = [g[i:i + size] for g in shared.values() for i in range(0, len(g), size)]
+    grouped = {job for g in groups for job in g}
+    return groups + [[job] for job in jobs if job not in grouped]
 
 
 def replicate_jobs(names, prof: config.Profile) -> list[tuple[str, int]]:
@@ -312,20 +363,23 @@ def replicate_jobs(names, prof: config.Profile) -> list[tuple[str, int]]:
 
 
 def build_all(names, prof: config.Profile | None = None, workers: int = 1, progress: bool = True,
-              replicates: bool = False) -> dict:
+              replicates: bool = False, ensemble_size: int = ENSEMBLE_SIZE) -> dict:
     """Train (or build) every agent of ``names`` whose artifact is missing or stale.
 
+    The ship DQNs that share a task are trained as ensembles of up to ``ensemble_size``
+    (:func:`ensemble_groups`; 1: one by one), which give each one the artifact it has alone, bit for bit.
     The trainings are the tasks of :func:`shipstudy.parallel.map_tasks`: with ``workers > 1``
     they run on a Dask cluster of that many single-threaded worker processes (or on the cluster at
-    ``$SHIPSTUDY_SCHEDULER``), started longest first (two DQNs on two cores take the time of
-    one). Each artifact is the same as when built alone: a training's randomness comes from its
-    own seed only. Everything the trainings read (reward, demonstrations, the school's runs) is
-    made here, before any worker starts, so that no two processes build the same artifact.
-    With ``replicates``, the :data:`REPLICATED` agents are trained ``prof.dqn_replicates`` times.
+    ``$SHIPSTUDY_SCHEDULER``), the ensembles first, then the others longest first (two DQNs on two
+    cores take the time of one). Each artifact is the same as when built alone: a training's
+    randomness comes from its own seed only. Everything the trainings read (reward, demonstrations,
+    the school's runs) is made here, before any worker starts, so that no two processes build the
+    same artifact. With ``replicates``, the :data:`REPLICATED` agents are trained ``prof.dqn_replicates`` times.
 
     Returns:
-        ``{name: seconds}`` of the agents built now, longest first (the ones already up to date
-        are left out; a replicate ``r > 0`` is named ``"NAME (replicate r)"``).
+        ``{name: seconds}`` of the agents built now, in the order they were started (the ones
+        already up to date are left out; a replicate ``r > 0`` is named ``"NAME (replicate r)"``,
+        an ensemble ``"NAME + NAME + ..."`` with its time).
     """
     from functools import partial
 
@@ -334,14 +388,18 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     prof = prof or config.profile()
     for name in names:
         check_name(name)
-    jobs = replicate_jobs(names, prof) if replicates else [(n, 0) for n in names]
-    missing = list(dict.fromkeys(j for j in jobs if not is_fresh(j[0], prof, j[1])))  # planning builds the upstream
+    jobs = list(dict.fromkeys(replicate_jobs(names, prof) if replicates else [(n, 0) for n in names]))
+    plans = {j: _ship_plan(j[0], prof, replicate=j[1]) for j in jobs if j[0] in SHIP_DQNS}  # (builds the upstream)
+    missing = [j for j in jobs if not (artifacts.is_fresh(artifact_path(j[0], prof, j[1]), plans[j][0])
+                                       if j in plans else is_fresh(j[0], prof, j[1]))]
     missing.sort(key=lambda j: (LONGEST_FIRST.index(j[0]) if j[0] in LONGEST_FIRST else len(LONGEST_FIRST), j[1]))
-    here = parallel.runs_in_process(workers, len(missing))  # a training's own bars only in this process
-    label = lambda j: j[0] if j[1] == 0 else f"{j[0]} (replicate {j[1]})"  # noqa: E731
-    seconds = parallel.map_tasks(partial(_timed_build, prof=prof, progress=progress and here), missing, workers,
-                                 desc="agents trained", progress=progress, label=label)
-    return {label(j): t for j, t in zip(missing, seconds)}
+    groups = ensemble_groups(missing, {j: plans[j][0] for j in missing if j in plans}, ensemble_size)
+    here = parallel.runs_in_process(workers, len(groups))  # a training's own bars only in this process
+    label = lambda group: " + ".join(_label(j) for j in group)  # noqa: E731
+    build = partial(_timed_build, prof=prof, progress=progress and here,
+                    plans={j: plans[j] for g in groups if len(g) > 1 for j in g})
+    seconds = parallel.map_tasks(build, groups, workers, desc="agents trained", progress=progress, label=label)
+    return {label(g): t for g, t in zip(groups, seconds)}
 
 
 def replicate_scores(prof: config.Profile | None = None, names=REPLICATED):

@@ -40,11 +40,19 @@ class ReplayBuffer:
         self.cursor = (self.cursor + n) % self.capacity
         self.size = min(self.size + n, self.capacity)
 
+    @property
+    def columns(self) -> tuple[np.ndarray, ...]:
+        """The stored arrays in minibatch order: ``(obs, actions, rewards, next_obs, terminal, discount)``."""
+        return self.obs, self.actions, self.rewards, self.next_obs, self.terminal, self.discount
+
+    def sample_indices(self, batch_size: int, rng: np.random.Generator) -> np.ndarray:
+        """The rows of a minibatch ``(batch_size,)``, drawn uniformly with replacement (one draw from ``rng``)."""
+        return rng.integers(0, self.size, batch_size)
+
     def sample(self, batch_size: int, rng: np.random.Generator) -> tuple[torch.Tensor, ...]:
-        """A minibatch drawn uniformly with replacement, as torch tensors."""
-        i = rng.integers(0, self.size, batch_size)
-        return tuple(torch.from_numpy(a[i]) for a in
-                     (self.obs, self.actions, self.rewards, self.next_obs, self.terminal, self.discount))
+        """A minibatch drawn uniformly with replacement, as torch tensors (:attr:`columns`' order)."""
+        i = self.sample_indices(batch_size, rng)
+        return tuple(torch.from_numpy(a[i]) for a in self.columns)
 
 
 class NStepCollector:

@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 from shipstudy import config, states
-from shipstudy.agents import dqn, penttinen, vecenv
+from shipstudy.agents import dqn, ensemble, penttinen, vecenv
 from shipstudy.irl import forms
 
 SEED_STREAM = 6
@@ -310,6 +310,34 @@ def train_ship_dqn(name: str, table: np.ndarray, params: dict, prof: config.Prof
     result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=name,
                        validate=validator(make, sampler, n_slots, prof))
     return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, make, prof)
+
+
+def train_ship_dqns(names: list[str], tables: list[np.ndarray], params: list[dict], prof: config.Profile,
+                    progress: bool) -> list[tuple[dict, dict]]:
+    """Train several ship DQNs as one ensemble (:func:`shipstudy.agents.ensemble.train`): each the
+    same as :func:`train_ship_dqn` alone, bit for bit, its meta naming the ensemble.
+
+    Args:
+        names: a label per training (for the progress bar and the meta).
+        tables: each training's reward per state ``(N_STATES,)`` (or per state and action).
+        params: each training's artifact parameters; the same task and training situations, and
+            DQN settings equal but for the seed.
+
+    Returns:
+        ``(arrays, meta)`` per training, in order, as :func:`train_ship_dqn`'s.
+    """
+    if any(len({repr(p[key]) for p in params}) != 1 for key in ("task", "situations")):
+        raise ValueError("an ensemble of ship DQNs needs one task and one set of training situations")
+    task = ShipTask(**params[0]["task"])
+    configs = [_config(p) for p in params]
+    sampler, n_slots = training_sampler(prof, task, params[0]["situations"], progress)
+    makes = [ship_env_maker(table, task) for table in tables]
+    results = ensemble.train([make(task.n_envs, sampler, n_slots) for make in makes], configs, progress=progress,
+                             description=" + ".join(names),
+                             validates=[validator(make, sampler, n_slots, prof) for make in makes])
+    steps = configs[0].total_steps * task.decision_interval
+    return [(dqn.to_arrays(r), {**_meta(r, steps, make, prof), "ensemble": list(names)})
+            for r, make in zip(results, makes)]
 
 
 def train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple[dict, dict]:

@@ -1,0 +1,352 @@
+"""Several DQN trainings run as one batched computation: an ensemble of learners (thesis §4.1.2, §4.2.3).
+
+A ship DQN's training is bound by its learner, not by the simulator (one gradient step of batch
+256 on two layers of 128 per two decisions). The replicates of an agent, and agents that share a
+task, differ only in their seed and their reward: :func:`train` runs ``M`` such trainings side by
+side, each with its own environment, replay buffer, exploration stream, target network, Adam state
+and validation, and does the matrix products of their ``M`` networks as one batched product
+(``torch.baddbmm`` over weights stacked member by member, :class:`Stacked`), so that one product
+serves ``M`` learners and the per-operation overhead of a small network is paid once.
+
+**The same numbers as one learner, bit for bit.** Member ``m`` is :func:`shipstudy.agents.dqn.train`
+with ``configs[m]`` on ``envs[m]``: its network is made after ``torch.manual_seed(seed)`` as there,
+its generator draws the exploration and the minibatches in the same order, and every operation
+gives the single learner's bits: the stacked products and their gradients are the per-member ones
+(the weight gradient is written ``grad^T x``, as autograd writes it for ``nn.Linear``, in
+:class:`StackedLinear`); ReLU, the observation scaling, the gather, the Huber loss (one call per
+member), the clipping (``clip_grad_norm_`` per member) and Adam (one optimizer over every member's
+parameters, an elementwise update) are the same operations on the same values.
+``tests/test_dqn.py`` checks a member's weights, curves and losses against the single learner.
+Which way the product is batched was measured on the study's machine (``benchmarks/dqn.py``):
+``torch.func.vmap`` of ``functional_call`` over ``stack_module_state`` gives the same products but
+costs more per step than these explicit batched products.
+
+The members must share everything but the seed (the configurations equal but for it; the
+environments of one batch size, observation and action count): they then take their gradient
+steps together. A member whose replay buffer is not yet full enough when the others' are waits
+(its parameters get no gradient, and Adam leaves a parameter without one as it is), as it would alone.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time
+from dataclasses import asdict
+
+import numpy as np
+import torch
+from torch.nn import functional as F
+from tqdm.auto import tqdm
+
+from shipstudy.agents import dqn
+from shipstudy.agents.replay import NStepCollector, ReplayBuffer
+
+# ---------------------------------------------------------------------------------------------
+# Stacked networks
+# ---------------------------------------------------------------------------------------------
+
+
+class StackedLinear(torch.autograd.Function):
+    """``y[m] = x[m] W[m]^T + b[m]`` for every member ``m``, one batched product, with the
+    gradients ``nn.Linear`` gets in autograd (``dW = grad^T x``, ``dx = grad W``, ``db = sum grad``)."""
+
+    @staticmethod
+    def forward(ctx, x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor) -> torch.Tensor:
+        """``x`` ``(M, n, in)``, ``weight`` ``(M, out, in)``, ``bias`` ``(M, out)`` -> ``(M, n, out)``."""
+        ctx.save_for_backward(x, weight)
+        return torch.baddbmm(bias.unsqueeze(1), x, weight.transpose(1, 2))
+
+    @staticmethod
+    def backward(ctx, grad: torch.Tensor):
+        x, weight = ctx.saved_tensors
+        grad_x = torch.bmm(grad, weight) if ctx.needs_input_grad[0] else None
+        return grad_x, torch.bmm(grad.transpose(1, 2), x), grad.sum(1)
+
+
+class Ensemble:
+    """``M`` :class:`~shipstudy.agents.dqn.QNetwork` s of one shape as one network on stacked parameters.
+
+    ``params`` are the layers' weights and biases in the order of ``QNetwork.parameters()``, each
+    stacked over the members ``(M, ...)`` (leaves with gradients); :meth:`network` gives member
+    ``m`` back as a plain ``QNetwork`` (a copy).
+
+    Args:
+        nets: the members' networks (their weights are copied in).
+    """
+
+    def __init__(self, nets: list[dqn.QNetwork]):
+        shapes = {(n.observation_size, n.n_actions, n.hidden) for n in nets}
+        if len(shapes) != 1:
+            raise ValueError(f"the members' networks differ in shape: {sorted(shapes)}")
+        self.template = copy.deepcopy(nets[0])
+        self.params = [torch.stack([p.detach() for p in ps]).requires_grad_()
+                       for ps in zip(*(n.parameters() for n in nets))]
+        self.centre = torch.stack([n.centre for n in nets]).unsqueeze(1)
+        self.half_range = torch.stack([n.half_range for n in nets]).unsqueeze(1)
+        self.size = len(nets)
+
+    def weights(self, members=None, grad: bool = False) -> list[torch.Tensor]:
+        """The stacked parameters of ``members`` (None: all), with or without their gradients."""
+        ps = self.params if grad else [p.detach() for p in self.params]
+        return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
+
+    def forward(self, obs: torch.Tensor, weights: list[torch.Tensor], members=None) -> torch.Tensor:
+        """Q-values ``(k, n, n_actions)`` of observations ``(k, n, observation_size)`` of the ``k``
+        ``members`` (None: all), under ``weights`` (:meth:`weights`, or a target's)."""
+        index = slice(None) if members is None or len(members) == self.size else list(members)
+        h = (obs - self.centre[index]) / self.half_range[index]
+        last = len(weights) // 2 - 1
+        for j in range(last + 1):
+            h = StackedLinear.apply(h, weights[2 * j], weights[2 * j + 1])
+            if j < last:
+                h = torch.relu(h)
+        return h
+
+    @torch.no_grad()
+    def q_values(self, obs: np.ndarray) -> np.ndarray:
+        """Q-values ``(M, n, n_actions)`` of a NumPy batch ``(M, n, observation_size)``, every member."""
+        return self.forward(torch.as_tensor(np.asarray(obs, np.float32)), self.weights()).numpy()
+
+    def network(self, m: int) -> dqn.QNetwork:
+        """Member ``m`` as a :class:`~shipstudy.agents.dqn.QNetwork` of its own (copied weights)."""
+        net = copy.deepcopy(self.template)
+        with torch.no_grad():
+            for p, stacked in zip(net.parameters(), self.params):
+                p.copy_(stacked[m])
+            net.centre.copy_(self.centre[m, 0])
+            net.half_range.copy_(self.half_range[m, 0])
+        return net
+
+
+class StackedAdam:
+    """Adam on stacked parameters, member by member: ``torch.optim.Adam(foreach=True)``'s operations
+    (torch 2.13, default settings), each member with its own step count.
+
+    A member that takes no step (not in ``members``) keeps its parameters and its moments as they
+    are, as Adam leaves a parameter without a gradient. Tested bit for bit against
+    ``torch.optim.Adam`` on each member's own parameters (``tests/test_dqn.py``).
+    """
+
+    def __init__(self, params: list[torch.Tensor], lr: float, betas=(0.9, 0.999), eps: float = 1e-8):
+        self.params, self.lr, self.betas, self.eps = params, float(lr), betas, float(eps)
+        self.exp_avg = [torch.zeros_like(p) for p in params]
+        self.exp_avg_sq = [torch.zeros_like(p) for p in params]
+        self.steps = np.zeros(len(params[0]), np.int64)
+
+    @torch.no_grad()
+    def step(self, members: list[int]) -> None:
+        """One Adam step of ``members``, from the gradients in ``param.grad``."""
+        beta1, beta2 = self.betas
+        self.steps[members] += 1
+        for count in sorted(set(self.steps[members].tolist())):
+            group = [m for m in members if self.steps[m] == count]
+            pick = (lambda ts: list(ts)) if len(group) == len(self.steps) else \
+                (lambda ts: [t[m] for t in ts for m in group])  # noqa: E731
+            params, grads = pick(self.params), pick(p.grad for p in self.params)
+            exp_avg, exp_avg_sq = pick(self.exp_avg), pick(self.exp_avg_sq)
+            torch._foreach_lerp_(exp_avg, grads, 1 - beta1)
+            torch._foreach_mul_(exp_avg_sq, beta2)
+            torch._foreach_addcmul_(exp_avg_sq, grads, grads, 1 - beta2)
+            step_size = (self.lr / (1 - beta1 ** float(count))) * -1
+            denom = torch._foreach_sqrt(exp_avg_sq)
+            torch._foreach_div_(denom, (1 - beta2 ** float(count)) ** 0.5)
+            torch._foreach_add_(denom, self.eps)
+            torch._foreach_addcdiv_(params, exp_avg, denom, step_size)
+
+
+def clip_grad_norms(params: list[torch.Tensor], members: list[int], max_norm: float) -> None:
+    """``torch.nn.utils.clip_grad_norm_`` of each member's gradients on its own (the stacked ``params``'
+    ``grad`` rows of ``members``): the norm of its gradients' norms, the same operations."""
+    grads = [p.grad[m] for m in members for p in params]
+    norms = torch._foreach_norm(grads, 2.0)
+    n = len(params)
+    totals = torch.stack([torch.linalg.vector_norm(torch.stack(norms[i * n:(i + 1) * n]), 2.0)
+                          for i in range(len(members))])
+    coef = torch.clamp(max_norm / (totals + 1e-6), max=1.0)
+    for p in params:
+        rows = p.grad if len(members) == len(p) else p.grad[members]
+        rows.mul_(coef.view((-1,) + (1,) * (p.dim() - 1)))
+        if len(members) != len(p):
+            p.grad[members] = rows
+
+
+def td_update(q: Ensemble, target: list[torch.Tensor], optimizer: StackedAdam, batch: tuple, members: list[int],
+              config: dqn.DQNConfig) -> tuple[torch.Tensor, torch.Tensor]:
+    """One gradient step of ``members``, each as :func:`shipstudy.agents.dqn.td_update` does for one.
+
+    Args:
+        q: the ensemble.
+        target: the target networks' stacked parameters (:meth:`Ensemble.weights` of a copy).
+        batch: ``(obs, actions, rewards, next_obs, terminal, discount)``, each stacked ``(k, batch, ...)``
+            over the ``k`` members.
+
+    Returns:
+        ``(loss (k,), Q(s, a) (k, batch))`` without gradients.
+    """
+    obs, actions, rewards, next_obs, terminal, discount = batch
+    with torch.no_grad():
+        next_q = q.forward(next_obs, target if len(members) == q.size else [t[members] for t in target], members)
+        if config.double_q:
+            best = q.forward(next_obs, q.weights(members), members).argmax(dim=2, keepdim=True)
+            next_value = next_q.gather(2, best).squeeze(2)
+        else:
+            next_value = next_q.max(dim=2).values
+        next_value = torch.where(terminal > 0, torch.full_like(next_value, config.terminal_value), next_value)
+        td_target = rewards + discount * next_value
+    values = q.forward(obs, q.weights(members, grad=True), members).gather(2, actions.unsqueeze(2)).squeeze(2)
+    losses = torch.stack([F.smooth_l1_loss(values[i], td_target[i]) for i in range(len(members))])
+    for p in q.params:
+        p.grad = None
+    losses.sum().backward()
+    clip_grad_norms(q.params, members, config.max_grad_norm)
+    optimizer.step(members)
+    return losses.detach(), values.detach()
+
+
+# ---------------------------------------------------------------------------------------------
+# Training
+# ---------------------------------------------------------------------------------------------
+
+
+class _Member:
+    """One learner of the ensemble: its environment, generator, buffer, curves and best network."""
+
+    def __init__(self, env, config: dqn.DQNConfig, validate):
+        torch.manual_seed(config.seed)  # the network's initial weights, as dqn.train makes them
+        self.env, self.config, self.validate = env, config, validate
+        self.rng = np.random.default_rng(config.seed)
+        self.obs = env.reset(seed=config.seed)
+        self.initial = dqn.QNetwork(env.observation_size, env.n_actions, config.hidden, env.obs_low, env.obs_high)
+        self.buffer = ReplayBuffer(config.buffer_size, env.observation_size)
+        self.collector = NStepCollector(config.n_step, config.gamma, env.n_envs, env.observation_size)
+        self.log, self.best = dqn.TrainingLog(), dqn.BestNetwork()
+        self.updates_due, self.n_updates = 0.0, 0
+
+    def act_and_store(self, q_values: np.ndarray, value: float, step: int, k: int) -> None:
+        """One step of the member's environments (as an iteration of :func:`shipstudy.agents.dqn.train`)."""
+        B = self.env.n_envs
+        actions = dqn.explore(q_values, value, self.config.exploration, self.rng)
+        next_obs, rewards, terminated, truncated, info = self.env.step(actions)
+        ended = (terminated | truncated)[:, None]
+        real_next = np.where(ended, info["final_observation"], next_obs)
+        learn = info.get("learn", np.ones(B, bool))
+        self.buffer.add(*self.collector.push(self.obs, actions, rewards, real_next, ended[:, 0], info["terminal"],
+                                             learn, info.get("discount")))
+        self.log.episodes((step + B) * k, info["episodes"])
+        self.obs = next_obs
+
+    def updates_now(self, step: int) -> int:
+        """Gradient steps the member takes after this iteration's transitions (0 before learning starts)."""
+        cfg, n = self.config, 0
+        if step + self.env.n_envs > cfg.learning_starts and self.buffer.size >= cfg.batch_size:
+            self.updates_due += self.env.n_envs / cfg.train_frequency
+            while self.updates_due >= 1.0:
+                self.updates_due -= 1.0
+                n += 1
+        return n
+
+    def result(self, net: dqn.QNetwork, seconds: float) -> dqn.TrainResult:
+        last = None
+        if self.validate is not None and not self.best.last_won:
+            last = copy.deepcopy(net)
+            net.load_state_dict(self.best.state)
+        return dqn.TrainResult(net, self.log.episode_arrays(), self.log.loss_arrays(), self.best.arrays(),
+                               last, seconds, self.config.to_dict())
+
+
+def check_members(envs, configs: list[dqn.DQNConfig]) -> None:
+    """Raise ``ValueError`` unless the trainings can run as one ensemble (the same configuration
+    but for the seed; environments of one batch size, observation size, action count and clock)."""
+    if len(envs) != len(configs) or not configs:
+        raise ValueError(f"an ensemble needs one environment per configuration, got {len(envs)} and {len(configs)}")
+    rest = {repr({**asdict(c), "seed": None}) for c in configs}
+    if len(rest) != 1:
+        raise ValueError("the members' DQN configurations differ in more than the seed")
+    shapes = {(e.n_envs, e.observation_size, e.n_actions, getattr(e, "steps_per_action", 1)) for e in envs}
+    if len(shapes) != 1 or envs[0].n_envs != configs[0].n_envs:
+        raise ValueError(f"the members' environments differ (n_envs, observation size, actions, clock): {shapes}")
+
+
+def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description: str = "DQN ensemble",
+          validates=None) -> list[dqn.TrainResult]:
+    """Train ``M`` Q-networks side by side, each as :func:`shipstudy.agents.dqn.train` would alone.
+
+    Args:
+        envs: ``M`` batched environments (one per member, each with ``config.n_envs`` environments).
+        configs: ``M`` configurations equal but for their seeds (:func:`check_members`).
+        progress: one tqdm bar over all members' simulator steps.
+        validates: ``M`` functions ``validate(q_network) -> score`` (or None), as :func:`shipstudy.agents.dqn.train`'s.
+
+    Returns:
+        One :class:`~shipstudy.agents.dqn.TrainResult` per member, in order; ``seconds`` is the
+        ensemble's wall-clock time.
+    """
+    check_members(envs, configs)
+    validates = list(validates) if validates is not None else [None] * len(envs)
+    cfg = configs[0]
+    torch.set_num_threads(cfg.torch_threads)
+    members = [_Member(env, c, v) for env, c, v in zip(envs, configs, validates)]
+    q = Ensemble([m.initial for m in members])
+    target = q.weights()
+    target = [t.clone() for t in target]
+    optimizer = StackedAdam(q.params, cfg.learning_rate)
+    B, k = cfg.n_envs, getattr(envs[0], "steps_per_action", 1)
+    n_iterations = math.ceil(cfg.total_steps / B)
+    batch = _BatchBuffers(len(members), cfg.batch_size, envs[0].observation_size)
+    start = time.perf_counter()
+    bar = tqdm(total=n_iterations * B * k * len(members), desc=description, disable=not progress, unit="step",
+               mininterval=0.5, smoothing=0.1)
+    for it in range(n_iterations):
+        step = it * B
+        value = dqn.exploration_value(cfg, step)
+        for m, qv in zip(members, q.q_values(np.stack([m.obs for m in members]))):
+            m.act_and_store(qv, value, step, k)
+        _learn(members, q, target, optimizer, batch, cfg, [m.updates_now(step) for m in members], value,
+               (step + B) * k)
+        if (step + B) // cfg.target_update_interval > step // cfg.target_update_interval:
+            target = [t.clone() for t in q.weights()]
+        if dqn.crossed(step, B, cfg.validation_interval) or it == n_iterations - 1:
+            for i, m in enumerate(members):
+                if m.validate is not None:
+                    net = q.network(i)
+                    m.best.offer(net, m.validate(net), (step + B) * k)
+        bar.update(B * k * len(members))
+        if progress and it % 50 == 0:
+            bar.set_postfix(members[0].log.postfix(), refresh=False)
+    bar.close()
+    seconds = time.perf_counter() - start
+    return [m.result(q.network(i), seconds) for i, m in enumerate(members)]
+
+
+class _BatchBuffers:
+    """The minibatches of every member, stacked ``(M, batch, ...)``, filled in place from each replay buffer."""
+
+    def __init__(self, n_members: int, batch_size: int, observation_size: int):
+        shapes = ((observation_size,), (), (), (observation_size,), (), ())
+        kinds = (np.float32, np.int64, np.float32, np.float32, np.float32, np.float32)
+        self.arrays = [np.zeros((n_members, batch_size) + s, t) for s, t in zip(shapes, kinds)]
+        self.tensors = [torch.from_numpy(a) for a in self.arrays]
+
+    def fill(self, members: list, active: list[int], batch_size: int) -> tuple[torch.Tensor, ...]:
+        """Draw a minibatch of every ``active`` member from its buffer (its generator, as ``ReplayBuffer.sample``)."""
+        for row, i in enumerate(active):
+            m = members[i]
+            rows = m.buffer.sample_indices(batch_size, m.rng)
+            for column, out in zip(m.buffer.columns, self.arrays):
+                np.take(column, rows, axis=0, out=out[row])
+        n = len(active)
+        return tuple(t if n == len(t) else t[:n] for t in self.tensors)
+
+
+def _learn(members: list[_Member], q: Ensemble, target, optimizer: StackedAdam, batch: _BatchBuffers,
+           cfg: dqn.DQNConfig, counts: list[int], value: float, step: int) -> None:
+    """The gradient steps of one iteration: ``counts[m]`` for member ``m``, taken together while several are due."""
+    for u in range(max(counts)):
+        active = [i for i, c in enumerate(counts) if c > u]
+        losses, values = td_update(q, target, optimizer, batch.fill(members, active, cfg.batch_size), active, cfg)
+        for row, i in enumerate(active):
+            m = members[i]
+            if m.n_updates % 50 == 0:
+                m.log.loss(step, float(losses[row]), float(values[row].mean()), value)
+            m.n_updates += 1
