@@ -10,9 +10,13 @@ Prints, medians of a few repeats, each against its reference in the same run:
 * the learner alone: the time of one gradient step (:func:`shipstudy.agents.dqn.td_update` at the task's
   batch size and network) and the training rate it allows at the task's gradient steps per simulator step
   (the bound no faster simulator can lift);
+* three replicates (seeds) trained as one ensemble (:func:`shipstudy.agents.ensemble.train`) against the same
+  three trained one by one (:func:`shipstudy.agents.dqn.train`), alternately, their aggregate rate and their
+  learning curves side by side (bit for bit the same); the ensemble's gradient step against three single ones
+  and against the ``torch.func`` way of batching (``stack_module_state`` with ``vmap``);
 * the time the profiles' budgets take at the measured rate.
 
-Run: ``.venv/bin/python benchmarks/dqn.py``.
+Run: ``.venv/bin/python benchmarks/dqn.py`` (``... benchmarks/dqn.py replicates``: the ensemble section alone).
 """
 
 from __future__ import annotations
@@ -20,15 +24,18 @@ from __future__ import annotations
 import copy
 import os
 import statistics
+import sys
 import time
 
 import gymnasium as gym
 import numpy as np
 import torch
+from torch.nn import functional as F
 
 import shipstudy
 from shipstudy import config
-from shipstudy.agents import corridor, dqn, task, vecenv
+from shipstudy.agents import corridor, dqn, ensemble, task, vecenv
+from shipstudy.agents.plots import learning_curve
 from shipstudy.school import groundtruth
 
 REPEATS = 3
@@ -40,6 +47,10 @@ RAW_STEPS = 20_000
 """Simulator steps of the stepping-only comparison (compiled; the NumPy reference takes a fifth)."""
 FLOOR_TRAINING, FLOOR_GYM = 15_000, 10_000
 """The issue's floors: DQN training and gymnasium env steps per second on the study machine."""
+FLOOR_REPLICATES = 15_000
+"""Issue 26's floor: aggregate simulator steps per second of three replicates trained at once."""
+REPLICATE_SEEDS = (0, 1, 2)
+"""The seeds of the three replicates of the ensemble comparison."""
 
 
 def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> float:
@@ -53,6 +64,92 @@ def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> 
     start = time.perf_counter()
     dqn.train(env, cfg, progress=False)
     return cfg.total_steps * ship.decision_interval / (time.perf_counter() - start)
+
+
+def replicate_runs(steps: int, together: bool) -> tuple[float, list[dqn.TrainResult]]:
+    """Aggregate simulator steps per second of three replicates (:data:`REPLICATE_SEEDS`), trained as one
+    ensemble (``together``) or one after the other, and their results."""
+    ship = task.ShipTask()
+    table = groundtruth.reward_vector()
+    envs = [task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
+            for _ in REPLICATE_SEEDS]
+    prof = config.Profile(name="bench", dqn_steps=steps)
+    configs = [task.dqn_config(prof, ship, seed=s, learning_starts=0) for s in REPLICATE_SEEDS]
+    start = time.perf_counter()
+    if together:
+        results = ensemble.train(envs, configs, progress=False)
+    else:
+        results = [dqn.train(env, c, progress=False) for env, c in zip(envs, configs)]
+    seconds = time.perf_counter() - start
+    return len(configs) * configs[0].total_steps * ship.decision_interval / seconds, results
+
+
+def curves_side_by_side(alone: list[dqn.TrainResult], together: list[dqn.TrainResult]) -> None:
+    """Each replicate's success rate over training, one by one and in the ensemble, and whether every
+    weight, curve and loss is the same bit for bit."""
+    for seed, a, b in zip(REPLICATE_SEEDS, alone, together):
+        ca, cb = learning_curve(a.episodes, n_bins=5), learning_curve(b.episodes, n_bins=5)
+        x, y = dqn.to_arrays(a), dqn.to_arrays(b)
+        same = x.keys() == y.keys() and all(np.array_equal(x[k], y[k]) for k in x)
+        print(f"  seed {seed}: success by fifth of training, alone {np.round(ca['success'].to_numpy(), 2)} | "
+              f"ensemble {np.round(cb['success'].to_numpy(), 2)}; {len(x)} arrays "
+              f"{'identical bit for bit' if same else 'DIFFER'}")
+
+
+def vmap_update(nets: list[dqn.QNetwork], cfg: dqn.DQNConfig):
+    """A gradient step of ``nets`` batched the ``torch.func`` way: ``stack_module_state``, ``vmap`` of
+    ``functional_call``, torch's Adam and clipping on the stacked parameters (a reference for speed only)."""
+    params, buffers = torch.func.stack_module_state(nets)
+    target = {k: v.detach().clone() for k, v in params.items()}
+    base = copy.deepcopy(nets[0]).to("meta")
+    q = torch.vmap(lambda p, b, x: torch.func.functional_call(base, (p, b), (x,)))
+    opt = torch.optim.Adam(params.values(), lr=cfg.learning_rate, foreach=True)
+
+    def update(batch):
+        obs, actions, rewards, next_obs, terminal, discount = batch
+        with torch.no_grad():
+            best = q(params, buffers, next_obs).argmax(dim=2, keepdim=True)
+            next_value = q(target, buffers, next_obs).gather(2, best).squeeze(2)
+            next_value = torch.where(terminal > 0, torch.full_like(next_value, cfg.terminal_value), next_value)
+            td_target = rewards + discount * next_value
+        values = q(params, buffers, obs).gather(2, actions.unsqueeze(2)).squeeze(2)
+        loss = F.smooth_l1_loss(values, td_target, reduction="none").mean(1).sum()
+        opt.zero_grad()
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(params.values(), cfg.max_grad_norm, foreach=True)  # (one norm for all)
+        opt.step()
+    return update
+
+
+def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dict[str, float]:
+    """Median seconds of one gradient step of three members: the ensemble's (batched products), the
+    ``torch.func`` way (:func:`vmap_update`) and three single learners' steps, measured alternately."""
+    cfg = task.dqn_config(config.profile("full"), ship)
+    torch.set_num_threads(cfg.torch_threads)
+    g = torch.Generator().manual_seed(0)
+    m, M = cfg.batch_size, len(REPLICATE_SEEDS)
+    stacked = (torch.rand(M, m, 4, generator=g), torch.randint(0, 3, (M, m), generator=g),
+               torch.rand(M, m, generator=g), torch.rand(M, m, 4, generator=g), torch.zeros(M, m),
+               torch.full((M, m), cfg.gamma))
+    nets = [dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH) for _ in range(M)]
+    q = ensemble.Ensemble(nets)
+    target, adam = q.views(q.flat.clone()), ensemble.StackedAdam(q.flat, cfg.learning_rate)
+    singles = [(net, copy.deepcopy(net), torch.optim.Adam(net.parameters(), lr=cfg.learning_rate, foreach=True))
+               for net in copy.deepcopy(nets)]
+    vmapped = vmap_update(copy.deepcopy(nets), cfg)
+    ways = {"ensemble (batched products)": lambda: ensemble.td_update(q, target, adam, stacked, list(range(M)), cfg),
+            "torch.func (stack_module_state + vmap)": lambda: vmapped(stacked),
+            "three single learners": lambda: [dqn.td_update(*s, tuple(x[i] for x in stacked), cfg)
+                                              for i, s in enumerate(singles)]}
+    times: dict[str, list[float]] = {k: [] for k in ways}
+    for r in range(rounds + 1):
+        for name, f in ways.items():
+            start = time.perf_counter()
+            for _ in range(n if r else 10):
+                f()
+            if r:  # the first round warms up
+                times[name].append((time.perf_counter() - start) / n)
+    return {k: statistics.median(v) for k, v in times.items()}
 
 
 def batched_rate(compiled: bool, steps: int, n_envs: int = 32) -> float:
@@ -105,6 +202,30 @@ def median_line(label: str, values: list[float], unit: str = "steps/s") -> float
     return m
 
 
+def replicates(ship: task.ShipTask) -> None:
+    """The three replicates as one ensemble against one by one (rates, curves, gradient steps)."""
+    cfg = task.dqn_config(config.profile("full"), ship)
+    per_step = 1.0 / (cfg.train_frequency * ship.decision_interval)  # gradient steps per simulator step
+    print("\n-- three replicates (seeds 0, 1, 2): one ensemble against one by one, alternately")
+    alone_rates, together_rates = [], []
+    for _ in range(REPEATS):
+        rate, alone = replicate_runs(BATCHED_STEPS, together=False)
+        alone_rates.append(rate)
+        rate, together = replicate_runs(BATCHED_STEPS, together=True)
+        together_rates.append(rate)
+    ra = median_line("three one by one, aggregate   ", alone_rates)
+    re = median_line("three as one ensemble, aggregate", together_rates)
+    print(f"ensemble / one by one: {re / ra:.2f}x; floor {FLOOR_REPLICATES:,} (three replicates): "
+          f"{'met' if re >= FLOOR_REPLICATES else 'NOT met'}")
+    curves_side_by_side(alone, together)
+    steps = update_comparison(ship)
+    single = steps["three single learners"]
+    for name, sec in steps.items():
+        print(f"  one gradient step of three members, {name}: {sec * 1e3:.2f} ms ({single / sec:.2f}x of three single)")
+    best = steps["ensemble (batched products)"] / len(REPLICATE_SEEDS)
+    print(f"the ensemble's learner alone bounds three replicates at {1.0 / (best * per_step):,.0f} steps/s in all")
+
+
 def main() -> None:
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}")
     ship = task.ShipTask()
@@ -136,6 +257,7 @@ def main() -> None:
           f"at {per_step:.2f} gradient steps per simulator step (one per {cfg.train_frequency} decisions of "
           f"{ship.decision_interval} s) training cannot pass {bound:,.0f} steps/s with this learner, "
           f"{1.0 / (u * per_step):,.0f} with an infinitely fast simulator")
+    replicates(ship)
     for name in ("full", "quick"):
         prof = config.profile(name)
         print(f"profile {name}: dqn_steps = {prof.dqn_steps:,} -> about {prof.dqn_steps / tc / 60:.1f} min "
@@ -143,4 +265,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["replicates"]:  # that section alone
+        replicates(task.ShipTask())
+    else:
+        main()

@@ -265,7 +265,8 @@ def test_each_ensemble_member_is_the_single_learner_bit_for_bit(n_step, explorat
         q = res.q_network.q_values(cells)
         assert (q.argmax(axis=1) == 2).all()
         np.testing.assert_allclose(q[:, 2], exact_corridor_q()[:-1, 2], atol=0.08)
-    assert not np.array_equal(dqn.to_arrays(together[0])["q/mlp.0.weight"], dqn.to_arrays(together[1])["q/mlp.0.weight"])
+    first = [dqn.to_arrays(r)["q/mlp.0.weight"] for r in together]
+    assert not np.array_equal(first[0], first[1])  # the members are not one network three times
 
 
 def test_an_ensemble_member_whose_buffer_fills_later_waits_as_it_would_alone():
@@ -282,26 +283,27 @@ def test_an_ensemble_member_whose_buffer_fills_later_waits_as_it_would_alone():
 def test_stacked_adam_and_clipping_are_torch_adam_on_each_member_bit_for_bit():
     from shipstudy.agents import ensemble
 
-    shapes, g = [(16, 4), (16,), (3, 16), (3,)], torch.Generator().manual_seed(0)
-    alone = [[torch.randn(s, generator=g).requires_grad_() for s in shapes] for _ in range(3)]
-    stacked = [torch.stack([alone[m][j].detach() for m in range(3)]).requires_grad_() for j in range(len(shapes))]
+    torch.manual_seed(0)
+    nets = [dqn.QNetwork(4, 3, (16, 8)) for _ in range(3)]
+    q = ensemble.Ensemble(nets)
+    alone = [list(n.parameters()) for n in nets]
     optimizers = [torch.optim.Adam(ps, lr=1e-2, foreach=True) for ps in alone]
-    adam = ensemble.StackedAdam(stacked, lr=1e-2)
+    adam, g = ensemble.StackedAdam(q.flat, lr=1e-2), torch.Generator().manual_seed(1)
     for it in range(60):
         members = [0, 1, 2] if it % 3 else [0, 2]  # member 1 skips every third step
-        for j, s in enumerate(shapes):
-            grads = torch.randn((3,) + s, generator=g) * 3
-            stacked[j].grad = grads.clone()
-            for m in members:
-                alone[m][j].grad = grads[m].clone()
+        grad = torch.randn(q.flat.shape, generator=g) * 3
+        grad[1] *= it % 3 > 0
         for m in members:
+            for p, v in zip(alone[m], q.views(grad)):
+                p.grad = v[m].clone()
             torch.nn.utils.clip_grad_norm_(alone[m], 1.0, foreach=True)
             optimizers[m].step()
-        ensemble.clip_grad_norms(stacked, members, 1.0)
-        adam.step(members)
+        ensemble.clip_grad_norms(q.views(grad), grad, members, 1.0)
+        adam.step(grad, members)
     for m in range(3):
-        for j in range(len(shapes)):
-            assert torch.equal(stacked[j][m], alone[m][j]), (m, j)
+        for p, v in zip(alone[m], q.views(q.flat)):
+            assert torch.equal(v[m], p.detach())
+        assert torch.equal(q.network(m)(torch.ones(2, 4)), nets[m](torch.ones(2, 4)))
     assert adam.steps.tolist() == [60, 40, 60]
 
 

@@ -581,3 +581,56 @@ def test_evaluate_command_prints_the_table_and_writes_json(tmp_path, capsys, mon
     assert res["seed"] == 3 and len(res["episodes"]) == 2 and res["aggregates"]["reached"]["k"] == 2
     assert res["episodes"][0]["min_dcpa_m"] is not None
     assert "NaN" not in out.read_text() and "Infinity" not in out.read_text()
+
+
+# --- a family sailed as one batch in the compiled world --------------------------------------------------------
+
+def untrained_agents() -> list:
+    """One agent of every kind that acts batched, with seeded untrained networks (their manoeuvres vary, so the
+    episodes end in every way), and a tabular one steering at the destination (it arrives)."""
+    import torch
+
+    from shipstudy import states
+    from shipstudy.agents import dqn, penttinen, policies, vecenv
+
+    torch.manual_seed(0)
+    q = dqn.QNetwork(4, 3, (32, 32), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    windows = states.decode_many(np.arange(states.N_STATES))
+    steer = np.where(windows[:, 1] > windows[:, 0] + 5, states.STARBOARD,
+                     np.where(windows[:, 1] < windows[:, 0] - 5, states.PORT, states.KEEP))
+    bc = dqn.QNetwork(4, 3, (8,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    out = [policies.QAgent(q, 5, "q"), policies.TabularAgent(steer, "steer", 3),
+           policies.BCAgent(bc, decision_interval=2)]
+    for rules in (penttinen.THESIS, penttinen.CPA):
+        net = dqn.QNetwork(rules.observation_size, len(penttinen.RUDDER_ACTIONS), (16,))
+        out.append(policies.PenttinenAgent(net, rules, f"penttinen-{rules.trigger}"))
+    return out
+
+
+@pytest.mark.parametrize("family, n, kinds", [("rotterdam", 6, None),
+                                              ("crossing-starboard", 3, ("steer", "penttinen-distance"))])
+def test_a_family_sailed_as_one_batch_gives_the_records_of_one_by_one(family, n, kinds):
+    from shipstudy.evaluation import batched
+
+    scenarios = [families.load(family).variant(i, 3) for i in range(n)]
+    endings = set()
+    for agent in untrained_agents():
+        if kinds is not None and agent.name not in kinds:
+            continue
+        assert batched.can_sail(agent, scenarios)
+        one_by_one = runner.evaluate(agent, family, n, 3, QUICK, progress=False, batched=False)
+        together = runner.evaluate(agent, family, n, 3, QUICK, progress=False, batched=True)
+        assert json.dumps(report.json_safe(together)) == json.dumps(report.json_safe(one_by_one)), agent.name
+        endings |= {tuple(r[k] for k in ("reached", "collided", "left_channel", "truncated"))
+                    for r in together["episodes"]}
+    assert len(endings) >= 2  # the episodes do not all end alike
+
+
+def test_the_expert_and_replayed_ships_sail_one_episode_at_a_time():
+    from shipstudy.agents import policies
+    from shipstudy.evaluation import batched
+
+    assert not batched.can_sail(policies.ExpertAgent(), [families.load("head-on").variant(0, 0)])
+    solent = families.load("solent-ais").variant(0, 0)
+    assert not batched.can_sail(untrained_agents()[0], [solent])
+    assert not batched.can_sail(KeepRudder(), [families.load("head-on").variant(0, 0)])  # no batched policy

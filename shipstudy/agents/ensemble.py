@@ -67,9 +67,11 @@ class StackedLinear(torch.autograd.Function):
 class Ensemble:
     """``M`` :class:`~shipstudy.agents.dqn.QNetwork` s of one shape as one network on stacked parameters.
 
-    ``params`` are the layers' weights and biases in the order of ``QNetwork.parameters()``, each
-    stacked over the members ``(M, ...)`` (leaves with gradients); :meth:`network` gives member
-    ``m`` back as a plain ``QNetwork`` (a copy).
+    Every member's parameters lie in one row of :attr:`flat` ``(M, P)``; :attr:`params` are the
+    layers' weights and biases as views of it, in the order of ``QNetwork.parameters()``, each
+    ``(M, ...)`` (leaves with gradients), and :attr:`grad` ``(M, P)`` gathers their gradients, so that
+    clipping and Adam are a few operations on whole rows. :meth:`network` gives member ``m`` back as a
+    plain ``QNetwork`` (a copy).
 
     Args:
         nets: the members' networks (their weights are copied in).
@@ -80,16 +82,32 @@ class Ensemble:
         if len(shapes) != 1:
             raise ValueError(f"the members' networks differ in shape: {sorted(shapes)}")
         self.template = copy.deepcopy(nets[0])
-        self.params = [torch.stack([p.detach() for p in ps]).requires_grad_()
-                       for ps in zip(*(n.parameters() for n in nets))]
+        self.shapes = [tuple(p.shape) for p in self.template.parameters()]
+        self.size = len(nets)
+        self.flat = torch.stack([torch.cat([p.detach().reshape(-1) for p in n.parameters()]) for n in nets])
+        self.params = [v.requires_grad_() for v in self.views(self.flat)]
+        self.grad = torch.zeros_like(self.flat)
         self.centre = torch.stack([n.centre for n in nets]).unsqueeze(1)
         self.half_range = torch.stack([n.half_range for n in nets]).unsqueeze(1)
-        self.size = len(nets)
+
+    def views(self, flat: torch.Tensor) -> list[torch.Tensor]:
+        """The parameters' views ``(M, ...)`` of a flat ``(M, P)`` tensor (:attr:`flat`, a copy, :attr:`grad`)."""
+        out, start = [], 0
+        for shape in self.shapes:
+            n = int(np.prod(shape))
+            out.append(flat[:, start:start + n].view((len(flat),) + shape))
+            start += n
+        return out
 
     def weights(self, members=None, grad: bool = False) -> list[torch.Tensor]:
         """The stacked parameters of ``members`` (None: all), with or without their gradients."""
-        ps = self.params if grad else [p.detach() for p in self.params]
+        ps = self.params if grad else self.views(self.flat)
         return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
+
+    def gather_grad(self) -> torch.Tensor:
+        """:attr:`grad` ``(M, P)`` filled with the parameters' gradients (zero where a member had none)."""
+        torch.cat([p.grad.reshape(self.size, -1) for p in self.params], dim=1, out=self.grad)
+        return self.grad
 
     def forward(self, obs: torch.Tensor, weights: list[torch.Tensor], members=None) -> torch.Tensor:
         """Q-values ``(k, n, n_actions)`` of observations ``(k, n, observation_size)`` of the ``k``
@@ -112,7 +130,7 @@ class Ensemble:
         """Member ``m`` as a :class:`~shipstudy.agents.dqn.QNetwork` of its own (copied weights)."""
         net = copy.deepcopy(self.template)
         with torch.no_grad():
-            for p, stacked in zip(net.parameters(), self.params):
+            for p, stacked in zip(net.parameters(), self.views(self.flat)):
                 p.copy_(stacked[m])
             net.centre.copy_(self.centre[m, 0])
             net.half_range.copy_(self.half_range[m, 0])
@@ -120,31 +138,30 @@ class Ensemble:
 
 
 class StackedAdam:
-    """Adam on stacked parameters, member by member: ``torch.optim.Adam(foreach=True)``'s operations
-    (torch 2.13, default settings), each member with its own step count.
+    """Adam on the rows of a flat ``(M, P)`` parameter tensor, member by member:
+    ``torch.optim.Adam(foreach=True)``'s operations (torch 2.13, default settings), elementwise, each
+    member with its own step count.
 
     A member that takes no step (not in ``members``) keeps its parameters and its moments as they
     are, as Adam leaves a parameter without a gradient. Tested bit for bit against
     ``torch.optim.Adam`` on each member's own parameters (``tests/test_dqn.py``).
     """
 
-    def __init__(self, params: list[torch.Tensor], lr: float, betas=(0.9, 0.999), eps: float = 1e-8):
-        self.params, self.lr, self.betas, self.eps = params, float(lr), betas, float(eps)
-        self.exp_avg = [torch.zeros_like(p) for p in params]
-        self.exp_avg_sq = [torch.zeros_like(p) for p in params]
-        self.steps = np.zeros(len(params[0]), np.int64)
+    def __init__(self, flat: torch.Tensor, lr: float, betas=(0.9, 0.999), eps: float = 1e-8):
+        self.flat, self.lr, self.betas, self.eps = flat, float(lr), betas, float(eps)
+        self.exp_avg = torch.zeros_like(flat)
+        self.exp_avg_sq = torch.zeros_like(flat)
+        self.steps = np.zeros(len(flat), np.int64)
 
     @torch.no_grad()
-    def step(self, members: list[int]) -> None:
-        """One Adam step of ``members``, from the gradients in ``param.grad``."""
+    def step(self, grad: torch.Tensor, members: list[int]) -> None:
+        """One Adam step of ``members`` from the gradients ``grad`` ``(M, P)``."""
         beta1, beta2 = self.betas
         self.steps[members] += 1
         for count in sorted(set(self.steps[members].tolist())):
             group = [m for m in members if self.steps[m] == count]
-            pick = (lambda ts: list(ts)) if len(group) == len(self.steps) else \
-                (lambda ts: [t[m] for t in ts for m in group])  # noqa: E731
-            params, grads = pick(self.params), pick(p.grad for p in self.params)
-            exp_avg, exp_avg_sq = pick(self.exp_avg), pick(self.exp_avg_sq)
+            pick = (lambda t: [t]) if len(group) == len(self.steps) else (lambda t: [t[m] for m in group])  # noqa: E731
+            params, grads, exp_avg, exp_avg_sq = pick(self.flat), pick(grad), pick(self.exp_avg), pick(self.exp_avg_sq)
             torch._foreach_lerp_(exp_avg, grads, 1 - beta1)
             torch._foreach_mul_(exp_avg_sq, beta2)
             torch._foreach_addcmul_(exp_avg_sq, grads, grads, 1 - beta2)
@@ -155,20 +172,17 @@ class StackedAdam:
             torch._foreach_addcdiv_(params, exp_avg, denom, step_size)
 
 
-def clip_grad_norms(params: list[torch.Tensor], members: list[int], max_norm: float) -> None:
-    """``torch.nn.utils.clip_grad_norm_`` of each member's gradients on its own (the stacked ``params``'
-    ``grad`` rows of ``members``): the norm of its gradients' norms, the same operations."""
-    grads = [p.grad[m] for m in members for p in params]
-    norms = torch._foreach_norm(grads, 2.0)
-    n = len(params)
-    totals = torch.stack([torch.linalg.vector_norm(torch.stack(norms[i * n:(i + 1) * n]), 2.0)
-                          for i in range(len(members))])
-    coef = torch.clamp(max_norm / (totals + 1e-6), max=1.0)
-    for p in params:
-        rows = p.grad if len(members) == len(p) else p.grad[members]
-        rows.mul_(coef.view((-1,) + (1,) * (p.dim() - 1)))
-        if len(members) != len(p):
-            p.grad[members] = rows
+def clip_grad_norms(grads: list[torch.Tensor], flat_grad: torch.Tensor, members: list[int], max_norm: float) -> None:
+    """``torch.nn.utils.clip_grad_norm_`` of each member's gradients on its own: the norm of the
+    norms of its gradients ``grads`` (views ``(M, ...)`` of ``flat_grad`` ``(M, P)``), the same operations,
+    and its row of ``flat_grad`` scaled by ``max_norm / (norm + 1e-6)`` where that is below 1."""
+    norms = torch.stack([torch.linalg.vector_norm(g, 2.0, dim=tuple(range(1, g.dim()))) for g in grads], dim=1)
+    coef = torch.clamp(max_norm / (torch.linalg.vector_norm(norms, 2.0, dim=1) + 1e-6), max=1.0)
+    if len(members) == len(flat_grad):
+        flat_grad.mul_(coef.unsqueeze(1))
+    else:
+        for m in members:
+            flat_grad[m].mul_(coef[m])
 
 
 def td_update(q: Ensemble, target: list[torch.Tensor], optimizer: StackedAdam, batch: tuple, members: list[int],
@@ -199,8 +213,9 @@ def td_update(q: Ensemble, target: list[torch.Tensor], optimizer: StackedAdam, b
     for p in q.params:
         p.grad = None
     losses.sum().backward()
-    clip_grad_norms(q.params, members, config.max_grad_norm)
-    optimizer.step(members)
+    grad = q.gather_grad()
+    clip_grad_norms(q.views(grad), grad, members, config.max_grad_norm)
+    optimizer.step(grad, members)
     return losses.detach(), values.detach()
 
 
@@ -288,9 +303,9 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
     torch.set_num_threads(cfg.torch_threads)
     members = [_Member(env, c, v) for env, c, v in zip(envs, configs, validates)]
     q = Ensemble([m.initial for m in members])
-    target = q.weights()
-    target = [t.clone() for t in target]
-    optimizer = StackedAdam(q.params, cfg.learning_rate)
+    target_flat = q.flat.clone()
+    target = q.views(target_flat)
+    optimizer = StackedAdam(q.flat, cfg.learning_rate)
     B, k = cfg.n_envs, getattr(envs[0], "steps_per_action", 1)
     n_iterations = math.ceil(cfg.total_steps / B)
     batch = _BatchBuffers(len(members), cfg.batch_size, envs[0].observation_size)
@@ -305,7 +320,7 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
         _learn(members, q, target, optimizer, batch, cfg, [m.updates_now(step) for m in members], value,
                (step + B) * k)
         if (step + B) // cfg.target_update_interval > step // cfg.target_update_interval:
-            target = [t.clone() for t in q.weights()]
+            target_flat.copy_(q.flat)
         if dqn.crossed(step, B, cfg.validation_interval) or it == n_iterations - 1:
             for i, m in enumerate(members):
                 if m.validate is not None:

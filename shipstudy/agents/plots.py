@@ -8,7 +8,9 @@ or a figure; no stage module imports it, so an edit here never makes a trained a
   training episodes binned by training step, and the figure of them;
 * :func:`play` / :func:`draw_episodes`: agents sailing one scenario, drawn side by side;
 * :func:`encounter_table`: every agent on the same fresh random encounters, played in the
-  gymnasium environment (:func:`shipstudy.sim.episode.run_episode`).
+  gymnasium environment (:func:`shipstudy.sim.episode.run_episode`);
+* :func:`replay_ratio_figure`: the DQN settings compared (:mod:`shipstudy.agents.replay_ratio`), success
+  against training time.
 """
 
 from __future__ import annotations
@@ -125,6 +127,28 @@ def learning_curves_figure(curves: dict[str, pd.DataFrame]):
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), dpi=100)
     plot_learning_curves(axes, curves)
+    fig.tight_layout()
+    return fig
+
+
+def replay_ratio_figure(curves: pd.DataFrame):
+    """Validation success against training time [s], one line per candidate setting
+    (:func:`shipstudy.agents.replay_ratio.compare`'s curves, the mean over seeds at each validation),
+    and against simulator steps: what a setting buys per second, and per step of experience."""
+    import matplotlib.pyplot as plt
+
+    fig, (ax_time, ax_step) = plt.subplots(1, 2, figsize=(11, 3.8), dpi=100)
+    rank = curves.groupby(["candidate", "replicate"], sort=False).cumcount()
+    mean = curves.assign(rank=rank).groupby(["candidate", "rank"], sort=False)[
+        ["training [s]", "step", "validation success"]].mean().reset_index()
+    for name, c in mean.groupby("candidate", sort=False):
+        line, = ax_time.plot(c["training [s]"], c["validation success"], marker="o", ms=3, label=name)
+        ax_step.plot(c["step"], c["validation success"], marker="o", ms=3, color=line.get_color(), label=name)
+    ax_time.set(xlabel="training time [s] (validation left out)", ylabel="validation success", ylim=(-0.02, 1.02),
+                title="success against wall time")
+    ax_step.set(xlabel="training steps (simulator seconds)", ylabel="validation success", ylim=(-0.02, 1.02),
+                title="success against experience")
+    ax_time.legend(fontsize=8)
     fig.tight_layout()
     return fig
 

@@ -25,7 +25,7 @@ import numpy as np
 from shipstudy import states
 from shipstudy.agents import bc, penttinen
 from shipstudy.agents.dqn import QNetwork
-from shipstudy.sim.episode import episode_rng
+from shipstudy.sim.episode import episode_rng, seeded_episode_rng
 
 
 class Agent:
@@ -45,6 +45,34 @@ class Agent:
     def act(self, observation: np.ndarray, env=None) -> int | float:
         """The action for an observation ``(4,)`` (``env``: the environment, for agents that look)."""
         raise NotImplementedError
+
+    def batched(self, seeds) -> "BatchPolicy | None":
+        """The agent at the helm of ``len(seeds)`` episodes at once (:class:`BatchPolicy`), as ``reset``
+        then ``act`` in each episode's environment (seeded by ``seeds``) would act; None when it acts
+        one episode at a time only."""
+        return None
+
+
+class BatchPolicy:
+    """An agent acting in ``B`` episodes that start together (:mod:`shipstudy.evaluation.batched`).
+
+    ``act(observations (B, 4), world) -> actions (B,)`` at every second, ``world`` the batch's
+    :class:`~shipstudy.sim.world.World`; each row is what the agent's ``act`` returns in that
+    episode, bit for bit (its networks run on one observation at a time, as there, since a batched
+    product rounds differently).
+    """
+
+    def __init__(self, agent: Agent, decide, every: int = 1):
+        self.agent, self.decide, self.every, self.t = agent, decide, int(every), 0
+
+    def act(self, observations: np.ndarray, world=None) -> np.ndarray:
+        """The actions ``(B,)`` of one second: ``decide(observations, world)`` every ``every`` seconds,
+        "keep" in between."""
+        decide = self.t % self.every == 0
+        self.t += 1
+        if decide:
+            return self.decide(np.asarray(observations), world)
+        return np.full(len(observations), states.KEEP)
 
 
 class Autopilot(Agent):
@@ -80,6 +108,10 @@ class QAgent(Agent):
         self.t += 1
         return int(self.q_network.greedy(np.asarray(observation)[None])[0]) if decide else states.KEEP
 
+    def batched(self, seeds) -> BatchPolicy:
+        greedy = lambda obs, world: np.array([self.q_network.greedy(o[None])[0] for o in obs])  # noqa: E731
+        return BatchPolicy(self, greedy, self.decision_interval)
+
 
 class TabularAgent(Agent):
     """A policy ``(N_STATES,)`` over the 1715 states, acting on the state the observation falls in,
@@ -96,6 +128,9 @@ class TabularAgent(Agent):
         decide = self.t % self.decision_interval == 0
         self.t += 1
         return int(self.policy[int(states.encode_observation(observation))]) if decide else states.KEEP
+
+    def batched(self, seeds) -> BatchPolicy:
+        return BatchPolicy(self, lambda obs, world: self.policy[states.encode_observation(obs)], self.decision_interval)
 
 
 class BCAgent(Agent):
@@ -146,8 +181,16 @@ class BCAgent(Agent):
         self.t += 1
         if not decide:
             return states.KEEP
+        return self._draw(observation, self.rng)
+
+    def _draw(self, observation, rng: np.random.Generator) -> int:
         p = self.probabilities(observation)
-        return int(p.argmax()) if self.greedy else int(self.rng.choice(len(p), p=p))
+        return int(p.argmax()) if self.greedy else int(rng.choice(len(p), p=p))
+
+    def batched(self, seeds) -> BatchPolicy:
+        rngs = [seeded_episode_rng(s) for s in seeds]  # each episode's stream, as reset would take it
+        draw = lambda obs, world: np.array([self._draw(o, r) for o, r in zip(obs, rngs)])  # noqa: E731
+        return BatchPolicy(self, draw, self.decision_interval)
 
 
 class PenttinenAgent(Agent):
@@ -178,6 +221,14 @@ class PenttinenAgent(Agent):
         action = (self.q_network.greedy(penttinen.observe(world, self.rules)) if control[0]
                   else np.zeros(1, int))
         return float(penttinen.choose_rudder(world, control, action)[0])
+
+    def batched(self, seeds) -> BatchPolicy:
+        def steer(obs, world):
+            control = penttinen.in_control(world, self.rules)
+            seen = penttinen.observe(world, self.rules)
+            action = np.array([self.q_network.greedy(seen[i:i + 1])[0] if c else 0 for i, c in enumerate(control)])
+            return penttinen.choose_rudder(world, control, action)
+        return BatchPolicy(self, steer)
 
 
 class ExpertAgent(Agent):

@@ -139,8 +139,18 @@ class ShipVecEnv:
         The generators are spawned from one :class:`numpy.random.SeedSequence` of ``seed``, so one
         seed gives the same scenarios in every environment, in order, on every run.
         """
+        self.rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(self.n_envs)]
+        return self.begin([self.sampler(rng) for rng in self.rngs])
+
+    def begin(self, scenarios: list[Scenario]) -> np.ndarray:
+        """Start environment ``i`` on ``scenarios[i]``, every one (``B`` scenarios); returns obs ``(B, 4)``.
+
+        :meth:`reset` does it with scenarios drawn by the sampler; the evaluation
+        (:mod:`shipstudy.evaluation.batched`) with a family's variants.
+        """
         B, n = self.n_envs, self.n_slots
-        self.rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(B)]
+        if len(scenarios) != B:
+            raise ValueError(f"{len(scenarios)} scenarios for {B} environments")
         self.world = W.make_world(np.zeros((B, 2)), 0.0, 0.0, np.zeros((B, 2)),
                                   others_pos=np.zeros((B, n, 2)), valid=np.zeros((B, n), bool))
         self.rudder_index = np.zeros(B, int)
@@ -150,8 +160,8 @@ class ShipVecEnv:
         self.channels: list[np.ndarray | None] = [None] * B
         self.channel_rows = C.Channels(B)
         self.scenarios: list[Scenario | None] = [None] * B
-        for i in range(B):
-            self.start(i, self.sampler(self.rngs[i]))
+        for i, sc in enumerate(scenarios):
+            self.start(i, sc)
         return self.observe()
 
     def start(self, i: int, sc: Scenario) -> None:

@@ -1,8 +1,9 @@
 """Agents sailed on the seeded variants of scenario families, and measured (thesis §5.3, §5.4).
 
 :func:`evaluate` sails one agent on variants ``0 .. n-1`` of one family
-(:mod:`shipstudy.evaluation.families`), each in a fresh environment seeded by :func:`env_seed`
-(:func:`shipstudy.sim.episode.run_episode`), and keeps every episode's record
+(:mod:`shipstudy.evaluation.families`), each as in a fresh environment seeded by :func:`env_seed`
+(:func:`shipstudy.sim.episode.run_episode`; all at once in the compiled world where the agent acts on a
+batch, :mod:`shipstudy.evaluation.batched`, with the same records), and keeps every episode's record
 (:func:`shipstudy.evaluation.metrics.episode_record`) with their aggregates
 (:func:`shipstudy.evaluation.stats.aggregate`). :func:`evaluate_all` does it for every agent and
 family, in worker processes if asked; the results do not depend on how many.
@@ -72,8 +73,23 @@ def completed_run(agents, family, seed: int, tries: int = 10) -> tuple[Episode, 
     return None
 
 
+def sail_all(agent, family, n: int, seed: int, batched: bool = True, progress: bool = False) -> list[Episode]:
+    """Variants ``0 .. n-1`` of ``family`` under ``seed``, sailed by ``agent``: as one batch in the
+    compiled world when the agent and the family allow it (:mod:`shipstudy.evaluation.batched`, the same
+    episodes bit for bit), else one by one (:func:`sail_variant`)."""
+    from shipstudy.evaluation import batched as batch
+
+    family = families.load(family)
+    scenarios = [family.variant(i, seed) for i in range(n)]
+    if batched and batch.can_sail(agent, scenarios):
+        return batch.sail(agent, scenarios, [env_seed(seed, i, family.name) for i in range(n)])
+    return [run_episode(agent, sc, env_seed(seed, i, family.name))
+            for i, sc in enumerate(tqdm(scenarios, desc=f"{agent.name} on {family.name}", disable=not progress,
+                                        leave=False))]
+
+
 def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = None,
-             prof: config.Profile | None = None, progress: bool = True) -> dict:
+             prof: config.Profile | None = None, progress: bool = True, batched: bool = True) -> dict:
     """Run ``agent`` on variants ``0 .. episodes-1`` of a family (or a scenario file) and measure them.
 
     Args:
@@ -83,6 +99,8 @@ def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = No
             ``episode_fraction``.
         seed: draws the variants and seeds the environment and the bootstrap; default the
             profile's seed.
+        batched: sail the episodes as one batch where the agent and family allow it (:func:`sail_all`;
+            the same records); False: one gymnasium episode at a time.
 
     Returns:
         ``{"agent", "family", "source", "seed", "vessels", "episodes": [record, ...],
@@ -96,9 +114,7 @@ def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = No
     if n < 1:
         raise InputError(f"--episodes must be at least 1, got {n}")
     seed = prof.seed if seed is None else int(seed)
-    records = []
-    for i in tqdm(range(n), desc=f"{agent.name} on {family.name}", disable=not progress, leave=False):
-        records.append(episode_record(sail_variant(agent, family, i, seed), i))
+    records = [episode_record(run, i) for i, run in enumerate(sail_all(agent, family, n, seed, batched, progress))]
     return {"agent": agent.name, "family": family.name, "source": family.source, "seed": seed,
             "vessels": len(family.base.vessels), "episodes": records,
             "aggregates": aggregate(records, seed)}

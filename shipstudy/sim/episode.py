@@ -135,6 +135,14 @@ def episode_rng(env) -> np.random.Generator:
     return env.unwrapped.np_random.spawn(1)[0]
 
 
+def seeded_episode_rng(seed: int) -> np.random.Generator:
+    """:func:`episode_rng` of an environment reset with ``seed`` (and no draw of its own since), without the
+    environment: the same stream, for an agent sailing a batch of episodes (:mod:`shipstudy.evaluation.batched`)."""
+    from gymnasium.utils import seeding
+
+    return seeding.np_random(seed)[0].spawn(1)[0]
+
+
 def step(env, agent, observation: np.ndarray):
     """One environment step by the agent: ``env.step(a)`` or ``env.unwrapped.step_rudder(deg)``.
 
