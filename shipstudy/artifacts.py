@@ -4,7 +4,11 @@ Every stage of the study has one contract, ``load_or_build(prof, **settings) -> 
 ``arrays`` a dict of numpy arrays, ``record`` a dict ``{"params": ..., "meta": ...}``. On disk an
 artifact is a ``.npz`` file of arrays beside a ``.json`` file holding the record. :func:`load_or_build`
 reuses an artifact only when its recorded parameters equal the ones asked for; otherwise it builds
-it again. (The study's bookkeeping, HOUSE_STYLE's "a stale one is detected"; no thesis section.)
+it again, or copies the same artifact made with the same parameters and code for another navigation
+of the profile (:func:`shipstudy.config.variant_paths`: the comparison of navigation modes builds
+its inputs again under each mode, and what does not depend on the mode, such as the transition
+counts, is then made once). (The study's bookkeeping, HOUSE_STYLE's "a stale one is detected"; no
+thesis section.)
 
 **The code is a parameter.** :func:`load_or_build` adds ``params["code"]``: the module that holds
 the stage's ``build`` callable and a fingerprint of its source (:func:`source_fingerprint`): that
@@ -40,6 +44,8 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 import numpy as np
+
+from shipstudy import config
 
 PACKAGE_NAME = "shipstudy"
 SOURCE_ROOT = Path(__file__).resolve().parent
@@ -191,6 +197,19 @@ def save(path: Path, arrays: dict[str, np.ndarray], params: dict, meta: dict | N
     os.replace(part, side)
 
 
+def copy(source: Path, path: Path) -> None:
+    """Copy the artifact at ``source`` (arrays and record) to ``path``, as safely as :func:`save` writes one."""
+    import shutil
+
+    path, side = Path(path), Path(path).with_suffix(".json")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    side.unlink(missing_ok=True)
+    for src, dst in ((Path(source), path), (Path(source).with_suffix(".json"), side)):
+        part = dst.with_name(dst.name + f".part-{os.getpid()}")
+        shutil.copyfile(src, part)
+        os.replace(part, dst)
+
+
 def read_params(path: Path) -> dict | None:
     """The record (``{"params": ..., "meta": ...}``) beside an artifact, or None if it has none."""
     side = Path(path).with_suffix(".json")
@@ -261,6 +280,12 @@ def load_or_build(
     params = {**params, "code": code_params(code or build.__module__, data)}
     why = _stale_reason(path, params)
     if why is None:
+        return load(path)
+    twin = next((t for t in config.variant_paths(path) if _stale_reason(t, params) is None), None)
+    if twin is not None:  # made already, with these parameters and this code, for another navigation
+        if verbose:
+            print(f"reusing {twin.parent.name}/{twin.name} for {path.parent.name}: the same parameters and code")
+        copy(twin, path)
         return load(path)
     if verbose:
         print(f"building {path.name}: artifact {why}")

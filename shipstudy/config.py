@@ -118,6 +118,10 @@ def profile(name: str | None = None) -> Profile:
         raise ValueError(f"unknown PROFILE {name!r}: choose one of {sorted(PROFILES)}") from None
 
 
+NAVIGATION_TAG = "-nav-"
+"""Joins a profile's name and a navigation in the name of its navigation variant (:func:`navigation_variant`)."""
+
+
 def navigation_variant(prof: Profile, navigation: str) -> Profile:
     """``prof`` under another ``navigation``: its own data folders (``NAME-nav-NAVIGATION``), the
     reward settings selected under ``prof`` (``reward_selection``); ``prof`` itself when it is
@@ -126,8 +130,22 @@ def navigation_variant(prof: Profile, navigation: str) -> Profile:
 
     if navigation == prof.navigation:
         return prof
-    return replace(prof, name=f"{prof.name}-nav-{navigation}", navigation=navigation,
+    return replace(prof, name=f"{prof.name}{NAVIGATION_TAG}{navigation}", navigation=navigation,
                    reward_selection=prof.reward_selection or prof.name)
+
+
+def variant_paths(path: Path) -> list[Path]:
+    """The same artifact file in the data folders of the other profiles of its navigation family (the
+    base profile's ``NAME`` and its variants' ``NAME-nav-*``, beside the folder of ``path``): where an
+    artifact whose inputs do not change with the navigation may already have been made
+    (:func:`shipstudy.artifacts.load_or_build` reuses one made with the same parameters and code)."""
+    path = Path(path)
+    folder = path.parent
+    base = folder.name.split(NAVIGATION_TAG)[0]
+    if not folder.parent.is_dir():
+        return []
+    return sorted(f / path.name for f in folder.parent.iterdir()
+                  if f != folder and f.is_dir() and (f.name == base or f.name.startswith(base + NAVIGATION_TAG)))
 
 
 def raw_dir(prof: Profile | None = None) -> Path:

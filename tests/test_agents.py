@@ -575,3 +575,18 @@ def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, mon
         assert record["meta"]["evaluation"] == alone[j][1]["meta"]["evaluation"]
         assert registry._label(j) in record["meta"]["ensemble"]
     assert registry.build_all(names, tiny, progress=False, replicates=True) == {}  # all up to date
+
+
+def test_ensemble_groups_put_the_ship_dqns_of_one_task_together():
+    params = {("irl-dqn", r): {"agent": "irl-dqn", "reward": r, "dqn": {"seed": r, "batch_size": 256}, "task": 1}
+              for r in range(3)}
+    params[("gt-dqn", 0)] = {"agent": "gt-dqn", "reward": 9, "dqn": {"seed": 0, "batch_size": 256}, "task": 1}
+    params[("other", 0)] = {"agent": "other", "reward": 9, "dqn": {"seed": 0, "batch_size": 128}, "task": 1}
+    jobs = [("penttinen", 0), *params, ("bc", 0)]
+    assert registry.ensemble_groups(jobs, params, 3) == [
+        [("irl-dqn", 0), ("irl-dqn", 1), ("irl-dqn", 2)], [("penttinen", 0)], [("gt-dqn", 0)], [("other", 0)],
+        [("bc", 0)]]
+    assert registry.ensemble_groups(jobs, params, 2) == [
+        [("irl-dqn", 0), ("irl-dqn", 1)], [("irl-dqn", 2), ("gt-dqn", 0)], [("penttinen", 0)], [("other", 0)],
+        [("bc", 0)]]
+    assert registry.ensemble_groups(jobs, params, 1) == [[j] for j in jobs]

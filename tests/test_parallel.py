@@ -174,3 +174,83 @@ def test_an_evaluation_made_once_in_a_process_is_taken_again_not_sailed_again(mo
     assert len(sailed) == 3 and other_seed[0]["seed"] == 6
     runner.evaluate_all(*args, progress=False, reuse=False)
     assert len(sailed) == 4
+
+
+# --- a real cluster: a scheduler and two workers, separate processes started by the `dask` command line -------
+
+
+@pytest.fixture
+def dask_cluster(tmp_path):
+    """``dask scheduler`` and two ``dask worker`` processes on localhost, as one would start them on a cluster's
+    machines; yields ``(scheduler address, the workers' data folder)``.
+
+    The workers find the data through ``SHIPSTUDY_DATA`` (a shared file system on a real cluster): a folder of
+    their own whose ``raw`` and ``interim`` folders are this checkout's (the school and the upstream artifacts,
+    made by the caller) and whose ``processed`` folder is new, so that what they make is theirs.
+    """
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from distributed import Client
+
+    data = tmp_path / "cluster-data"
+    (data / "processed").mkdir(parents=True)
+    for name in ("raw", "interim"):
+        (config.DATA / name).mkdir(parents=True, exist_ok=True)
+        (data / name).symlink_to(config.DATA / name)
+    env = {**os.environ, **parallel.THREAD_VARIABLES, "SHIPSTUDY_DATA": str(data)}
+    env.pop(parallel.SCHEDULER_VARIABLE, None)
+    dask, file, log = Path(sys.executable).with_name("dask"), tmp_path / "scheduler.json", open(tmp_path / "log", "w")
+    started = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                                 "--scheduler-file", file], env=env, stdout=log, stderr=subprocess.STDOUT)]
+    try:
+        for _ in range(300):
+            if file.exists() or started[0].poll() is not None:
+                break
+            time.sleep(0.1)
+        for i in range(2):
+            started.append(subprocess.Popen([dask, "worker", "--scheduler-file", file, "--nthreads", "1",
+                                             "--no-dashboard", "--memory-limit", "0", "--name", f"worker-{i}"],
+                                            env=env, stdout=log, stderr=subprocess.STDOUT))
+        with Client(scheduler_file=str(file), timeout=60) as client:
+            client.wait_for_workers(2, timeout=120)
+            address = client.scheduler.address
+        yield address, data
+    finally:
+        for process in reversed(started):  # the processes this fixture started, by their handles
+            process.terminate()
+        for process in reversed(started):
+            try:
+                process.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                process.kill()
+        log.close()
+
+
+def test_a_study_on_a_real_cluster_gives_the_bytes_of_the_run_in_this_process(monkeypatch, tmp_path, dask_cluster):
+    from shipstudy.irl import sweep
+
+    address, data = dask_cluster
+    rows = dict(list(sweep.candidates().items())[:2])  # a small sweep: two reward fits of the quick profile
+    evaluation = (["expert"], ["crossing-port", "overtaking"], 1, 3, QUICK)  # a small evaluation (nothing to train)
+    monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "here")
+    here = sweep.run(QUICK, rows, seeds=(0,), progress=False)
+    here_eval = runner.evaluate_all(*evaluation, progress=False, reuse=False)
+
+    monkeypatch.setattr(config, "PROCESSED", data / "processed")
+    monkeypatch.setenv(parallel.SCHEDULER_VARIABLE, address)
+    pids = parallel.map_tasks(lambda _: os.getpid(), range(8), workers=2, progress=False)
+    assert len(set(pids)) == 2 and os.getpid() not in pids  # the tasks run in the two worker processes
+    there = sweep.run(QUICK, rows, seeds=(0,), workers=2, progress=False)
+    there_eval = runner.evaluate_all(*evaluation, progress=False, workers=2, reuse=False)
+
+    timing = ["fit seconds"]
+    assert there[0].drop(columns=timing).to_json() == here[0].drop(columns=timing).to_json()
+    assert there[1].keys() == here[1].keys()
+    for key, reward in here[1].items():
+        assert np.asarray(there[1][key]).tobytes() == np.asarray(reward).tobytes(), key
+    assert json.dumps(report.json_safe(there_eval)) == json.dumps(report.json_safe(here_eval))
+    made = sorted(p.name for p in (data / "processed" / QUICK.name).glob("reward-*.npz"))
+    assert made == sorted(p.name for p in (tmp_path / "here" / QUICK.name).glob("reward-*.npz")) and len(made) == 2

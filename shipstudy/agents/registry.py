@@ -188,11 +188,18 @@ def _replicate_seed(name: str, prof: config.Profile, seed, replicate: int):
     return (task.training_seed(prof) if seed is None else int(seed)) + REPLICATE_SEED_STEP * int(replicate)
 
 
-def _ship_plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0) -> tuple[dict, np.ndarray]:
-    """``(params, reward table)`` of a ship DQN's artifact (:data:`SHIP_DQNS`)."""
-    reward_fn = {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
-                 "gt-dqn": ground_truth_reward}[name]
-    return _dqn_params(name, prof, steps, _replicate_seed(name, prof, seed, replicate), reward_fn)
+def _ship_reward(name: str, prof: config.Profile) -> tuple[np.ndarray, dict]:
+    """The reward a ship DQN (:data:`SHIP_DQNS`) is trained on, and its record."""
+    return {"irl-dqn": learned_reward, "irl-dqn-paper": paper_reward, "irl-dqn-thesis": thesis_reward,
+            "gt-dqn": ground_truth_reward}[name](prof)
+
+
+def _ship_plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0,
+               reward: tuple | None = None) -> tuple[dict, np.ndarray]:
+    """``(params, reward table)`` of a ship DQN's artifact (:data:`SHIP_DQNS`); ``reward``: its
+    :func:`_ship_reward`, when the caller has it already (the replicates of an agent share it)."""
+    reward = reward or _ship_reward(name, prof)
+    return _dqn_params(name, prof, steps, _replicate_seed(name, prof, seed, replicate), lambda prof: reward)
 
 
 def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0):
@@ -341,8 +348,9 @@ def ensemble_groups(jobs: list[tuple[str, int]], params: dict,
                     size: int = ENSEMBLE_SIZE) -> list[list[tuple[str, int]]]:
     """The ``(name, replicate)`` jobs as :func:`build_all`'s tasks: the ship DQNs (those in ``params``,
     ``{job: artifact parameters}``) that share a task, training situations and DQN settings (all but
-    the seed and the reward) in ensembles of at most ``size``, in the order given; every other job
-    alone. The artifacts do not depend on the grouping."""
+    the seed and the reward) in ensembles of at most ``size``, in the order given, first; every other
+    job alone (a ship DQN left without a partner too), in the order given. The artifacts do not
+    depend on the grouping."""
     def key(job):
         return repr({k: ({**v, "seed": None} if k == "dqn" else v) for k, v in params[job].items()
                      if k not in ("agent", "reward")})
@@ -352,8 +360,8 @@ def ensemble_groups(jobs: list[tuple[str, int]], params: dict,
         if job in params and size > 1:
             shared.setdefault(key(job), []).append(job)
     groups = [g[i:i + size] for g in shared.values() for i in range(0, len(g), size)]
-    grouped = {job for g in groups for job in g}
-    return groups + [[job] for job in jobs if job not in grouped]
+    grouped = {job for g in groups if len(g) > 1 for job in g}  # the ensembles first, then the others in order
+    return [g for g in groups if len(g) > 1] + [[job] for job in jobs if job not in grouped]
 
 
 def replicate_jobs(names, prof: config.Profile) -> list[tuple[str, int]]:
@@ -389,7 +397,9 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     for name in names:
         check_name(name)
     jobs = list(dict.fromkeys(replicate_jobs(names, prof) if replicates else [(n, 0) for n in names]))
-    plans = {j: _ship_plan(j[0], prof, replicate=j[1]) for j in jobs if j[0] in SHIP_DQNS}  # (builds the upstream)
+    # the ship DQNs' rewards once per agent (the replicates share one; a learned one is fitted and selected here)
+    rewards = {n: _ship_reward(n, prof) for n in dict.fromkeys(j[0] for j in jobs) if n in SHIP_DQNS}
+    plans = {j: _ship_plan(j[0], prof, replicate=j[1], reward=rewards[j[0]]) for j in jobs if j[0] in rewards}
     missing = [j for j in jobs if not (artifacts.is_fresh(artifact_path(j[0], prof, j[1]), plans[j][0])
                                        if j in plans else is_fresh(j[0], prof, j[1]))]
     missing.sort(key=lambda j: (LONGEST_FIRST.index(j[0]) if j[0] in LONGEST_FIRST else len(LONGEST_FIRST), j[1]))

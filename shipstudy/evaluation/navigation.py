@@ -9,6 +9,13 @@ students perceive the same as the agents, so the demonstrations, the learned rew
 DQN change with the mode), holding the reward's fit settings at those selected under the base
 profile, and the agents are sailed on the same variants of the same families.
 
+Nothing is computed twice: what does not change with the mode is made once, the fingerprints
+deciding (an artifact made for another mode with the same parameters and code is copied, not built
+again: :func:`shipstudy.artifacts.load_or_build`, :func:`shipstudy.config.variant_paths`; so the
+transition counts ``P``, sampled in open water, serve every mode), the reward selection is the base
+profile's, made once, and the base mode's evaluations are the ones the table of all agents reuses
+(:func:`shipstudy.evaluation.runner.evaluate_all`'s ``reuse``).
+
 One DQN training per mode (replicate 0; the base profile's replicates are in notebook 05). The
 results are those of :func:`shipstudy.evaluation.runner.evaluate_all`, each agent renamed
 ``AGENT · MODE`` (:func:`label`), so that every table of :mod:`shipstudy.evaluation.report` reads
