@@ -4,6 +4,7 @@ import json
 
 import gymnasium as gym
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 
@@ -590,3 +591,34 @@ def test_ensemble_groups_put_the_ship_dqns_of_one_task_together():
         [("irl-dqn", 0), ("irl-dqn", 1)], [("irl-dqn", 2), ("gt-dqn", 0)], [("penttinen", 0)], [("other", 0)],
         [("bc", 0)]]
     assert registry.ensemble_groups(jobs, params, 1) == [[j] for j in jobs]
+
+
+def test_the_replay_ratio_comparison_trains_the_irl_dqn_and_its_default_is_the_studys_training(tiny):
+    from shipstudy.agents import replay_ratio
+
+    candidates = {"default": {}, "1 step / 4 decisions": {"train_frequency": 4}}
+    runs, curves = replay_ratio.compare(tiny, replicates=1, candidates=candidates, episodes=4, progress=False)
+    assert runs["candidate"].tolist() == list(candidates) and runs["train_frequency"].tolist() == [2, 4]
+    np.testing.assert_allclose(runs["gradient steps per simulator step"], [0.1, 0.05])
+    arrays, _ = registry.load_or_build(tiny, "irl-dqn", progress=False)  # the study's training at this budget
+    default = curves[curves["candidate"] == "default"]
+    np.testing.assert_array_equal(default["step"], arrays["validation/step"])
+    np.testing.assert_array_equal(default["validation success"], arrays["validation/score"])
+    assert (np.diff(default["training [s]"]) > 0).all() and (runs["training [s]"] > 0).all()
+    table = replay_ratio.summary(runs)
+    assert set(table["chosen"]) == {True, False}
+    chosen = table.index[table["chosen"]][0]
+    assert replay_ratio.reading(runs).startswith(f"Chosen: **{chosen}**")
+    assert f"{table.loc[chosen, 'held-out success']:.3f}" in replay_ratio.reading(runs)
+
+
+def test_the_replay_ratio_choice_is_the_fastest_within_one_standard_error_of_the_best():
+    from shipstudy.agents import replay_ratio
+
+    def runs(success, seconds):
+        return pd.DataFrame([{"candidate": c, "held-out success": s, "training [s]": t, "episodes": 100}
+                             for c, ss, t in zip("abc", success, seconds) for s in ss])
+
+    # best a: 0.8 over 200 episodes, standard error 0.028; b (0.78) is within it and faster, c is not
+    assert replay_ratio.select(runs([(0.8, 0.8), (0.76, 0.8), (0.7, 0.72)], (100, 50, 10))) == "b"
+    assert replay_ratio.select(runs([(0.8, 0.8), (0.7, 0.74), (0.7, 0.72)], (100, 50, 10))) == "a"

@@ -150,3 +150,22 @@ def select(runs: pd.DataFrame) -> str:
     p = success[best]
     error = np.sqrt(max(p * (1.0 - p), 1e-12) / n[best])
     return str(seconds[success >= p - error].idxmin())
+
+
+def reading(runs: pd.DataFrame) -> str:
+    """A few sentences on :func:`compare`'s runs, written from them: which setting :func:`select` takes,
+    its held-out success and training time against the default's."""
+    table = summary(runs)
+    chosen = table.index[table["chosen"]][0]
+    c = table.loc[chosen]
+    text = (f"Chosen: **{chosen}** ({c['gradient steps per simulator step']:.3g} gradient steps per simulator "
+            f"second, batch {c['batch_size']}, layers {c['hidden']}): held-out success {c['held-out success']:.3f} "
+            f"(sd {c['held-out success (sd)']:.3f} over {runs['replicate'].nunique()} seeds, "
+            f"{int(c['held-out episodes'])} situations), training {c['training [s]']:.0f} s.")
+    if "default" in table.index and chosen != "default":
+        d = table.loc["default"]
+        text += (f" The default: {d['held-out success']:.3f} (sd {d['held-out success (sd)']:.3f}) in "
+                 f"{d['training [s]']:.0f} s, {d['training [s]'] / c['training [s]']:.1f} times as long.")
+    elif chosen == "default":
+        text += " No other setting is as good within one standard error and faster."
+    return text
