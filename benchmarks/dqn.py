@@ -133,11 +133,11 @@ def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dic
                torch.full((M, m), cfg.gamma))
     nets = [dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH) for _ in range(M)]
     q = ensemble.Ensemble(nets)
-    target, adam = q.views(q.flat.clone()), ensemble.StackedAdam(q.flat, cfg.learning_rate)
+    adam = ensemble.StackedAdam(q.flat, cfg.learning_rate)
     singles = [(net, copy.deepcopy(net), torch.optim.Adam(net.parameters(), lr=cfg.learning_rate, foreach=True))
                for net in copy.deepcopy(nets)]
     vmapped = vmap_update(copy.deepcopy(nets), cfg)
-    ways = {"ensemble (batched products)": lambda: ensemble.td_update(q, target, adam, stacked, list(range(M)), cfg),
+    ways = {"ensemble (batched products)": lambda: ensemble.td_update(q, adam, stacked, list(range(M)), cfg),
             "torch.func (stack_module_state + vmap)": lambda: vmapped(stacked),
             "three single learners": lambda: [dqn.td_update(*s, tuple(x[i] for x in stacked), cfg)
                                               for i, s in enumerate(singles)]}

@@ -64,6 +64,19 @@ class StackedLinear(torch.autograd.Function):
         return grad_x, torch.bmm(grad.transpose(1, 2), x), grad.sum(1)
 
 
+def _mlp(h: torch.Tensor, weights: list[torch.Tensor]) -> torch.Tensor:
+    """The stacked networks' layers on scaled inputs ``h`` ``(k, n, in)``: ReLU between the linear layers
+    (:class:`StackedLinear` where gradients are wanted, the bare batched product elsewhere)."""
+    grad = torch.is_grad_enabled() and weights[0].requires_grad
+    last = len(weights) // 2 - 1
+    for j in range(last + 1):
+        w, b = weights[2 * j], weights[2 * j + 1]
+        h = StackedLinear.apply(h, w, b) if grad else torch.baddbmm(b.unsqueeze(1), h, w.transpose(1, 2))
+        if j < last:
+            h = torch.relu(h) if grad else h.relu_()
+    return h
+
+
 class Ensemble:
     """``M`` :class:`~shipstudy.agents.dqn.QNetwork` s of one shape as one network on stacked parameters.
 
@@ -89,6 +102,20 @@ class Ensemble:
         self.grad = torch.zeros_like(self.flat)
         self.centre = torch.stack([n.centre for n in nets]).unsqueeze(1)
         self.half_range = torch.stack([n.half_range for n in nets]).unsqueeze(1)
+        self.pair = torch.cat([self.flat, self.flat])
+        """The target networks' parameters (rows ``0 .. M-1``, :meth:`update_target`) above a copy of
+        :attr:`flat` (rows ``M .. 2M-1``): the two networks a TD target needs, evaluated as one."""
+        self.pair_centre = torch.cat([self.centre, self.centre])
+        self.pair_half_range = torch.cat([self.half_range, self.half_range])
+
+    def update_target(self) -> None:
+        """Copy every member's network into its target network."""
+        self.pair[:self.size].copy_(self.flat)
+
+    def target_weights(self, members=None) -> list[torch.Tensor]:
+        """The target networks' stacked parameters of ``members`` (None: all)."""
+        ps = self.views(self.pair[:self.size])
+        return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
 
     def views(self, flat: torch.Tensor) -> list[torch.Tensor]:
         """The parameters' views ``(M, ...)`` of a flat ``(M, P)`` tensor (:attr:`flat`, a copy, :attr:`grad`)."""
@@ -113,13 +140,16 @@ class Ensemble:
         """Q-values ``(k, n, n_actions)`` of observations ``(k, n, observation_size)`` of the ``k``
         ``members`` (None: all), under ``weights`` (:meth:`weights`, or a target's)."""
         index = slice(None) if members is None or len(members) == self.size else list(members)
-        h = (obs - self.centre[index]) / self.half_range[index]
-        last = len(weights) // 2 - 1
-        for j in range(last + 1):
-            h = StackedLinear.apply(h, weights[2 * j], weights[2 * j + 1])
-            if j < last:
-                h = torch.relu(h)
-        return h
+        return _mlp((obs - self.centre[index]) / self.half_range[index], weights)
+
+    @torch.no_grad()
+    def target_and_online(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Q-values ``(M, n, n_actions)`` of every member's target network and of the member itself, of
+        observations ``(M, n, observation_size)``: one forward pass over :attr:`pair`."""
+        self.pair[self.size:].copy_(self.flat)
+        both = torch.cat([obs, obs])
+        out = _mlp((both - self.pair_centre) / self.pair_half_range, self.views(self.pair))
+        return out[:self.size], out[self.size:]
 
     @torch.no_grad()
     def q_values(self, obs: np.ndarray) -> np.ndarray:
@@ -185,13 +215,12 @@ def clip_grad_norms(grads: list[torch.Tensor], flat_grad: torch.Tensor, members:
             flat_grad[m].mul_(coef[m])
 
 
-def td_update(q: Ensemble, target: list[torch.Tensor], optimizer: StackedAdam, batch: tuple, members: list[int],
+def td_update(q: Ensemble, optimizer: StackedAdam, batch: tuple, members: list[int],
               config: dqn.DQNConfig) -> tuple[torch.Tensor, torch.Tensor]:
     """One gradient step of ``members``, each as :func:`shipstudy.agents.dqn.td_update` does for one.
 
     Args:
-        q: the ensemble.
-        target: the target networks' stacked parameters (:meth:`Ensemble.weights` of a copy).
+        q: the ensemble (its target networks included).
         batch: ``(obs, actions, rewards, next_obs, terminal, discount)``, each stacked ``(k, batch, ...)``
             over the ``k`` members.
 
@@ -200,9 +229,13 @@ def td_update(q: Ensemble, target: list[torch.Tensor], optimizer: StackedAdam, b
     """
     obs, actions, rewards, next_obs, terminal, discount = batch
     with torch.no_grad():
-        next_q = q.forward(next_obs, target if len(members) == q.size else [t[members] for t in target], members)
+        if len(members) == q.size:
+            next_q, online = q.target_and_online(next_obs)
+        else:
+            next_q = q.forward(next_obs, q.target_weights(members), members)
+            online = q.forward(next_obs, q.weights(members), members)
         if config.double_q:
-            best = q.forward(next_obs, q.weights(members), members).argmax(dim=2, keepdim=True)
+            best = online.argmax(dim=2, keepdim=True)
             next_value = next_q.gather(2, best).squeeze(2)
         else:
             next_value = next_q.max(dim=2).values
@@ -303,8 +336,6 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
     torch.set_num_threads(cfg.torch_threads)
     members = [_Member(env, c, v) for env, c, v in zip(envs, configs, validates)]
     q = Ensemble([m.initial for m in members])
-    target_flat = q.flat.clone()
-    target = q.views(target_flat)
     optimizer = StackedAdam(q.flat, cfg.learning_rate)
     B, k = cfg.n_envs, getattr(envs[0], "steps_per_action", 1)
     n_iterations = math.ceil(cfg.total_steps / B)
@@ -317,10 +348,9 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
         value = dqn.exploration_value(cfg, step)
         for m, qv in zip(members, q.q_values(np.stack([m.obs for m in members]))):
             m.act_and_store(qv, value, step, k)
-        _learn(members, q, target, optimizer, batch, cfg, [m.updates_now(step) for m in members], value,
-               (step + B) * k)
+        _learn(members, q, optimizer, batch, cfg, [m.updates_now(step) for m in members], value, (step + B) * k)
         if (step + B) // cfg.target_update_interval > step // cfg.target_update_interval:
-            target_flat.copy_(q.flat)
+            q.update_target()
         if dqn.crossed(step, B, cfg.validation_interval) or it == n_iterations - 1:
             for i, m in enumerate(members):
                 if m.validate is not None:
@@ -354,12 +384,12 @@ class _BatchBuffers:
         return tuple(t if n == len(t) else t[:n] for t in self.tensors)
 
 
-def _learn(members: list[_Member], q: Ensemble, target, optimizer: StackedAdam, batch: _BatchBuffers,
+def _learn(members: list[_Member], q: Ensemble, optimizer: StackedAdam, batch: _BatchBuffers,
            cfg: dqn.DQNConfig, counts: list[int], value: float, step: int) -> None:
     """The gradient steps of one iteration: ``counts[m]`` for member ``m``, taken together while several are due."""
     for u in range(max(counts)):
         active = [i for i, c in enumerate(counts) if c > u]
-        losses, values = td_update(q, target, optimizer, batch.fill(members, active, cfg.batch_size), active, cfg)
+        losses, values = td_update(q, optimizer, batch.fill(members, active, cfg.batch_size), active, cfg)
         for row, i in enumerate(active):
             m = members[i]
             if m.n_updates % 50 == 0:
