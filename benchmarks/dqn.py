@@ -66,15 +66,15 @@ def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> 
     return cfg.total_steps * ship.decision_interval / (time.perf_counter() - start)
 
 
-def replicate_runs(steps: int, together: bool) -> tuple[float, list[dqn.TrainResult]]:
+def replicate_runs(steps: int, together: bool, **overrides) -> tuple[float, list[dqn.TrainResult]]:
     """Aggregate simulator steps per second of three replicates (:data:`REPLICATE_SEEDS`), trained as one
-    ensemble (``together``) or one after the other, and their results."""
+    ensemble (``together``) or one after the other, and their results (``overrides``: of the DQN settings)."""
     ship = task.ShipTask()
     table = groundtruth.reward_vector()
     envs = [task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
             for _ in REPLICATE_SEEDS]
     prof = config.Profile(name="bench", dqn_steps=steps)
-    configs = [task.dqn_config(prof, ship, seed=s, learning_starts=0) for s in REPLICATE_SEEDS]
+    configs = [task.dqn_config(prof, ship, seed=s, learning_starts=0, **overrides) for s in REPLICATE_SEEDS]
     start = time.perf_counter()
     if together:
         results = ensemble.train(envs, configs, progress=False)
@@ -224,6 +224,13 @@ def replicates(ship: task.ShipTask) -> None:
         print(f"  one gradient step of three members, {name}: {sec * 1e3:.2f} ms ({single / sec:.2f}x of three single)")
     best = steps["ensemble (batched products)"] / len(REPLICATE_SEEDS)
     print(f"the ensemble's learner alone bounds three replicates at {1.0 / (best * per_step):,.0f} steps/s in all")
+    print("at half the gradient steps (one per 4 decisions, agents/replay_ratio.py's candidate), alternately:")
+    halves = [(replicate_runs(BATCHED_STEPS, False, train_frequency=4)[0],
+               replicate_runs(BATCHED_STEPS, True, train_frequency=4)[0]) for _ in range(REPEATS)]
+    ha = median_line("  three one by one, aggregate   ", [a for a, _ in halves])
+    he = median_line("  three as one ensemble, aggregate", [b for _, b in halves])
+    print(f"  ensemble / one by one: {he / ha:.2f}x; floor {FLOOR_REPLICATES:,}: "
+          f"{'met' if he >= FLOOR_REPLICATES else 'NOT met'}")
 
 
 def main() -> None:

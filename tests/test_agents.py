@@ -605,6 +605,8 @@ def test_the_replay_ratio_comparison_trains_the_irl_dqn_and_its_default_is_the_s
     np.testing.assert_array_equal(default["step"], arrays["validation/step"])
     np.testing.assert_array_equal(default["validation success"], arrays["validation/score"])
     assert (np.diff(default["training [s]"]) > 0).all() and (runs["training [s]"] > 0).all()
+    assert (runs["training CPU [s]"] > 0).all() and runs["gradient steps"].tolist() == [
+        tiny.dqn_steps // 10, tiny.dqn_steps // 20]
     table = replay_ratio.summary(runs)
     assert set(table["chosen"]) == {True, False}
     chosen = table.index[table["chosen"]][0]
@@ -616,7 +618,7 @@ def test_the_replay_ratio_choice_is_the_fastest_within_one_standard_error_of_the
     from shipstudy.agents import replay_ratio
 
     def runs(success, seconds):
-        return pd.DataFrame([{"candidate": c, "held-out success": s, "training [s]": t, "episodes": 100}
+        return pd.DataFrame([{"candidate": c, "held-out success": s, "training CPU [s]": t, "episodes": 100}
                              for c, ss, t in zip("abc", success, seconds) for s in ss])
 
     # best a: 0.8 over 200 episodes, standard error 0.028; b (0.78) is within it and faster, c is not

@@ -15,7 +15,7 @@ held-out situations drawn like the training ones from :data:`SELECTION_SEED`, ap
 training, validation and reported (``EVAL_SEED``) episodes. The hidden intent
 (:mod:`shipstudy.school.groundtruth`) is never read: the reward is the learned one and the score is
 the share of episodes that arrive without collision or leaving the channel. :func:`select` takes the
-fastest candidate whose held-out success is within one standard error of the best.
+fastest candidate (by CPU time) whose held-out success is within one standard error of the best.
 """
 
 from __future__ import annotations
@@ -46,18 +46,21 @@ other generators than training, validation and the reported encounters)."""
 
 @dataclass
 class _Clock:
-    """A ``validate`` function that also records, at each call, the training time so far (validation left out)."""
+    """A ``validate`` function that also records, at each call, the training time so far, wall-clock and
+    this process's CPU time (validation left out of both)."""
 
     validate: object
-    start: float = field(default_factory=time.perf_counter)
-    validating: float = 0.0
+    start: tuple = field(default_factory=lambda: (time.perf_counter(), time.process_time()))
+    validating: tuple = (0.0, 0.0)
     rows: list = field(default_factory=list)
 
     def __call__(self, net) -> float:
-        now = time.perf_counter()
+        now = (time.perf_counter(), time.process_time())
         score = self.validate(net)
-        self.rows.append((now - self.start - self.validating, score))
-        self.validating += time.perf_counter() - now
+        spent = [a - b - c for a, b, c in zip(now, self.start, self.validating)]
+        self.rows.append((*spent, score))
+        self.validating = tuple(v + t - n for v, t, n in zip(self.validating, (time.perf_counter(),
+                                                                                time.process_time()), now))
         return score
 
 
@@ -87,11 +90,13 @@ def _train(job: tuple) -> dict:
     updates_per_second = 1.0 / (cfg.train_frequency * ship.decision_interval)
     return {"candidate": name, "replicate": replicate, "seed": seed, "train_frequency": cfg.train_frequency,
             "batch_size": cfg.batch_size, "hidden": "x".join(map(str, cfg.hidden)),
-            "gradient steps per simulator step": updates_per_second, "training [s]": clock.rows[-1][0],
+            "gradient steps per simulator step": updates_per_second,
+            "gradient steps": cfg.total_steps // cfg.train_frequency,  # the budget's (learning starts a little later)
+            "training [s]": clock.rows[-1][0], "training CPU [s]": clock.rows[-1][1],
             "validation success (kept)": float(np.max(result.validation["score"])),
             "held-out success": float(completed.mean()), "held-out collision": float(held["collided"].mean()),
             "held-out left channel": float(held["left_channel"].mean()), "episodes": int(episodes),
-            "curve": [(s, t, v) for s, (t, v) in zip(result.validation["step"], clock.rows)]}
+            "curve": [(s, *row) for s, row in zip(result.validation["step"], clock.rows)]}
 
 
 def compare(prof: config.Profile | None = None, steps: int | None = None, replicates: int = 2,
@@ -108,10 +113,11 @@ def compare(prof: config.Profile | None = None, steps: int | None = None, replic
         workers: trainings at once (:func:`shipstudy.parallel.map_tasks`); each is timed in its own process.
 
     Returns:
-        ``(runs, curves)``: one row per (candidate, replicate) with its settings, training time
-        (validation left out), best validation success and held-out success, collision and channel
-        exit rates; and the validation curves, one row per (candidate, replicate, validation) with
-        ``step`` [simulator seconds], ``training [s]`` and ``validation success``.
+        ``(runs, curves)``: one row per (candidate, replicate) with its settings, gradient steps,
+        training time, wall-clock and CPU (validation left out), best validation success and
+        held-out success, collision and channel exit rates; and the validation curves, one row per
+        (candidate, replicate, validation) with ``step`` [simulator seconds], ``training [s]``,
+        ``training CPU [s]`` and ``validation success``.
     """
     from shipstudy import parallel
 
@@ -123,16 +129,17 @@ def compare(prof: config.Profile | None = None, steps: int | None = None, replic
             for name, overrides in (candidates or CANDIDATES).items() for r in range(replicates)]
     out = parallel.map_tasks(_train, jobs, workers, desc="replay-ratio runs", progress=progress,
                              label=lambda job: f"{job[0]} (replicate {job[2]})")
-    curves = pd.DataFrame([{"candidate": o["candidate"], "replicate": o["replicate"], "step": s, "training [s]": t,
-                            "validation success": v} for o in out for s, t, v in o["curve"]])
+    curves = pd.DataFrame([{"candidate": o["candidate"], "replicate": o["replicate"], "step": s,
+                            "training [s]": t, "training CPU [s]": cpu, "validation success": v}
+                           for o in out for s, t, cpu, v in o["curve"]])
     return pd.DataFrame([{k: v for k, v in o.items() if k != "curve"} for o in out]), curves
 
 
 def summary(runs: pd.DataFrame) -> pd.DataFrame:
     """Mean (and spread over seeds) per candidate of :func:`compare`'s runs, the :func:`select`-ed one marked."""
-    settings = ["train_frequency", "batch_size", "hidden", "gradient steps per simulator step"]
-    rates = ["training [s]", "validation success (kept)", "held-out success", "held-out collision",
-             "held-out left channel"]
+    settings = ["train_frequency", "batch_size", "hidden", "gradient steps per simulator step", "gradient steps"]
+    rates = ["training [s]", "training CPU [s]", "validation success (kept)", "held-out success",
+             "held-out collision", "held-out left channel"]
     g = runs.groupby("candidate", sort=False)
     out = g[settings].first().join(g[rates].mean())
     out["held-out success (sd)"] = g["held-out success"].std(ddof=0)
@@ -142,10 +149,11 @@ def summary(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def select(runs: pd.DataFrame) -> str:
-    """The fastest candidate whose mean held-out success is within one standard error of the best's
-    (the binomial error over all the best candidate's held-out episodes, seeds pooled)."""
+    """The fastest candidate (by training CPU time, which another job on the machine does not stretch as
+    it stretches the wall-clock time) whose mean held-out success is within one standard error of the
+    best's (the binomial error over all the best candidate's held-out episodes, seeds pooled)."""
     g = runs.groupby("candidate", sort=False)
-    success, seconds, n = g["held-out success"].mean(), g["training [s]"].mean(), g["episodes"].sum()
+    success, seconds, n = g["held-out success"].mean(), g["training CPU [s]"].mean(), g["episodes"].sum()
     best = success.idxmax()
     p = success[best]
     error = np.sqrt(max(p * (1.0 - p), 1e-12) / n[best])
@@ -161,11 +169,13 @@ def reading(runs: pd.DataFrame) -> str:
     text = (f"Chosen: **{chosen}** ({c['gradient steps per simulator step']:.3g} gradient steps per simulator "
             f"second, batch {c['batch_size']}, layers {c['hidden']}): held-out success {c['held-out success']:.3f} "
             f"(sd {c['held-out success (sd)']:.3f} over {runs['replicate'].nunique()} seeds, "
-            f"{int(c['held-out episodes'])} situations), training {c['training [s]']:.0f} s.")
+            f"{int(c['held-out episodes'])} situations), {int(c['gradient steps']):,} gradient steps, training "
+            f"{c['training CPU [s]']:.0f} s of CPU.")
     if "default" in table.index and chosen != "default":
         d = table.loc["default"]
-        text += (f" The default: {d['held-out success']:.3f} (sd {d['held-out success (sd)']:.3f}) in "
-                 f"{d['training [s]']:.0f} s, {d['training [s]'] / c['training [s]']:.1f} times as long.")
+        text += (f" The default: {d['held-out success']:.3f} (sd {d['held-out success (sd)']:.3f}), "
+                 f"{int(d['gradient steps']):,} gradient steps, {d['training CPU [s]']:.0f} s of CPU, "
+                 f"{d['training CPU [s]'] / c['training CPU [s]']:.1f} times as long.")
     elif chosen == "default":
         text += " No other setting is as good within one standard error and faster."
     return text
