@@ -5,26 +5,28 @@ A ship DQN's training is bound by its learner, not by the simulator (one gradien
 task, differ only in their seed and their reward: :func:`train` runs ``M`` such trainings side by
 side, each with its own environment, replay buffer, exploration stream, target network, Adam state
 and validation, and does the matrix products of their ``M`` networks as one batched product
-(``torch.baddbmm`` over weights stacked member by member, :class:`Stacked`), so that one product
-serves ``M`` learners and the per-operation overhead of a small network is paid once.
+(``torch.baddbmm`` / ``torch.bmm`` over weights stacked member by member, :class:`Ensemble`), so
+that one product serves ``M`` learners and the per-operation overhead of a small network is paid
+once; the TD target's two networks (target and online) run as one pass of ``2M``.
 
 **The same numbers as one learner, bit for bit.** Member ``m`` is :func:`shipstudy.agents.dqn.train`
 with ``configs[m]`` on ``envs[m]``: its network is made after ``torch.manual_seed(seed)`` as there,
 its generator draws the exploration and the minibatches in the same order, and every operation
-gives the single learner's bits: the stacked products and their gradients are the per-member ones
-(the weight gradient is written ``grad^T x``, as autograd writes it for ``nn.Linear``, in
-:class:`StackedLinear`); ReLU, the observation scaling, the gather, the Huber loss (one call per
-member), the clipping (``clip_grad_norm_`` per member) and Adam (one optimizer over every member's
-parameters, an elementwise update) are the same operations on the same values.
-``tests/test_dqn.py`` checks a member's weights, curves and losses against the single learner.
-Which way the product is batched was measured on the study's machine (``benchmarks/dqn.py``):
-``torch.func.vmap`` of ``functional_call`` over ``stack_module_state`` gives the same products but
-costs more per step than these explicit batched products.
+gives the single learner's bits: a batched product's slices are the per-member products, and the
+gradients are written out as autograd computes them (:func:`huber_gradients`: the weight gradient
+``grad^T x`` as for ``nn.Linear``, ReLU's ``threshold_backward``, the Huber loss's own backward, one
+call per member); the clipping (each member's norm of its gradients' norms) and Adam
+(:class:`StackedAdam`, torch's operations elementwise on whole rows) are the same operations on the
+same values. ``tests/test_dqn.py`` checks every member's weights, curves and losses against the
+single learner, and Adam and the clipping against torch's. Which way the product is batched was
+measured on the study's machine (``benchmarks/dqn.py``): ``torch.func.vmap`` of
+``functional_call`` over ``stack_module_state`` costs more per step than these explicit batched
+products.
 
 The members must share everything but the seed (the configurations equal but for it; the
 environments of one batch size, observation and action count): they then take their gradient
 steps together. A member whose replay buffer is not yet full enough when the others' are waits
-(its parameters get no gradient, and Adam leaves a parameter without one as it is), as it would alone.
+(it takes no step, and its parameters and Adam moments stay as they are), as it would alone.
 """
 
 from __future__ import annotations
@@ -47,44 +49,24 @@ from shipstudy.agents.replay import NStepCollector, ReplayBuffer
 # ---------------------------------------------------------------------------------------------
 
 
-class StackedLinear(torch.autograd.Function):
-    """``y[m] = x[m] W[m]^T + b[m]`` for every member ``m``, one batched product, with the
-    gradients ``nn.Linear`` gets in autograd (``dW = grad^T x``, ``dx = grad W``, ``db = sum grad``)."""
-
-    @staticmethod
-    def forward(ctx, x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor) -> torch.Tensor:
-        """``x`` ``(M, n, in)``, ``weight`` ``(M, out, in)``, ``bias`` ``(M, out)`` -> ``(M, n, out)``."""
-        ctx.save_for_backward(x, weight)
-        return torch.baddbmm(bias.unsqueeze(1), x, weight.transpose(1, 2))
-
-    @staticmethod
-    def backward(ctx, grad: torch.Tensor):
-        x, weight = ctx.saved_tensors
-        grad_x = torch.bmm(grad, weight) if ctx.needs_input_grad[0] else None
-        return grad_x, torch.bmm(grad.transpose(1, 2), x), grad.sum(1)
-
-
 def _mlp(h: torch.Tensor, weights: list[torch.Tensor]) -> torch.Tensor:
-    """The stacked networks' layers on scaled inputs ``h`` ``(k, n, in)``: ReLU between the linear layers
-    (:class:`StackedLinear` where gradients are wanted, the bare batched product elsewhere)."""
-    grad = torch.is_grad_enabled() and weights[0].requires_grad
+    """The stacked networks' layers on scaled inputs ``h`` ``(k, n, in)``: ``y[m] = x[m] W[m]^T + b[m]``
+    for every member ``m`` in one batched product (``torch.baddbmm``), ReLU between the layers."""
     last = len(weights) // 2 - 1
     for j in range(last + 1):
-        w, b = weights[2 * j], weights[2 * j + 1]
-        h = StackedLinear.apply(h, w, b) if grad else torch.baddbmm(b.unsqueeze(1), h, w.transpose(1, 2))
+        h = torch.baddbmm(weights[2 * j + 1].unsqueeze(1), h, weights[2 * j].transpose(1, 2))
         if j < last:
-            h = torch.relu(h) if grad else h.relu_()
+            h = h.relu_()
     return h
 
 
 class Ensemble:
     """``M`` :class:`~shipstudy.agents.dqn.QNetwork` s of one shape as one network on stacked parameters.
 
-    Every member's parameters lie in one row of :attr:`flat` ``(M, P)``; :attr:`params` are the
+    Every member's parameters lie in one row of :attr:`flat` ``(M, P)``; :meth:`weights` gives the
     layers' weights and biases as views of it, in the order of ``QNetwork.parameters()``, each
-    ``(M, ...)`` (leaves with gradients), and :attr:`grad` ``(M, P)`` gathers their gradients, so that
-    clipping and Adam are a few operations on whole rows. :meth:`network` gives member ``m`` back as a
-    plain ``QNetwork`` (a copy).
+    ``(M, ...)``, and :attr:`grad` ``(M, P)`` holds their gradients, so that clipping and Adam are a few
+    operations on whole rows. :meth:`network` gives member ``m`` back as a plain ``QNetwork`` (a copy).
 
     Args:
         nets: the members' networks (their weights are copied in).
@@ -98,8 +80,8 @@ class Ensemble:
         self.shapes = [tuple(p.shape) for p in self.template.parameters()]
         self.size = len(nets)
         self.flat = torch.stack([torch.cat([p.detach().reshape(-1) for p in n.parameters()]) for n in nets])
-        self.params = [v.requires_grad_() for v in self.views(self.flat)]
         self.grad = torch.zeros_like(self.flat)
+        """Every member's gradients, in the layout of :attr:`flat` (written by :func:`td_update`)."""
         self.centre = torch.stack([n.centre for n in nets]).unsqueeze(1)
         self.half_range = torch.stack([n.half_range for n in nets]).unsqueeze(1)
         self.pair = torch.cat([self.flat, self.flat])
@@ -126,15 +108,10 @@ class Ensemble:
             start += n
         return out
 
-    def weights(self, members=None, grad: bool = False) -> list[torch.Tensor]:
-        """The stacked parameters of ``members`` (None: all), with or without their gradients."""
-        ps = self.params if grad else self.views(self.flat)
+    def weights(self, members=None) -> list[torch.Tensor]:
+        """The stacked parameters ``(k, ...)`` of ``members`` (None: all), in the order of ``QNetwork.parameters()``."""
+        ps = self.views(self.flat)
         return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
-
-    def gather_grad(self) -> torch.Tensor:
-        """:attr:`grad` ``(M, P)`` filled with the parameters' gradients (zero where a member had none)."""
-        torch.cat([p.grad.reshape(self.size, -1) for p in self.params], dim=1, out=self.grad)
-        return self.grad
 
     def forward(self, obs: torch.Tensor, weights: list[torch.Tensor], members=None) -> torch.Tensor:
         """Q-values ``(k, n, n_actions)`` of observations ``(k, n, observation_size)`` of the ``k``
@@ -225,7 +202,7 @@ def td_update(q: Ensemble, optimizer: StackedAdam, batch: tuple, members: list[i
             over the ``k`` members.
 
     Returns:
-        ``(loss (k,), Q(s, a) (k, batch))`` without gradients.
+        ``(loss (k,), Q(s, a) (k, batch))``.
     """
     obs, actions, rewards, next_obs, terminal, discount = batch
     with torch.no_grad():
@@ -241,15 +218,56 @@ def td_update(q: Ensemble, optimizer: StackedAdam, batch: tuple, members: list[i
             next_value = next_q.max(dim=2).values
         next_value = torch.where(terminal > 0, torch.full_like(next_value, config.terminal_value), next_value)
         td_target = rewards + discount * next_value
-    values = q.forward(obs, q.weights(members, grad=True), members).gather(2, actions.unsqueeze(2)).squeeze(2)
-    losses = torch.stack([F.smooth_l1_loss(values[i], td_target[i]) for i in range(len(members))])
-    for p in q.params:
-        p.grad = None
-    losses.sum().backward()
-    grad = q.gather_grad()
+        losses, values, grads = huber_gradients(q, obs, actions, td_target, members)
+        grad = q.grad
+        if len(members) == q.size:
+            torch.cat([g.reshape(len(members), -1) for g in grads], dim=1, out=grad)
+        else:
+            grad.zero_()
+            grad[members] = torch.cat([g.reshape(len(members), -1) for g in grads], dim=1)
     clip_grad_norms(q.views(grad), grad, members, config.max_grad_norm)
     optimizer.step(grad, members)
-    return losses.detach(), values.detach()
+    return losses, values
+
+
+@torch.no_grad()
+def huber_gradients(q: Ensemble, obs: torch.Tensor, actions: torch.Tensor, td_target: torch.Tensor,
+                    members: list[int]) -> tuple[torch.Tensor, torch.Tensor, list[torch.Tensor]]:
+    """Each member's Huber loss of ``Q(s, a)`` against its TD target and its gradients, written out as
+    autograd computes them for ``nn.Linear``, ``ReLU``, ``gather`` and ``smooth_l1_loss`` (the same
+    operations, so the same bits: ``dW = grad^T x``, ``dx = grad W``, ``db = sum grad``, the ReLU's
+    ``threshold_backward`` on its output, the gather's ``scatter_add`` into zeros).
+
+    Args:
+        obs, actions, td_target: ``(k, batch, observation_size)``, ``(k, batch)``, ``(k, batch)`` of the ``k``
+            ``members``.
+
+    Returns:
+        ``(loss (k,), Q(s, a) (k, batch), gradients)``, the gradients ``(k, ...)`` in the order of
+        :attr:`Ensemble.shapes`.
+    """
+    weights = q.weights(members)
+    index = slice(None) if len(members) == q.size else list(members)
+    h = (obs - q.centre[index]) / q.half_range[index]
+    inputs, n_layers = [h], len(weights) // 2
+    for j in range(n_layers):
+        h = torch.baddbmm(weights[2 * j + 1].unsqueeze(1), h, weights[2 * j].transpose(1, 2))
+        if j < n_layers - 1:
+            h = torch.relu(h)
+            inputs.append(h)
+    chosen = actions.unsqueeze(2)
+    values = h.gather(2, chosen).squeeze(2)
+    losses = torch.stack([F.smooth_l1_loss(values[i], td_target[i]) for i in range(len(members))])
+    one = torch.ones(())  # d(sum of the members' losses) / d(loss of each)
+    d_values = torch.stack([torch.ops.aten.smooth_l1_loss_backward(one, values[i], td_target[i], 1, 1.0)
+                            for i in range(len(members))])  # reduction 1: the mean
+    g = torch.zeros_like(h).scatter_add_(2, chosen, d_values.unsqueeze(2))
+    grads: list[torch.Tensor] = [None] * len(weights)  # type: ignore[list-item]
+    for j in reversed(range(n_layers)):
+        grads[2 * j], grads[2 * j + 1] = torch.bmm(g.transpose(1, 2), inputs[j]), g.sum(1)
+        if j > 0:
+            g = torch.ops.aten.threshold_backward(torch.bmm(g, weights[2 * j]), inputs[j], 0)
+    return losses, values, grads
 
 
 # ---------------------------------------------------------------------------------------------
