@@ -78,6 +78,7 @@ class Ensemble:
             raise ValueError(f"the members' networks differ in shape: {sorted(shapes)}")
         self.template = copy.deepcopy(nets[0])
         self.shapes = [tuple(p.shape) for p in self.template.parameters()]
+        self.sizes = [int(np.prod(shape)) for shape in self.shapes]
         self.size = len(nets)
         self.flat = torch.stack([torch.cat([p.detach().reshape(-1) for p in n.parameters()]) for n in nets])
         self.grad = torch.zeros_like(self.flat)
@@ -89,6 +90,9 @@ class Ensemble:
         :attr:`flat` (rows ``M .. 2M-1``): the two networks a TD target needs, evaluated as one."""
         self.pair_centre = torch.cat([self.centre, self.centre])
         self.pair_half_range = torch.cat([self.half_range, self.half_range])
+        # the views of the kept tensors, made once (the tensors change in place, their views with them)
+        self.flat_views, self.grad_views = self.views(self.flat), self.views(self.grad)
+        self.pair_views, self.target_views = self.views(self.pair), self.views(self.pair[:self.size])
 
     def update_target(self) -> None:
         """Copy every member's network into its target network."""
@@ -96,21 +100,20 @@ class Ensemble:
 
     def target_weights(self, members=None) -> list[torch.Tensor]:
         """The target networks' stacked parameters of ``members`` (None: all)."""
-        ps = self.views(self.pair[:self.size])
+        ps = self.target_views
         return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
 
     def views(self, flat: torch.Tensor) -> list[torch.Tensor]:
         """The parameters' views ``(M, ...)`` of a flat ``(M, P)`` tensor (:attr:`flat`, a copy, :attr:`grad`)."""
         out, start = [], 0
-        for shape in self.shapes:
-            n = int(np.prod(shape))
+        for shape, n in zip(self.shapes, self.sizes):
             out.append(flat[:, start:start + n].view((len(flat),) + shape))
             start += n
         return out
 
     def weights(self, members=None) -> list[torch.Tensor]:
         """The stacked parameters ``(k, ...)`` of ``members`` (None: all), in the order of ``QNetwork.parameters()``."""
-        ps = self.views(self.flat)
+        ps = self.flat_views
         return ps if members is None or len(members) == self.size else [p[list(members)] for p in ps]
 
     def forward(self, obs: torch.Tensor, weights: list[torch.Tensor], members=None) -> torch.Tensor:
@@ -125,7 +128,7 @@ class Ensemble:
         observations ``(M, n, observation_size)``: one forward pass over :attr:`pair`."""
         self.pair[self.size:].copy_(self.flat)
         both = torch.cat([obs, obs])
-        out = _mlp((both - self.pair_centre) / self.pair_half_range, self.views(self.pair))
+        out = _mlp((both - self.pair_centre) / self.pair_half_range, self.pair_views)
         return out[:self.size], out[self.size:]
 
     @torch.no_grad()
@@ -225,7 +228,7 @@ def td_update(q: Ensemble, optimizer: StackedAdam, batch: tuple, members: list[i
         else:
             grad.zero_()
             grad[members] = torch.cat([g.reshape(len(members), -1) for g in grads], dim=1)
-    clip_grad_norms(q.views(grad), grad, members, config.max_grad_norm)
+    clip_grad_norms(q.grad_views, grad, members, config.max_grad_norm)
     optimizer.step(grad, members)
     return losses, values
 
