@@ -218,13 +218,17 @@ def dask_cluster(tmp_path):
             address = client.scheduler.address
         yield address, data
     finally:
+        try:  # the scheduler closes itself and its workers at once
+            with Client(scheduler_file=str(file), timeout=10) as client:
+                client.shutdown()
+        except Exception:  # a cluster that never came up: its processes are ended below
+            pass
         for process in reversed(started):  # the processes this fixture started, by their handles
-            process.terminate()
-        for process in reversed(started):
             try:
-                process.wait(timeout=30)
+                process.wait(timeout=15)
             except subprocess.TimeoutExpired:
                 process.kill()
+                process.wait()
         log.close()
 
 
