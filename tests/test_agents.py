@@ -612,6 +612,10 @@ def test_the_replay_ratio_comparison_trains_the_irl_dqn_and_its_default_is_the_s
     chosen = table.index[table["chosen"]][0]
     assert replay_ratio.reading(runs).startswith(f"Chosen: **{chosen}**")
     assert f"{table.loc[chosen, 'held-out success']:.3f}" in replay_ratio.reading(runs)
+    from shipstudy.agents import plots
+
+    fig = plots.replay_ratio_figure(curves)  # one line per candidate, against time and against steps
+    assert [len(ax.get_lines()) for ax in fig.axes] == [len(candidates)] * 2
 
 
 def test_the_replay_ratio_choice_is_the_fastest_within_one_standard_error_of_the_best():
