@@ -33,6 +33,8 @@ DQN_AGENTS = ("irl-dqn", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn", "penttinen
 def _summary_row(name: str, arrays: dict, record: dict) -> dict:
     meta, params = record["meta"], record["params"]
     row = {"agent": name, "training [s]": round(meta.get("seconds", float("nan")), 1)}
+    if "ensemble" in meta:  # trained with others as one computation: the time is the ensemble's
+        row["trained in an ensemble of"] = len(meta["ensemble"])
     if "dqn" in params:
         row["simulator steps"] = params["dqn"]["total_steps"] * params["task"]["decision_interval"]
         row["steps/s"] = round(meta["steps_per_second"])
