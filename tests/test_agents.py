@@ -4,6 +4,7 @@ import json
 
 import gymnasium as gym
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 
@@ -553,3 +554,77 @@ def test_replicates_train_on_their_own_seed_and_file():
                                                                ("bc", 0)]
     with pytest.raises(InputError, match="replicates"):
         registry._plan("bc", prof, replicate=1)
+
+
+def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, monkeypatch, tmp_path):
+    tiny = config.Profile(**{**tiny.to_dict(), "dqn_replicates": 2, "dqn_steps": 1600})
+    names = ["irl-dqn", "irl-dqn-thesis", "gt-dqn"]
+    jobs = registry.replicate_jobs(names, tiny)  # 2 + 2 + 1 trainings of one task
+    assert registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=1).keys() == \
+        {registry._label(j) for j in jobs}
+    alone = {j: artifacts.load(registry.artifact_path(j[0], tiny, j[1])) for j in jobs}
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "ensembles")
+    built = registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=3)
+    assert list(built) == ["irl-dqn-thesis + irl-dqn-thesis (replicate 1) + irl-dqn",
+                           "irl-dqn (replicate 1) + gt-dqn"]  # longest first, three at most
+    for j in jobs:
+        arrays, record = artifacts.load(registry.artifact_path(j[0], tiny, j[1]))
+        assert record["params"] == alone[j][1]["params"]  # code fingerprint included: fresh for load_or_build
+        assert arrays.keys() == alone[j][0].keys()
+        for key in arrays:
+            np.testing.assert_array_equal(arrays[key], alone[j][0][key], err_msg=f"{j}: {key}")
+        assert record["meta"]["evaluation"] == alone[j][1]["meta"]["evaluation"]
+        assert registry._label(j) in record["meta"]["ensemble"]
+    assert registry.build_all(names, tiny, progress=False, replicates=True) == {}  # all up to date
+
+
+def test_ensemble_groups_put_the_ship_dqns_of_one_task_together():
+    params = {("irl-dqn", r): {"agent": "irl-dqn", "reward": r, "dqn": {"seed": r, "batch_size": 256}, "task": 1}
+              for r in range(3)}
+    params[("gt-dqn", 0)] = {"agent": "gt-dqn", "reward": 9, "dqn": {"seed": 0, "batch_size": 256}, "task": 1}
+    params[("other", 0)] = {"agent": "other", "reward": 9, "dqn": {"seed": 0, "batch_size": 128}, "task": 1}
+    jobs = [("penttinen", 0), *params, ("bc", 0)]
+    assert registry.ensemble_groups(jobs, params, 3) == [
+        [("irl-dqn", 0), ("irl-dqn", 1), ("irl-dqn", 2)], [("penttinen", 0)], [("gt-dqn", 0)], [("other", 0)],
+        [("bc", 0)]]
+    assert registry.ensemble_groups(jobs, params, 2) == [
+        [("irl-dqn", 0), ("irl-dqn", 1)], [("irl-dqn", 2), ("gt-dqn", 0)], [("penttinen", 0)], [("other", 0)],
+        [("bc", 0)]]
+    assert registry.ensemble_groups(jobs, params, 1) == [[j] for j in jobs]
+
+
+def test_the_replay_ratio_comparison_trains_the_irl_dqn_and_its_default_is_the_studys_training(tiny):
+    from shipstudy.agents import replay_ratio
+
+    candidates = {"default": {}, "1 step / 4 decisions": {"train_frequency": 4}}
+    runs, curves = replay_ratio.compare(tiny, replicates=1, candidates=candidates, episodes=4, progress=False)
+    assert runs["candidate"].tolist() == list(candidates) and runs["train_frequency"].tolist() == [2, 4]
+    np.testing.assert_allclose(runs["gradient steps per simulator step"], [0.1, 0.05])
+    arrays, _ = registry.load_or_build(tiny, "irl-dqn", progress=False)  # the study's training at this budget
+    default = curves[curves["candidate"] == "default"]
+    np.testing.assert_array_equal(default["step"], arrays["validation/step"])
+    np.testing.assert_array_equal(default["validation success"], arrays["validation/score"])
+    assert (np.diff(default["training [s]"]) > 0).all() and (runs["training [s]"] > 0).all()
+    assert (runs["training CPU [s]"] > 0).all() and runs["gradient steps"].tolist() == [
+        tiny.dqn_steps // 10, tiny.dqn_steps // 20]
+    table = replay_ratio.summary(runs)
+    assert set(table["chosen"]) == {True, False}
+    chosen = table.index[table["chosen"]][0]
+    assert replay_ratio.reading(runs).startswith(f"Chosen: **{chosen}**")
+    assert f"{table.loc[chosen, 'held-out success']:.3f}" in replay_ratio.reading(runs)
+    from shipstudy.agents import plots
+
+    fig = plots.replay_ratio_figure(curves)  # one line per candidate, against time and against steps
+    assert [len(ax.get_lines()) for ax in fig.axes] == [len(candidates)] * 2
+
+
+def test_the_replay_ratio_choice_is_the_fastest_within_one_standard_error_of_the_best():
+    from shipstudy.agents import replay_ratio
+
+    def runs(success, seconds):
+        return pd.DataFrame([{"candidate": c, "held-out success": s, "training CPU [s]": t, "episodes": 100}
+                             for c, ss, t in zip("abc", success, seconds) for s in ss])
+
+    # best a: 0.8 over 200 episodes, standard error 0.028; b (0.78) is within it and faster, c is not
+    assert replay_ratio.select(runs([(0.8, 0.8), (0.76, 0.8), (0.7, 0.72)], (100, 50, 10))) == "b"
+    assert replay_ratio.select(runs([(0.8, 0.8), (0.7, 0.74), (0.7, 0.72)], (100, 50, 10))) == "a"
