@@ -18,11 +18,11 @@ from __future__ import annotations
 import numpy as np
 
 from shipstudy import kernels, states
-from shipstudy.agents.policies import Agent
+from shipstudy.agents.policies import Agent, BatchPolicy
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import library as lib, rollout
 from shipstudy.manoeuvres.decisions import RunDecisions
-from shipstudy.sim import world as W
+from shipstudy.sim import routes, world as W
 
 HORIZON_S = 120
 """How far the planner looks ahead [s]."""
@@ -92,3 +92,13 @@ class PlannerAgent(Agent):
         u = env.unwrapped
         channel = u.scenario.channel if u.navigation.channel_edges else None
         return plan_action(self.reward, u.world, 0, channel, self.horizon_s, self.delta)
+
+    def batched(self, seeds) -> BatchPolicy:
+        """:func:`plan_action` in every episode of a batch (each row as :meth:`act` would, the same numbers)."""
+        def decide(obs, world):
+            edges = routes.navigation(self.navigation).channel_edges
+            return np.array([plan_action(self.reward, world, i, policy.scenarios[i].channel if edges else None,
+                                         self.horizon_s, self.delta) for i in range(len(obs))])
+
+        policy = BatchPolicy(self, decide, self.delta)
+        return policy

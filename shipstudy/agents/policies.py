@@ -64,6 +64,8 @@ class BatchPolicy:
 
     def __init__(self, agent: Agent, decide, every: int = 1):
         self.agent, self.decide, self.every, self.t = agent, decide, int(every), 0
+        self.scenarios: list | None = None
+        """The episodes' scenarios, set by the sailing (an agent that looks at a scenario's channel reads them)."""
 
     def act(self, observations: np.ndarray, world=None) -> np.ndarray:
         """The actions ``(B,)`` of one second: ``decide(observations, world)`` every ``every`` seconds,

@@ -62,6 +62,7 @@ def sail(agent, scenarios: list[Scenario], seeds: list[int]) -> list[Episode]:
     """
     B = len(scenarios)
     policy = agent.batched(list(seeds))
+    policy.scenarios = list(scenarios)
     env = ShipVecEnv(B, None, BatchEventReward(), n_slots=max(1, max(len(sc.vessels) for sc in scenarios)),
                      navigation=getattr(agent, "navigation", routes.DEFAULT))
     obs = env.begin(list(scenarios))
