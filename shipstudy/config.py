@@ -67,7 +67,7 @@ class Profile:
     """Seeds of the network's initial weights fitted for every configuration of the reward ablation."""
     manoeuvre_stride_s: int = 20
     """Seconds between two decisions of a kept run read as manoeuvres (:mod:`shipstudy.manoeuvres`)."""
-    deep_trajectory_epochs: int = 30
+    deep_trajectory_epochs: int = 10
     """Passes over the training decisions of a deep trajectory fit (:mod:`shipstudy.irl.manoeuvre_reward`)."""
     mlirl_iterations: int = 40
     """Iterations of ML-IRL (:mod:`shipstudy.agents.mlirl`)."""

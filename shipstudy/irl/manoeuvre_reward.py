@@ -39,6 +39,8 @@ FORMAT = 1
 GAMMA = 0.995
 """Discount per second of a plan's reward: the ship DQNs' (:class:`shipstudy.agents.task.ShipTask`), so
 that the DQN maximises what the fit says the experts did."""
+DEEP_THINNING = 2
+"""A deep fit reads every second sample along the plans (each then standing for 10 s), for half the cost."""
 EVALUATION = lib.Library("wide", 120)
 """The candidates every fit is judged on, on the held-out runs: the widest library, the longest horizon."""
 
@@ -92,7 +94,9 @@ def fit(settings: TrajectorySettings, prof: config.Profile, progress: bool = Tru
         return FeatureReward(theta=trajectory.fit_linear(phi, mask, settings.l2))
     if settings.method != "deep":
         raise ValueError(f"a trajectory fit is linear or deep, not {settings.method!r}")
-    weight = every * GAMMA ** (every * np.arange(1, features.shape[2] + 1))
+    thin = DEEP_THINNING  # every other sample, standing for twice the seconds
+    features = features[:, :, thin - 1::thin]
+    weight = thin * every * GAMMA ** (thin * every * np.arange(1, features.shape[2] + 1))
     moves = moved.astype(float) @ (GAMMA ** (delta * np.arange(moved.shape[2])))
     epochs = prof.deep_trajectory_epochs if settings.epochs is None else settings.epochs
     result = trajectory.fit_deep(features, moves, mask, weight, settings.hidden, epochs, settings.lr,

@@ -12,9 +12,9 @@ arrays only:
   (:func:`shipstudy.manoeuvres.basis.discounted_sums`); the conditional log-likelihood is concave
   in ``theta``, maximised by L-BFGS with a small L2 penalty (it has a unique maximum);
 * :func:`fit_deep`: ``R = sum_s w_s r_psi(phi_s) + c * moves``, ``r_psi`` an MLP over the four
-  features at every sample along the plan, made mirror-symmetric by averaging it with its mirror
-  (as the basis is), ``c`` the cost of a rudder move; Adam on the same likelihood (Wulfmeier et
-  al.'s deep reward, trained on choices instead of visitation counts);
+  features at the samples along the plan, mirror-symmetric by its inputs (as the basis is), ``c``
+  the cost of a rudder move; Adam on the same likelihood (Wulfmeier et al.'s deep reward, trained
+  on choices instead of visitation counts);
 * :func:`log_likelihood`: per decision, the log-probability of the demonstrated plan under a
   reward's values ``R (D, P)``, the criterion that chooses between fits on held-out runs.
 
@@ -29,11 +29,9 @@ import numpy as np
 import torch
 from torch import nn
 
-FEATURE_SCALE = np.array([35.0, 180.0, 4200.0, 20.0])
+FEATURE_SCALE = np.array([35.0, 180.0, 4200.0, 20.0], np.float32)
 """Each feature's range, that the deep reward's inputs are divided by (rudder, destination
 angle, D_CPA, max-D_CPA angle)."""
-MIRROR = np.array([-1.0, -1.0, 1.0, -1.0])
-"""The features of the mirrored situation: the three angles negated."""
 
 
 def _masked(values: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
@@ -77,26 +75,36 @@ def fit_linear(phi: np.ndarray, mask: np.ndarray, l2: float = 1e-4, max_iter: in
     return theta.detach().numpy().copy()
 
 
+def mirror_invariants(phi: torch.Tensor) -> torch.Tensor:
+    """The deep reward's inputs ``(..., 6)`` of features ``(..., 4)``: what mirroring leaves unchanged.
+
+    ``|rudder|``, ``|destination angle|``, D_CPA, ``|max-D_CPA angle|``, each scaled by its range
+    (:data:`FEATURE_SCALE`), and the two products ``rudder x destination angle`` and ``rudder x
+    max-D_CPA angle`` (scaled): a function of these is mirror-symmetric (negating the three angles
+    changes none of them), as the basis is, at half the cost of averaging a network with its mirror.
+    """
+    x = phi / torch.as_tensor(FEATURE_SCALE, dtype=phi.dtype)
+    return torch.stack([x[..., 0].abs(), x[..., 1].abs(), x[..., 2], x[..., 3].abs(),
+                        x[..., 0] * x[..., 1], x[..., 0] * x[..., 3]], dim=-1)
+
+
 class DeepReward(nn.Module):
-    """``r_psi(phi)``: an MLP over the scaled features, averaged with its mirror (mirror-symmetric), and
+    """``r_psi(phi)``: an MLP over the mirror invariants of the features (:func:`mirror_invariants`), and
     the cost of a rudder move ``move`` (a scalar)."""
 
     def __init__(self, hidden=(32, 32)):
         super().__init__()
-        layers, width = [], 4
+        layers, width = [], 6
         for h in hidden:
             layers += [nn.Linear(width, h), nn.ReLU()]
             width = h
         self.mlp = nn.Sequential(*layers, nn.Linear(width, 1))
         self.move = nn.Parameter(torch.zeros(()))
-        self.register_buffer("scale", torch.as_tensor(FEATURE_SCALE, dtype=torch.float32))
-        self.register_buffer("mirror", torch.as_tensor(MIRROR, dtype=torch.float32))
         self.hidden = tuple(hidden)
 
     def forward(self, phi: torch.Tensor) -> torch.Tensor:
         """The reward ``(...)`` of features ``(..., 4)``."""
-        x = phi / self.scale
-        return 0.5 * (self.mlp(x) + self.mlp(x * self.mirror)).squeeze(-1)
+        return self.mlp(mirror_invariants(phi)).squeeze(-1)
 
     @torch.no_grad()
     def reward(self, phi: np.ndarray) -> np.ndarray:
