@@ -353,8 +353,9 @@ def fit_runs(phi, op, demos, gamma, epochs, horizon) -> dict:
 
 
 def report_reference(phi, op, demos, g, h, e, deep, k) -> None:
-    """The plain torch reference for ``k`` epochs against the library's fit: ratio and reward agreement."""
-    reward, seconds = plain_torch_fit(phi, op, demos, g, h, k)
+    """The plain torch reference for ``k`` epochs against the library's fit: ratio and reward agreement
+    (the reference is given the standardised features the library's deep fit feeds its network)."""
+    reward, seconds = plain_torch_fit(problem.standardised(phi), op, demos, g, h, k)
     fast = irl.deep_maxent_irl(phi, op, demos, g, epochs=k, horizon=h)
     per_epoch = statistics.median(seconds[1:] or seconds)
     print(f"plain torch reference (same sparse CSR P, same network and seed, {k} epochs): epoch "

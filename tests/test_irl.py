@@ -180,13 +180,13 @@ def test_likelihood_gradient_matches_the_plain_dense_reference(ring_world):
 
 
 def test_deep_fit_follows_the_plain_dense_reference_epoch_by_epoch(ring_world):
-    # The same network, seed and Adam, stepped by the reference's gradient: the fit's rewards and
-    # training curves are the reference's, on the sparse and on the dense operator.
+    # The same network, seed and Adam, stepped by the reference's gradient, on the standardised
+    # features: the fit's rewards and training curves are the reference's, on both operators.
     op, phi, _, demos, gamma = ring_world
     P, epochs, lr, l2 = op.to_numpy(), 8, 0.01, 1e-4
     model = irl._seeded(3, lambda: forms.build("state", phi.shape[1], (16, 16)))
     optimiser = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=l2)
-    inputs, curves = torch.from_numpy(phi.astype(np.float32)), []
+    inputs, curves = torch.from_numpy(problem.standardised(phi).astype(np.float32)), []
     mu = problem.empirical_svf(demos, op.n_states)
     for _ in range(epochs):
         reward = model(inputs)
@@ -288,6 +288,43 @@ def test_inputs_are_validated(ring_world):
         irl.maxent_irl(phi[:-1], op, demos, gamma, epochs=1)
     with pytest.raises(ValueError, match="out of range"):
         irl.maxent_irl(phi, op, demos + np.array([0, 5]), gamma, epochs=1)
+    with pytest.raises(ValueError, match="finite"):
+        irl.deep_maxent_irl(np.where(phi > 0.9, np.nan, phi), op, demos, gamma, epochs=1)
+    with pytest.raises(ValueError, match="backward"):
+        irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, backward="infinite")
+    with pytest.raises(ValueError, match="activation"):
+        irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, activation="tanh")
+    for option in ({"standardise": True}, {"activation": "relu"}, {"backward": "stationary"}):
+        with pytest.raises(ValueError, match="wulfmeier variant only"):
+            irl.deep_maxent_irl(phi, op, demos, gamma, epochs=1, variant="alger", **option)
+
+
+# ---------------------------------------------------------------------------------------------
+# The standardised features (issue 28)
+# ---------------------------------------------------------------------------------------------
+
+
+def test_standardised_features_by_hand():
+    phi = np.array([[1.0, 0.0, 5.0], [2.0, 1.0, 5.0], [3.0, 0.0, 5.0], [6.0, 0.0, 5.0]])
+    out = problem.standardised(phi)
+    mean, sd = 3.0, np.sqrt((4 + 1 + 0 + 9) / 4)  # the continuous column: mean 3, population sd
+    np.testing.assert_allclose(out[:, 0], (phi[:, 0] - mean) / sd)
+    np.testing.assert_array_equal(out[:, 1], phi[:, 1])  # an indicator is kept
+    np.testing.assert_array_equal(out[:, 2], 0.0)  # a constant column carries nothing
+    np.testing.assert_array_equal(problem.standardised(np.eye(4)), np.eye(4))  # one-hot: unchanged
+
+
+def test_standardise_feeds_the_network_the_standardised_features(ring_world):
+    # The option is exactly a fit on the standardised features given as they are; one-hot inputs
+    # keep their sparse first layer.
+    op, phi, _, demos, gamma = ring_world
+    a = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=5, lr=0.01, hidden=(8,), seed=2)
+    b = irl.deep_maxent_irl(problem.standardised(phi), op, demos, gamma, epochs=5, lr=0.01, hidden=(8,), seed=2,
+                            standardise=False)
+    c = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=5, lr=0.01, hidden=(8,), seed=2, standardise=False)
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+    assert problem.prepare(np.eye(op.n_states), op, demos, None, standardise=True).inputs.is_sparse
 
 
 # ---------------------------------------------------------------------------------------------

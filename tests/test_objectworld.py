@@ -1,18 +1,23 @@
-"""Tests of shipstudy.irl.objectworld (Levine et al. 2011) and of deep against linear MaxEnt IRL on it.
+"""Tests of shipstudy.irl.objectworld (Levine et al. 2011; the reviewer's generator of issue 28) and of
+deep against linear MaxEnt IRL and a plain Algorithm 1 on them.
 
-The generator is checked for determinism and by hand (dynamics, features, the reward's three
-levels); the likelihood gradient the paper-method fits follow is checked against finite
-differences on a windy world, where it differs from the visitation gap; and on a seeded 12 x 12
-instance deep MaxEnt must recover a policy far better than linear MaxEnt, than its own fit by the
-visitation gap, and than a reward of zero. Budgets are small and seeded.
+The generators are checked for determinism and by hand (dynamics, features, the reward's three
+levels); the likelihood gradients the fits follow (finite horizon and stationary) are checked
+against finite differences on a windy world, where they differ from the visitation gap; on a
+seeded 12 x 12 instance deep MaxEnt must recover a policy far better than linear MaxEnt, than its
+own fit by the visitation gap, and than a reward of zero; and on 10 instances of each generator the
+study's deep fit must beat linear MaxEnt, the fit as it was before issue 28 and a plain NumPy
+implementation of Wulfmeier et al.'s Algorithm 1 written for the tests (``tests/wulfmeier.py``).
+Budgets are small (100 epochs) and seeded.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+import wulfmeier
 
-from shipstudy.irl import maxent as irl, objectworld as ow, problem
+from shipstudy.irl import maxent as irl, objectworld as ow, problem, stationary
 from shipstudy.mdp import solvers as mdp
 
 GAMMA = 0.9
@@ -103,8 +108,101 @@ def test_deep_maxent_beats_linear_on_objectworld(small_world):
                                  objective="visitation")
     evd_deep, evd_linear, evd_gap = (ow.evd(world, r, GAMMA) for r in (deep, linear, by_gap))
     evd_zero = ow.evd(world, np.zeros(world.n_states), GAMMA)
-    # Measured: deep 0.20, linear 0.70, deep by the visitation gap 0.35, zero reward 8.1. Linear
-    # MaxEnt can only make the reward rise or fall with each distance; the reward is a conjunction.
+    # Measured: deep 0.15 (0.20 on the raw features, before issue 28), linear 0.70, deep by the
+    # visitation gap 0.61 (0.35 raw), zero reward 8.1. Linear MaxEnt can only make the reward rise
+    # or fall with each distance; the reward is a conjunction.
     assert evd_deep < 0.5 * evd_linear
     assert evd_deep < 0.75 * evd_gap
     assert evd_deep < 0.05 * evd_zero
+
+
+# ---------------------------------------------------------------------------------------------
+# The reviewer's generator (issue 28)
+# ---------------------------------------------------------------------------------------------
+
+
+def test_reviewer_world_by_hand():
+    P = ow.reviewer_transitions(4, wind=0.3)
+    np.testing.assert_allclose(P.sum(axis=2), 1.0)
+    s = 1 * 4 + 1  # (row 1, col 1): the five moves land on five cells
+    stay, right, left, up, down = s, s + 1, s - 1, s - 4, s + 4
+    np.testing.assert_allclose(P[s, 1, [right, stay, left, up, down]], [0.76, 0.06, 0.06, 0.06, 0.06])
+    # corner (0, 0), "up": up and left stay in place, so staying has 0.7 + 3 x 0.06
+    np.testing.assert_allclose(P[0, 3, [0, 1, 4]], [0.88, 0.06, 0.06])
+    # 8 x 8: colour 0 at (2, 2), colour 1 at (2, 5); Chebyshev distances over 16
+    pos, outer = np.array([[2, 2], [2, 5]]), np.array([0, 1])
+    d = ow.chebyshev_distances(8, pos, outer).reshape(8, 8, 2)
+    np.testing.assert_array_equal(d[5, 5], [3, 3])
+    np.testing.assert_array_equal(d[0, 7], [5, 2])
+    reward = ow.reviewer_reward(8, pos, outer).reshape(8, 8)
+    assert reward[2, 4] == 1.0  # 2 from colour 0, 1 from colour 1
+    assert reward[2, 0] == -1.0  # 2 from colour 0, 5 from colour 1
+    assert reward[5, 5] == -1.0  # 3 from colour 0 ("within 3" includes 3), 3 from colour 1
+    assert reward[6, 6] == 0.0  # 4 from colour 0
+
+
+def test_reviewer_world_is_seeded_and_has_the_issues_shape():
+    a, b, c = (ow.make_reviewer_world(seed=s) for s in (5, 5, 6))
+    np.testing.assert_array_equal(a.positions, b.positions)
+    np.testing.assert_array_equal(a.reward, b.reward)
+    assert not np.array_equal(a.positions, c.positions)
+    assert a.P.shape == (256, 5, 256) and a.features.shape == (256, 2) and len(a.outer) == 25
+    assert len({tuple(p) for p in a.positions}) == 25
+    d = ow.chebyshev_distances(16, a.positions, a.outer)
+    np.testing.assert_allclose(a.features, d / 16.0)
+    np.testing.assert_array_equal(a.reward, ow.reviewer_reward(16, a.positions, a.outer))
+    assert set(np.unique(a.reward)) == {-1.0, 0.0, 1.0}
+    demos = ow.expert_demos(a, GAMMA, 64, 32, seed=0)
+    np.testing.assert_array_equal(demos[..., 1], mdp.optimal_policy(a.P, a.reward, GAMMA)[demos[..., 0]])
+
+
+def test_stationary_likelihood_gradient_is_the_finite_difference_gradient():
+    world = ow.make_reviewer_world(grid_size=3, n_objects=3, seed=0)
+    rng = np.random.default_rng(1)
+    demos = np.stack([rng.integers(9, size=(6, 5)), rng.integers(5, size=(6, 5))], axis=-1)
+    h = 1e-6
+    for r in (rng.normal(size=9), rng.normal(size=(9, 5))):
+
+        def log_likelihood(reward):
+            v, q = mdp.soft_value_iteration(world.P, reward, GAMMA, tol=1e-13)
+            return problem.demo_log_likelihood(q - v[:, None], demos, 5)
+
+        numeric = np.zeros(r.shape)
+        for idx in np.ndindex(*r.shape):
+            e = np.zeros(r.shape)
+            e[idx] = h
+            numeric[idx] = (log_likelihood(r + e) - log_likelihood(r - e)) / (2 * h)
+        got = stationary.stationary_likelihood_gradient(world.P, r, GAMMA, demos, tol=1e-13)
+        np.testing.assert_allclose(got, numeric, atol=1e-8)
+
+
+def _ten_fits(worlds, fits: tuple[str, ...], epochs: int = 100) -> dict[str, float]:
+    """Mean EVD over the worlds of each of ``fits``: the study's deep fit (``deep``), the fit as it was
+    before issue 28 (``before``), linear MaxEnt (``linear``), the NumPy Algorithm 1 (``reference``)."""
+    make = {"deep": lambda w, d: irl.deep_maxent_irl(w.features, w.P, d, GAMMA, epochs=epochs, lr=0.01),
+            "before": lambda w, d: irl.deep_maxent_irl(w.features, w.P, d, GAMMA, epochs=epochs, lr=0.01,
+                                                       standardise=False),
+            "linear": lambda w, d: irl.maxent_irl(w.features, w.P, d, GAMMA, epochs=epochs),
+            "reference": lambda w, d: wulfmeier.fit(w.features, w.P, d, GAMMA, epochs=epochs)}
+    return {name: float(np.mean([ow.evd(w, make[name](w, d), GAMMA) for w, d in worlds])) for name in fits}
+
+
+def test_deep_fit_on_ten_reviewer_worlds_beats_linear_and_the_plain_algorithm():
+    # Issue 28's generator at its size (16 x 16, 25 objects, 64 greedy demos of 32 steps), 100 epochs.
+    # Measured: deep 0.074 (0.381 before issue 28), linear 0.487, the NumPy Algorithm 1 0.286.
+    worlds = [(w, ow.expert_demos(w, GAMMA, 64, 32, seed=1000 + k))
+              for k, w in enumerate(ow.make_reviewer_world(seed=k) for k in range(10))]
+    evd = _ten_fits(worlds, ("deep", "linear", "reference"))
+    assert evd["deep"] <= 0.25
+    assert evd["deep"] <= 0.6 * evd["linear"]
+    assert evd["deep"] <= evd["reference"]
+
+
+def test_deep_fit_on_ten_levine_worlds_is_at_least_as_good_as_before_and_the_plain_algorithm():
+    # The study's own objectworld, 12 x 12 with 14 objects and 48 demos of 24 steps, 100 epochs.
+    # Measured: deep 0.168, before issue 28 0.208, the NumPy Algorithm 1 0.351 (linear MaxEnt 1.018).
+    worlds = [(w, ow.expert_demos(w, GAMMA, 48, 24, seed=k))
+              for k, w in enumerate(ow.make_objectworld(grid_size=12, n_objects=14, seed=k) for k in range(10))]
+    evd = _ten_fits(worlds, ("deep", "before", "reference"))
+    assert evd["deep"] <= evd["before"]
+    assert evd["deep"] <= evd["reference"]

@@ -35,15 +35,20 @@ from shipstudy import states
 
 FORMS = ("state", "situation")
 """Names of the reward forms."""
+ACTIVATIONS = {"elu": nn.ELU, "relu": nn.ReLU}
+"""Hidden-layer nonlinearities of the reward network, by name (the study's is ``elu``)."""
 SITUATION_COLUMNS = (1, 2, 3)
 """Columns of :func:`shipstudy.states.state_features` the situation network sees (all but the rudder)."""
 
 
-def mlp(n_features: int, hidden: tuple[int, ...]) -> nn.Module:
-    """Reward network: ``Linear -> ELU`` per hidden layer, then a linear output, ``(n, n_features) -> (n, 1)``."""
+def mlp(n_features: int, hidden: tuple[int, ...], activation: str = "elu") -> nn.Module:
+    """Reward network: ``Linear -> activation`` per hidden layer (:data:`ACTIVATIONS`), then a linear
+    output, ``(n, n_features) -> (n, 1)``."""
+    if activation not in ACTIVATIONS:
+        raise ValueError(f"activation must be one of {sorted(ACTIVATIONS)}, got {activation!r}")
     layers, width = [], n_features
     for h in hidden:
-        layers += [nn.Linear(width, h), nn.ELU()]
+        layers += [nn.Linear(width, h), ACTIVATIONS[activation]()]
         width = h
     layers.append(nn.Linear(width, 1))
     return nn.Sequential(*layers)
@@ -56,11 +61,13 @@ class SituationReward(nn.Module):
         rudder_magnitude: ``(n_states,)`` int, 0..3: the rudder window's distance from amidships.
         hidden: hidden widths of the situation network.
         network: build the situation network (default :func:`mlp` over three inputs).
+        activation: the situation network's nonlinearity (:data:`ACTIVATIONS`).
     """
 
-    def __init__(self, rudder_magnitude: np.ndarray, hidden: tuple[int, ...], network=None):
+    def __init__(self, rudder_magnitude: np.ndarray, hidden: tuple[int, ...], network=None, activation: str = "elu"):
         super().__init__()
-        self.situation = network(len(SITUATION_COLUMNS)) if network else mlp(len(SITUATION_COLUMNS), hidden)
+        n_in = len(SITUATION_COLUMNS)
+        self.situation = network(n_in) if network else mlp(n_in, hidden, activation)
         self.rudder_cost = nn.Parameter(torch.zeros(int(np.max(rudder_magnitude)) + 1))
         self.move_cost = nn.Parameter(torch.zeros(1))
         self.register_buffer("magnitude", torch.as_tensor(np.asarray(rudder_magnitude), dtype=torch.long))
@@ -80,9 +87,9 @@ class SituationReward(nn.Module):
 class StateReward(nn.Module):
     """The thesis's form: one network over the four features, a reward per state ``(n_states,)``."""
 
-    def __init__(self, n_features: int, hidden: tuple[int, ...]):
+    def __init__(self, n_features: int, hidden: tuple[int, ...], activation: str = "elu"):
         super().__init__()
-        self.net = mlp(n_features, hidden)
+        self.net = mlp(n_features, hidden, activation)
 
     def state_part(self, inputs: torch.Tensor) -> torch.Tensor:
         return self.net(inputs).squeeze(1)
@@ -97,15 +104,15 @@ def rudder_magnitude() -> np.ndarray:
     return np.abs(states.window_indices(np.arange(states.N_STATES))[:, 0] - centre)
 
 
-def build(form: str, n_features: int, hidden: tuple[int, ...]) -> nn.Module:
+def build(form: str, n_features: int, hidden: tuple[int, ...], activation: str = "elu") -> nn.Module:
     """The reward module of a form (its weights drawn from torch's current generator)."""
     if form == "state":
-        return StateReward(n_features, hidden)
+        return StateReward(n_features, hidden, activation)
     if form == "situation":
         if n_features != len(states.FEATURE_NAMES):
             raise ValueError(f"the situation form needs the {len(states.FEATURE_NAMES)} state features, "
                              f"got {n_features} columns")
-        return SituationReward(rudder_magnitude(), hidden)
+        return SituationReward(rudder_magnitude(), hidden, activation=activation)
     raise ValueError(f"unknown reward form {form!r}: choose one of {FORMS}")
 
 

@@ -19,13 +19,15 @@ more)`` of ``(state, action, ...)``. The IRL sees arrays only.
 
 One epoch of the paper method (both :func:`maxent_irl` and ``variant="wulfmeier"``):
 
-1. ``reward = f_theta(features)``, shape ``(n_states,)``;
+1. ``reward = f_theta(features)``, shape ``(n_states,)`` (the deep fit's features standardised, below);
 2. the MaxEnt forward-backward (:func:`shipstudy.mdp.solvers.maxent_forward_backward`): a finite-horizon soft
    value iteration over ``horizon`` steps, discounted by ``gamma``, gives a time-varying MaxEnt
    policy ``pi_t(a | s) = exp(Q_t(s, a) - V_t(s))``, rolled forward from the demos' empirical
    start-state distribution to the expected state visitation frequencies ``E[mu]``. The horizon
    defaults to the demo length, so that ``E[mu]`` and the demos' visitation counts ``mu_demo``
-   count the same number of steps;
+   count the same number of steps (``backward="stationary"``: infinite-horizon soft value iteration
+   to a tolerance instead, one policy for every step, as Algorithm 1 has it;
+   :mod:`shipstudy.irl.stationary`);
 3. the gradient in the reward of the objective (``objective``) is backpropagated into ``theta``
    (gradient ascent, by Adam, with weight decay ``l2``).
 
@@ -58,7 +60,29 @@ other change brings the gap's EVD below 0.26: learning rate (0.001 to 0.1), weig
 division by the horizon, 1000 epochs, ReLU for ELU, standardised features, a stationary soft policy,
 discounted counts; 256 demos instead of 64 bring it to 0.19, the mark of an estimate that its noise,
 not its model, limits. ``tests/test_objectworld.py`` checks :func:`likelihood_gradient` against
-finite differences and the EVDs on a seeded instance.
+finite differences and the EVDs on a seeded instance. (These figures are of the fit on the raw
+features, before the next paragraph.)
+
+The features' scale (issue 28): ``variant="wulfmeier"`` feeds the network the *standardised*
+features, each continuous column shifted to mean 0 and scaled to standard deviation 1 over the
+states (:func:`shipstudy.irl.problem.standardised`; one-hot columns are kept). Adam moves every
+weight by about its step size whatever the size of its gradient, so how far an epoch moves the
+reward along a feature depends on the feature's units: the reviewer's objectworld
+(:class:`shipstudy.irl.objectworld.ReviewerWorld`) gives two features of standard deviation 0.06 to
+0.08 (Chebyshev distances over 16), Levine's as the study builds it four that are all positive (mean
+about 2 cells). Measured by :mod:`shipstudy.irl.diagnosis` (10 instances of each, 64 greedy demos of
+32 steps, 200 epochs at step 0.01), the fit on the raw features reaches a mean EVD of 0.262 and 0.171,
+behind a plain implementation of Algorithm 1 on the first (0.211) and linear MaxEnt (0.433 and
+0.793); standardised, 0.035 and 0.079, against 0.211 and 0.306 for the plain implementation. No
+other single change comes near: the visitation gap 0.297 and 0.266, the stationary backward pass
+0.335 and 0.154, a horizon of 16 steps 0.157 and 0.138, ReLU 0.170 and 0.159, another initial seed
+0.231 and 0.148, the plain implementation's unscaled gradient 0.255 and 0.164; three times the step
+size helps the raw features (0.211 and 0.140 at 0.03) but not as far. The
+thesis states no scaling of the features, Alger's library takes them as given (its variant here
+too), and Wulfmeier et al.'s Algorithm 1 leaves it open; ``standardise=False`` is the fit as it was.
+With the features standardised, the likelihood gradient stays ahead of the visitation gap (0.035
+against 0.084, 0.079 against 0.176), and the stationary backward pass does as well as the finite one
+(0.036, 0.084).
 
 The training curves record the demos' action log-likelihood under each epoch's policy (the
 objective) and the visitation gap ``sum_s |mu_demo - E[mu]| / horizon`` (a diagnostic: with
@@ -74,7 +98,7 @@ import torch
 from torch import nn
 from tqdm.auto import tqdm
 
-from shipstudy.irl import alger, forms
+from shipstudy.irl import alger, forms, stationary
 from shipstudy.irl.problem import IRLResult, Problem, new_history, prepare, record
 from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_log_policy, solver_threads
 
@@ -87,6 +111,10 @@ DEFAULT_L2 = {"wulfmeier": 1e-4, "alger": alger.L2}
 OBJECTIVES = ("likelihood", "visitation")
 """What the paper method's fits ascend: the demos' action log-likelihood (its exact gradient), or the
 visitation gap ``mu_demo - E[mu]`` of Wulfmeier et al.'s Algorithm 1 (see the module docstring)."""
+BACKWARDS = ("finite", "stationary")
+"""The backward pass of an epoch: finite-horizon soft value iteration over the horizon (a policy per
+step), or infinite-horizon soft value iteration to a tolerance (one policy, Wulfmeier et al.'s
+Algorithm 1; :mod:`shipstudy.irl.stationary`)."""
 
 
 def _seeded(seed: int, build):
@@ -214,8 +242,10 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
     pb, op, horizon, gamma = problem, problem.op, problem.horizon, params["gamma"]
     if params["objective"] not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {params['objective']!r}")
-    likelihood = params["objective"] == "likelihood"
-    sources = _likelihood_sources(op, pb.demos, horizon, gamma) if likelihood else None
+    if params.setdefault("backward", "finite") not in BACKWARDS:
+        raise ValueError(f"backward must be one of {BACKWARDS}, got {params['backward']!r}")
+    likelihood, steady = params["objective"] == "likelihood", params["backward"] == "stationary"
+    sources = _likelihood_sources(op, pb.demos, horizon, gamma) if likelihood and not steady else None
     start = torch.from_numpy(pb.start)
     mu_demo = torch.from_numpy(pb.mu_demo / horizon)
     mu_demo_sa = torch.from_numpy(pb.mu_demo_sa / horizon)
@@ -229,11 +259,19 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
         reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
         per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)
         r = reward.detach().double()
-        log_policy = maxent_log_policy(op, r.t().contiguous() if per_action else r, gamma, horizon, out=values)
+        r_first = r.t().contiguous() if per_action else r  # actions first
+        if steady:  # one policy for every step
+            log_policy = stationary.log_policy(op, r_first, gamma).expand(horizon, -1, -1)
+        else:
+            log_policy = maxent_log_policy(op, r_first, gamma, horizon, out=values)
         visits = _roll_forward(op, _policy(log_policy, out=policy), start, sources, gamma, per_action)
         mu = mu_demo_sa if per_action else mu_demo
         gap = mu - (visits[0].t() if per_action else visits[0]) / horizon
-        grad = (mu + (visits[1].t() if per_action else visits[1]) / horizon) if likelihood else gap
+        if likelihood and steady:
+            grad = stationary.likelihood_gradient(op, policy[0], mu_demo, mu_demo_sa.t(), gamma, per_action)
+            grad = grad.t() if per_action else grad
+        else:
+            grad = (mu + (visits[1].t() if per_action else visits[1]) / horizon) if likelihood else gap
         optimiser.zero_grad()
         reward.backward(-grad.to(reward.dtype))  # the optimiser descends, so hand it the negative
         optimiser.step()
@@ -297,6 +335,23 @@ def maxent_irl(
     return fit if return_history else fit.reward
 
 
+def _check_variant_options(variant, l1, form, objective, standardise, activation, backward) -> None:
+    """ValueError for an option the chosen variant of :func:`deep_maxent_irl` does not have."""
+    if variant not in VARIANTS:
+        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if variant == "wulfmeier":
+        if l1:
+            raise ValueError("l1 is a parameter of the alger variant only")
+        return
+    if form != "state":
+        raise ValueError(f"the {form!r} reward form is fitted by the wulfmeier variant only")
+    if objective is not None:
+        raise ValueError("objective is a parameter of the wulfmeier variant only (alger follows its count gap)")
+    if standardise or activation != "elu" or backward != "finite":
+        raise ValueError("standardise, activation and backward are parameters of the wulfmeier variant only "
+                         "(alger keeps the library's raw features, sigmoid layers and value iteration)")
+
+
 def deep_maxent_irl(
     features,
     P,
@@ -314,16 +369,29 @@ def deep_maxent_irl(
     vi_threshold: float = alger.VI_THRESHOLD,
     form: str = "state",
     objective: str | None = None,
+    standardise: bool | None = None,
+    activation: str = "elu",
+    backward: str = "finite",
     return_history: bool = False,
     progress: bool = False,
 ) -> np.ndarray | IRLResult:
     """Deep MaxEnt IRL (Wulfmeier et al. 2015): the reward is an MLP over state features.
 
     ``variant="wulfmeier"`` is the method of the papers, as in the module docstring: an MLP with
-    ELU hidden layers and a linear output, PyTorch's default initialisation, Adam with weight decay
-    ``l2``, ascending the demos' log-likelihood by its exact gradient (``objective="likelihood"``) or
-    by the visitation gap of Wulfmeier et al.'s Algorithm 1 (``"visitation"``); it returns the
-    reward of the final parameters.
+    ELU hidden layers and a linear output over the standardised features (each continuous column
+    z-scored over the states, :func:`shipstudy.irl.problem.standardised`), PyTorch's default
+    initialisation, Adam with weight decay ``l2``, ascending the demos' log-likelihood by its exact
+    gradient (``objective="likelihood"``) or by the visitation gap of Wulfmeier et al.'s Algorithm 1
+    (``"visitation"``); it returns the reward of the final parameters.
+
+    Which objective for what: ``"likelihood"`` (the default) is the exact gradient of the demos'
+    action log-likelihood, right wherever the dynamics are stochastic (the wind of an objectworld,
+    the ship's estimated ``P``), because it does not count the states the noise took the demos to
+    as the experts' choice; ``"visitation"`` is Algorithm 1 as the paper writes it, equal to the
+    likelihood gradient for deterministic dynamics and ``gamma = 1``, and otherwise only in
+    expectation: the one to re-run the paper method as written (the study's ``PAPER`` row). On
+    greedy demonstrations, which no MaxEnt policy draws, both are estimates; measured on two
+    objectworld generators in :mod:`shipstudy.irl.diagnosis`.
 
     ``variant="alger"`` re-creates Alger's Theano library, which the thesis used, with its five
     departures from the papers (each described, with what the paper does instead, in
@@ -358,28 +426,29 @@ def deep_maxent_irl(
             situation's features plus a learned cost of the rudder and of moving it, a reward per
             state and action ``(n_states, n_actions)`` (the features must be the 4 state features).
         objective: ``"wulfmeier"`` only: ``"likelihood"`` (default) or ``"visitation"``; see :data:`OBJECTIVES`.
+        standardise: ``"wulfmeier"`` only: the network sees the standardised features (default
+            True; False feeds them as given, the study's fit before issue 28). ``"alger"`` feeds
+            them as given, as the library does.
+        activation: ``"wulfmeier"`` only: the hidden layers' nonlinearity, ``"elu"`` or ``"relu"``
+            (:data:`shipstudy.irl.forms.ACTIVATIONS`).
+        backward: ``"wulfmeier"`` only: ``"finite"`` (default) or ``"stationary"``; see :data:`BACKWARDS`.
         return_history: return an :class:`IRLResult` (reward, training curves) instead of the reward.
         progress: show a progress bar.
 
     Returns:
         The reward per state ``(n_states,)``, or an :class:`IRLResult` if ``return_history``.
     """
-    if variant not in VARIANTS:
-        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
-    if variant == "wulfmeier" and l1:
-        raise ValueError("l1 is a parameter of the alger variant only")
-    if variant != "wulfmeier" and form != "state":
-        raise ValueError(f"the {form!r} reward form is fitted by the wulfmeier variant only")
-    if variant != "wulfmeier" and objective is not None:
-        raise ValueError("objective is a parameter of the wulfmeier variant only (alger follows its count gap)")
-    problem = prepare(features, P, demos, horizon)
+    _check_variant_options(variant, l1, form, objective, standardise, activation, backward)
+    standardise = variant == "wulfmeier" if standardise is None else standardise
+    problem = prepare(features, P, demos, horizon, standardise=standardise)
     hidden = tuple(int(h) for h in hidden)
     l2 = DEFAULT_L2[variant] if l2 is None else l2
     params = dict(method=f"deep_maxent/{variant}", gamma=gamma, epochs=epochs, lr=lr, hidden=list(hidden),
-                  l2=l2, seed=seed, horizon=problem.horizon, form=form)
+                  l2=l2, seed=seed, horizon=problem.horizon, form=form, standardise=standardise)
     if variant == "wulfmeier":
-        params.update(objective="likelihood" if objective is None else objective)
-        model = _seeded(seed, lambda: forms.build(form, problem.phi.shape[1], hidden))
+        params.update(objective="likelihood" if objective is None else objective, activation=activation,
+                      backward=backward)
+        model = _seeded(seed, lambda: forms.build(form, problem.phi.shape[1], hidden, activation))
         fit = _fit_maxent(model, problem, params, progress)
     else:
         params.update(l1=alger.L1 if l1 is None else l1, vi_threshold=vi_threshold)

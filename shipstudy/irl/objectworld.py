@@ -38,7 +38,8 @@ import numpy as np
 from shipstudy.mdp.solvers import expected_value_difference, optimal_policy
 
 __all__ = ["ACTIONS", "Objectworld", "make_objectworld", "transition_matrix", "distance_features",
-           "levine_reward", "expert_demos", "evd"]
+           "levine_reward", "expert_demos", "evd", "REVIEWER_ACTIONS", "ReviewerWorld", "make_reviewer_world",
+           "reviewer_transitions", "chebyshev_distances", "reviewer_reward"]
 
 ACTIONS = ((0, 0), (-1, 0), (1, 0), (0, -1), (0, 1))
 """``(d_row, d_col)`` of each action: stay, up, down, west, east (cells per step)."""
@@ -237,3 +238,119 @@ def evd(world: Objectworld, learned_reward, gamma: float) -> float:
         gamma: discount (below 1).
     """
     return expected_value_difference(world.P, world.reward, np.asarray(learned_reward, dtype=float), gamma)
+
+
+# ---------------------------------------------------------------------------------------------
+# The reviewer's objectworld: a second generator of the same benchmark
+# ---------------------------------------------------------------------------------------------
+
+REVIEWER_ACTIONS = ((0, 0), (0, 1), (0, -1), (-1, 0), (1, 0))
+"""``(d_row, d_col)`` of each action of :func:`make_reviewer_world`: stay, right, left, up, down."""
+REVIEWER_NEAR = (3, 2)
+"""Chebyshev radii [cells] of the reviewer's reward: near outer colour 0 is ``<= 3``, near colour 1 ``<= 2``."""
+
+
+@dataclass(frozen=True, eq=False)
+class ReviewerWorld:
+    """Levine's objectworld as a reviewer wrote it (issue 28): another reading of the same benchmark.
+
+    **Description.** An ``N x N`` grid (16 by default); state ``s = row * N + col``; ``n_objects``
+    objects on distinct random cells, each of outer colour 0 or 1 at random (no inner colours).
+
+    **Action space.** 5 actions (:data:`REVIEWER_ACTIONS`): stay, right, left, up, down.
+
+    **Transition dynamics.** ``P[s, a, s']``, ``(N^2, 5, N^2)``: the chosen move with probability
+    ``1 - wind``, otherwise one of the *five* moves uniformly, the chosen one included (so with
+    ``wind = 0.3`` it gets ``0.7 + 0.06``, each other ``0.06``); a move off the grid stays. The
+    study's :class:`Objectworld` draws among the four other moves instead.
+
+    **Features** (``(N^2, 2)``, dimensionless): the Chebyshev distance from the cell to the nearest
+    object of outer colour 0, then of colour 1, divided by 16 (a colour without objects: ``N / 16``).
+
+    **Reward** (``(N^2,)``): ``+1`` where the distance to colour 0 is ``<= 3`` and to colour 1
+    ``<= 2``; ``-1`` where only the first holds; ``0`` elsewhere (:data:`REVIEWER_NEAR`).
+
+    **Arguments.** ``make_reviewer_world(grid_size=16, n_objects=25, wind=0.3, seed=0)``.
+    :func:`expert_demos` and :func:`evd` take it as they take an :class:`Objectworld`.
+    """
+
+    grid_size: int
+    """``N``, cells along each side."""
+    positions: np.ndarray
+    """``(n_objects, 2)`` int: each object's ``(row, col)``."""
+    outer: np.ndarray
+    """``(n_objects,)`` int in {0, 1}: each object's outer colour."""
+    wind: float
+    """Chance that the move is drawn uniformly among all five."""
+    P: np.ndarray
+    """``(N^2, 5, N^2)``: ``P[s, a, s']``, rows summing to 1."""
+    reward: np.ndarray
+    """``(N^2,)``: the true reward, in {-1, 0, 1}."""
+    features: np.ndarray
+    """``(N^2, 2)``: Chebyshev distances to the nearest object of outer colour 0 and 1, over 16."""
+
+    @property
+    def n_states(self) -> int:
+        """``N^2``."""
+        return self.grid_size**2
+
+
+def reviewer_transitions(grid_size: int, wind: float = WIND) -> np.ndarray:
+    """The reviewer's windy grid, ``(N^2, 5, N^2)``: the chosen move with ``1 - wind``, else any of the five.
+
+    Args:
+        grid_size: ``N``.
+        wind: chance in [0, 1] that the move is drawn uniformly among all five actions.
+    """
+    if not 0.0 <= wind <= 1.0:
+        raise ValueError(f"wind must be in [0, 1], got {wind}")
+    n, k = grid_size, len(REVIEWER_ACTIONS)
+    rows, cols = np.divmod(np.arange(n * n), n)
+    lands = np.stack([np.clip(rows + dr, 0, n - 1) * n + np.clip(cols + dc, 0, n - 1)
+                      for dr, dc in REVIEWER_ACTIONS], 1)  # (n_states, 5)
+    chance = np.full((k, k), wind / k) + np.eye(k) * (1.0 - wind)  # chance[a, b]: move b when a is chosen
+    P = np.zeros((n * n, k, n * n))
+    for b in range(k):
+        np.add.at(P, (np.arange(n * n)[:, None], np.arange(k)[None, :], lands[:, [b]]), chance[None, :, b])
+    return P
+
+
+def chebyshev_distances(grid_size: int, positions, outer) -> np.ndarray:
+    """Chebyshev distance [cells] from each cell to the nearest object of outer colour 0 and 1, ``(N^2, 2)``
+    (``N`` for a colour without objects)."""
+    positions, outer = np.asarray(positions), np.asarray(outer)
+    rows, cols = np.divmod(np.arange(grid_size**2), grid_size)
+    d = np.maximum(np.abs(rows[:, None] - positions[None, :, 0]), np.abs(cols[:, None] - positions[None, :, 1]))
+    out = np.full((grid_size**2, 2), float(grid_size))
+    for c in (0, 1):
+        if (outer == c).any():
+            out[:, c] = d[:, outer == c].min(axis=1)
+    return out
+
+
+def reviewer_reward(grid_size: int, positions, outer) -> np.ndarray:
+    """The reviewer's reward ``(N^2,)``: +1 within Chebyshev 3 of colour 0 and 2 of colour 1, -1 within
+    3 of colour 0 only, 0 elsewhere (:data:`REVIEWER_NEAR`; "within" is ``<=``)."""
+    d = chebyshev_distances(grid_size, positions, outer)
+    near_0, near_1 = d[:, 0] <= REVIEWER_NEAR[0], d[:, 1] <= REVIEWER_NEAR[1]
+    return np.where(near_0, np.where(near_1, 1.0, -1.0), 0.0)
+
+
+def make_reviewer_world(grid_size: int = 16, n_objects: int = 25, wind: float = WIND, seed: int = 0) -> ReviewerWorld:
+    """A seeded :class:`ReviewerWorld`: objects on distinct random cells, outer colours 0 or 1 at random.
+
+    Args:
+        grid_size: ``N``.
+        n_objects: objects, at most ``N^2``.
+        wind: chance that the move is drawn among all five.
+        seed: seeds the placement and the colours (same seed, same world).
+    """
+    if not 1 <= n_objects <= grid_size**2:
+        raise ValueError(f"n_objects must be between 1 and grid_size^2 = {grid_size**2}, got {n_objects}")
+    rng = np.random.default_rng(seed)
+    cells = rng.choice(grid_size**2, size=n_objects, replace=False)
+    positions = np.stack(np.divmod(cells, grid_size), axis=1)
+    outer = rng.integers(2, size=n_objects)
+    return ReviewerWorld(grid_size=grid_size, positions=positions, outer=outer, wind=wind,
+                         P=reviewer_transitions(grid_size, wind), reward=reviewer_reward(grid_size, positions, outer),
+                         features=chebyshev_distances(grid_size, positions, outer) / 16.0)

@@ -30,6 +30,7 @@ __all__ = [
     "start_distribution",
     "demo_log_likelihood",
     "demo_cells",
+    "standardised",
     "new_history",
     "record",
 ]
@@ -144,7 +145,7 @@ class Problem:
     """The validated inputs of a fit and the demo statistics every epoch needs."""
 
     phi: torch.Tensor
-    """Features ``(n_states, n_features)``, float32."""
+    """Features ``(n_states, n_features)`` as the network sees them (:func:`standardised` if asked), float32."""
     inputs: torch.Tensor
     """The same, as a sparse COO tensor when at most :data:`SPARSE_FEATURES_DENSITY` is nonzero
     (a one-hot first layer then costs a lookup, not a 1715 x 1715 product)."""
@@ -171,7 +172,31 @@ class Problem:
         return float(torch.dot(log_policy.reshape(-1).index_select(0, cells), shares))
 
 
-def prepare(features, P, demos, horizon: int | None) -> Problem:
+def standardised(features) -> np.ndarray:
+    """The features as a reward network sees them: each continuous column z-scored over the states.
+
+    A column is shifted by its mean and divided by its standard deviation over the states, so that
+    every input spans about the same few units whatever its own: distances in cells, in sixteenths
+    of a grid, angles in degrees. A column that holds only 0 and 1 (an indicator, such as a one-hot
+    state) is kept as it is, and a constant column becomes 0. Why the deep fit needs it:
+    :mod:`shipstudy.irl.maxent`, "The features' scale".
+
+    Args:
+        features: ``(n_states, n_features)``.
+
+    Returns:
+        ``(n_states, n_features)`` float64.
+    """
+    phi = np.array(features, dtype=float)
+    indicator = np.isin(phi, (0.0, 1.0)).all(axis=0)
+    spread = phi.std(axis=0)
+    scaled = ~indicator & (spread > 0)
+    phi[:, scaled] = (phi[:, scaled] - phi[:, scaled].mean(axis=0)) / spread[scaled]
+    phi[:, ~indicator & ~scaled] = 0.0
+    return phi
+
+
+def prepare(features, P, demos, horizon: int | None, standardise: bool = False) -> Problem:
     """Validate the inputs of a fit (ValueError if malformed) and compute the demo statistics.
 
     Args:
@@ -179,11 +204,15 @@ def prepare(features, P, demos, horizon: int | None) -> Problem:
         P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         horizon: steps of the visitation frequencies, at most the demo length (None: the length).
+        standardise: give the network the features of :func:`standardised` instead of these.
     """
     op = as_operator(P)
-    phi = np.asarray(features, dtype=np.float32)
+    phi = np.asarray(features, dtype=float)
     if phi.ndim != 2 or phi.shape[0] != op.n_states:
         raise ValueError(f"features must have shape ({op.n_states}, n_features), got {phi.shape}")
+    if not np.isfinite(phi).all():
+        raise ValueError("features must be finite")
+    phi = (standardised(phi) if standardise else phi).astype(np.float32)
     demos = _check_demos(demos, op.n_states, op.n_actions)
     horizon = demos.shape[1] if horizon is None else int(horizon)
     if not 1 <= horizon <= demos.shape[1]:

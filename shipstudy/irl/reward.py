@@ -33,8 +33,9 @@ from shipstudy.irl import forms, maxent as irl, metrics, problem
 from shipstudy.mdp import rollouts, sampling, solvers as mdp, transitions
 from shipstudy.school import groundtruth
 
-FORMAT = 2
-"""Version of the reward artifact's layout; bump it when the fit changes meaning."""
+FORMAT = 3
+"""Version of the reward artifact's layout; bump it when the fit changes meaning (3: the deep fit's
+standardised features, issue 28)."""
 EVAL_GAMMA = 0.9
 """Discount per decision of the EVD: the value a reward's optimal policy loses under the school's
 intent is measured in the MDP the reward was fitted in, with this discount (at Δ = 1 s the
@@ -58,6 +59,12 @@ class FitSettings:
     measured on Levine's objectworld: :mod:`shipstudy.irl.objectworld`), or ``visitation``, the
     visitation gap ``mu_demo - E[mu]`` that the papers' algorithm follows (equal to it only in
     expectation, for the true dynamics), as the study first fitted it (:data:`PAPER`)."""
+    standardise: bool = True
+    """``wulfmeier`` only: the reward network sees each continuous feature z-scored over the states
+    (:func:`shipstudy.irl.problem.standardised`; one-hot columns stay as they are). The default since
+    issue 28, which found the deep fit nearly linear in features of a small range
+    (:mod:`shipstudy.irl.diagnosis`); False is every deep fit of the study before it. ``alger`` and
+    ``linear`` read the features as given and need False (:data:`THESIS`, :data:`LINEAR`)."""
     delta: int = 1
     """Decision interval Δ [s] of the MDP: ``P`` for Δ-second steps (:func:`shipstudy.mdp.sampling.at_interval`)
     and the demonstrations read every Δ seconds (:func:`shipstudy.demos.demonstrations.load_or_build`).
@@ -83,13 +90,15 @@ class FitSettings:
         """A short readable name of the settings, for tables."""
         base = {"wulfmeier": "deep", "alger": "deep (library)", "linear": "linear"}[self.variant]
         fit = "" if self.variant == "alger" else (", gap" if self.objective == "visitation" else ", likelihood")
-        return f"{base}{fit}, {self.form}, Δ={self.delta} s, γ={self.gamma:g}, lr={self.lr:g}"
+        raw = ", raw features" if self.variant == "wulfmeier" and not self.standardise else ""
+        return f"{base}{fit}{raw}, {self.form}, Δ={self.delta} s, γ={self.gamma:g}, lr={self.lr:g}"
 
 
 PAPER = FitSettings(objective="visitation")
 """The paper method (Wulfmeier et al. 2015) in the thesis's MDP (Δ = 1 s), as the study first fitted it:
-the visitation-gap update, γ = 0.9 per one-second step."""
-THESIS = FitSettings(variant="alger", gamma=0.99, hidden=(3, 3), l2=0.1, lr=0.01)
+the visitation-gap update, γ = 0.9 per one-second step; since issue 28 on the standardised features,
+as every deep fit (``standardise=False`` for the fit as it was)."""
+THESIS = FitSettings(variant="alger", gamma=0.99, hidden=(3, 3), l2=0.1, lr=0.01, standardise=False)
 """The thesis's configuration (§4.1.2, §4.2.6): Deep MaxEnt IRL as Alger's library computes it
 (:mod:`shipstudy.irl.alger`), with the library's default penalties and a high discount, as §2.5.2
 asks ("driving a vessel is a task that requires anticipation"): γ = 0.99 per one-second step, a
@@ -101,7 +110,7 @@ with its learning rate 0.01; the L2 coefficient is the library's default, 0.1.
 ``irl-dqn-thesis`` steers by this reward."""
 ALGER = THESIS
 """The library variant as the thesis ran it (the same settings as :data:`THESIS`)."""
-LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0, objective="visitation")
+LINEAR = FitSettings(variant="linear", lr=0.05, l2=0.0, objective="visitation", standardise=False)
 """Linear MaxEnt (Ziebart) on the 4 features."""
 
 
@@ -145,11 +154,14 @@ def fit_on(settings: FitSettings, prof: config.Profile, op: mdp.TransitionOperat
     phi = _features(settings.representation)
     common = dict(epochs=prof.irl_epochs, lr=settings.lr, seed=prof.seed + settings.seed,
                   horizon=prof.irl_horizon, return_history=True, progress=progress)
+    if settings.variant != "wulfmeier" and settings.standardise:
+        raise ValueError(f"standardise is a setting of the wulfmeier variant only; the {settings.variant} fit "
+                         "reads the features as given (standardise=False)")
     if settings.variant == "linear":
         return irl.maxent_irl(phi, op, demos, settings.gamma, l2=settings.l2, objective=settings.objective, **common)
     extra = {} if settings.form == "state" else {"form": settings.form}
     if settings.variant == "wulfmeier":
-        extra["objective"] = settings.objective
+        extra.update(objective=settings.objective, standardise=settings.standardise)
     return irl.deep_maxent_irl(phi, op, demos, settings.gamma, hidden=settings.hidden, l2=settings.l2,
                                variant=settings.variant, **common, **extra)
 
