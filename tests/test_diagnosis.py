@@ -12,6 +12,7 @@ import pytest
 import torch
 import wulfmeier
 
+from shipstudy import config
 from shipstudy.irl import diagnosis as dg, objectworld as ow, reference
 
 GAMMA = 0.9
@@ -90,3 +91,12 @@ def test_tables_and_their_reading_are_the_numbers():
     worse = dg.readings_markdown(dg.factor_table(*_fake_results(fit_row_evd=99.0)), 3)
     assert "behind the plain implementation" in worse
     assert "The lowest of these is objective: visitation gap." in worse
+    arrays, record = _fake_results(fit_row_evd=0.25)
+    arrays["evd"][list(dg.ROWS).index("before, activation: ReLU")] = 0.2501  # equal to three decimals
+    tied = dg.readings_markdown(dg.factor_table(arrays, record), 3)
+    assert "The lowest of these are, equal to three decimals, activation: ReLU and features standardised." in tied
+
+
+def test_sizes_are_the_issues_in_the_full_profile_and_a_check_in_the_quick_one():
+    assert dg.sizes(config.profile("full")) == (10, 200)
+    assert dg.sizes(config.profile("quick")) == (dg.CHECK_INSTANCES, config.profile("quick").irl_epochs)

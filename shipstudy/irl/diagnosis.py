@@ -248,13 +248,16 @@ def readings_markdown(factors: pd.DataFrame, n_instances: int) -> str:
             f"it reached {before:.3f}.")
         singles = {r.split(", ", 1)[1]: mean[r] for r in t.index if r.startswith("before, ")}
         singles["features standardised"] = fit
-        best = min(singles, key=singles.get)
+        low = round(min(singles.values()), 3)
+        lowest = [name for name, value in singles.items() if round(value, 3) == low]
+        best = (f"is {lowest[0]}" if len(lowest) == 1 else
+                f"are, equal to three decimals, {', '.join(lowest[:-1])} and {lowest[-1]}")
         changes = "; ".join(f"{name} {value:.3f}" for name, value in singles.items())
         variants = "; ".join(f"{r.split(', ', 1)[1]} {mean[r]:.3f}" for r in t.index
                              if r.startswith("the study's fit, "))
         parts.append(
             f"Changed one at a time in the fit as it was ({before:.3f}), the mean EVD becomes: {changes}. "
-            f"The lowest of these is {best}. With the features standardised, the study's other options give "
+            f"The lowest of these {best}. With the features standardised, the study's other options give "
             f"{variants}. The learned reward's spread over the states (its standard deviation) is "
             f"{t['reward sd'][BEFORE_ROW]:.2f} before and {t['reward sd'][FIT]:.2f} with the features standardised; "
             f"its linear share (R² of its best fit by the features and a constant) {share[BEFORE_ROW]:.2f} and "

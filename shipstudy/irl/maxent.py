@@ -67,18 +67,22 @@ The features' scale (issue 28): ``variant="wulfmeier"`` feeds the network the *s
 features, each continuous column shifted to mean 0 and scaled to standard deviation 1 over the
 states (:func:`shipstudy.irl.problem.standardised`; one-hot columns are kept). Adam moves every
 weight by about its step size whatever the size of its gradient, so how far an epoch moves the
-reward along a feature depends on the feature's units: the reviewer's objectworld
-(:class:`shipstudy.irl.objectworld.ReviewerWorld`) gives two features of standard deviation 0.06 to
-0.08 (Chebyshev distances over 16), Levine's as the study builds it four that are all positive (mean
-about 2 cells). Measured by :mod:`shipstudy.irl.diagnosis` (10 instances of each, 64 greedy demos of
-32 steps, 200 epochs at step 0.01), the fit on the raw features reaches a mean EVD of 0.262 and 0.171,
-behind a plain implementation of Algorithm 1 on the first (0.211) and linear MaxEnt (0.433 and
-0.793); standardised, 0.035 and 0.079, against 0.211 and 0.306 for the plain implementation. No
-other single change comes near: the visitation gap 0.297 and 0.266, the stationary backward pass
-0.335 and 0.154, a horizon of 16 steps 0.157 and 0.138, ReLU 0.170 and 0.159, another initial seed
-0.231 and 0.148, the plain implementation's unscaled gradient 0.255 and 0.164; three times the step
-size helps the raw features (0.211 and 0.140 at 0.03) but not as far. The
-thesis states no scaling of the features, Alger's library takes them as given (its variant here
+reward along a feature, and how differently it moves the hidden units, depends on the features'
+units. The reviewer's objectworld (:class:`shipstudy.irl.objectworld.ReviewerWorld`) gives two
+features of standard deviation 0.06 to 0.08 (Chebyshev distances over 16); Levine's as the study
+builds it four that are all positive (mean about 2 cells). Measured by :mod:`shipstudy.irl.diagnosis`
+(10 instances of each, 64 greedy demos of 32 steps, 200 epochs at step 0.01), the fit on the raw
+features reaches a mean EVD of 0.262 and 0.171, behind a plain implementation of Algorithm 1 on the
+first (0.211) and ahead of linear MaxEnt (0.433 and 0.793); standardised, 0.035 and 0.079, against
+0.211 and 0.306 for the plain implementation. The half that matters is the one each generator
+lacks: scaling alone gives 0.089 on the reviewer's (centring alone 0.268), centring alone 0.079 on
+Levine's (scaling alone 0.169). No other single change comes near: the visitation gap 0.297 and
+0.266, the stationary backward pass 0.335 and 0.154, a horizon of 16 steps 0.157 and 0.138, ReLU
+0.170 and 0.159, another initial seed 0.231 and 0.148, the plain implementation's unscaled gradient
+0.255 and 0.164, three times the step size 0.211 and 0.140. On the reviewer's features the learned
+reward's spread over the states is 6.2 before and 73 after, in the same 200 epochs: standardised,
+the fit goes further along the features.
+The thesis states no scaling of the features, Alger's library takes them as given (its variant here
 too), and Wulfmeier et al.'s Algorithm 1 leaves it open; ``standardise=False`` is the fit as it was.
 With the features standardised, the likelihood gradient stays ahead of the visitation gap (0.035
 against 0.084, 0.079 against 0.176), and the stationary backward pass does as well as the finite one
@@ -412,7 +416,7 @@ def deep_maxent_irl(
             log-likelihood per step rises through 200 epochs at 0.003 and at 0.01 (-1.10 to -0.47 and
             -0.44); following the visitation gap instead it peaks (at epoch 123 and 59, at -0.63 and
             -0.62), then falls as the reward's scale runs away (its spread over states 27 and 71 at
-            epoch 200, against 3.6 and 1.8).
+            epoch 200, against 3.6 and 1.8; measured on the raw features, before issue 28).
         hidden: widths of the hidden layers; ``()`` makes the reward linear in the features.
         l2: weight decay (``"wulfmeier"``, default 1e-4) or the library's L2 coefficient
             (``"alger"``, default the library's 0.1).

@@ -27,6 +27,13 @@ rather than Levine's (each cell with probability 0.05), so that an instance has 
 :func:`make_objectworld` builds a world, :func:`expert_demos` samples the demonstrations of its
 optimal policy, :func:`evd` scores a learned reward. The module sees arrays only: it imports
 NumPy and :mod:`shipstudy.mdp.solvers`.
+
+A second generator of the same benchmark, :func:`make_reviewer_world` (:class:`ReviewerWorld`), is
+Levine's objectworld as a reviewer of the study wrote it (issue 28): outer colours only, two
+features (the Chebyshev distance to the nearest object of each colour, over 16), "within" as
+``<=``, and wind that draws among all five moves, the chosen one included. A fit that wins on one
+reading of the benchmark and loses on another has learnt the reading, not the method; the study's
+deep fit is measured on both (:mod:`shipstudy.irl.diagnosis`).
 """
 
 from __future__ import annotations
