@@ -12,6 +12,8 @@ import shipstudy
 from shipstudy import artifacts, config, states
 from shipstudy.agents import bc, dqn, penttinen, policies, registry, task, vecenv
 from shipstudy.errors import InputError
+from shipstudy.irl.feature_reward import FeatureReward
+from shipstudy.manoeuvres import basis
 from shipstudy.school import groundtruth
 from shipstudy.sim import episode, scenario, world as W
 from shipstudy.sim.rewards import StateReward
@@ -327,7 +329,9 @@ def test_penttinen_rules_reject_bad_fields_and_round_trip():
 
 STAND_IN_REWARDS = {None: np.random.default_rng(0).normal(size=states.N_STATES),
                     "thesis": np.random.default_rng(1).normal(size=states.N_STATES)}
-"""Stand-ins for the learned rewards: of the default fit settings (None) and of the thesis's."""
+"""Stand-ins for the tabular learned rewards: of the selected fit settings (None) and of the thesis's."""
+STAND_IN_FEATURE_REWARD = FeatureReward(theta=np.random.default_rng(2).normal(size=basis.N_TERMS))
+"""A stand-in for the reward learned under the simulator's dynamics (``irl-dqn``'s)."""
 
 
 @pytest.fixture
@@ -343,6 +347,9 @@ def tiny(monkeypatch, tmp_path):
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
     monkeypatch.setattr(task, "channel_source", lambda prof: None)
     monkeypatch.setattr(registry, "learned_reward", stand_in)
+    monkeypatch.setattr(registry, "mdp_reward", lambda prof: stand_in(prof))
+    monkeypatch.setattr(registry, "feature_reward", lambda prof: (STAND_IN_FEATURE_REWARD,
+                                                                  {"params": {"stand-in": "feature"}}))
     return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2,
                           dqn_validations=2)
 
@@ -359,7 +366,7 @@ def actions_of(agent, n: int = 40) -> list:
     return out
 
 
-@pytest.mark.parametrize("name", ["irl-dqn", "irl-dqn-thesis", "penttinen", "penttinen-cpa"])
+@pytest.mark.parametrize("name", ["irl-dqn", "irl-dqn-mdp", "irl-dqn-thesis", "penttinen", "penttinen-cpa"])
 def test_smoke_train_save_and_reload(tiny, name):
     arrays, record = registry.build(name, tiny, progress=False)
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
@@ -375,13 +382,16 @@ def test_smoke_train_save_and_reload(tiny, name):
     assert agent.name == name
 
 
-def test_the_two_irl_dqns_differ_by_their_reward_only(tiny):
-    params = {name: registry._plan(name, tiny)[0] for name in ("irl-dqn", "irl-dqn-thesis")}
-    for name, key in (("irl-dqn", None), ("irl-dqn-thesis", "thesis")):
-        assert params[name]["reward"]["fingerprint"] == registry.reward_fingerprint(STAND_IN_REWARDS[key])
-        assert params[name]["reward"]["record"] == {"stand-in": str(key)}
+def test_the_irl_dqns_differ_by_their_reward_only(tiny):
+    names = ("irl-dqn", "irl-dqn-mdp", "irl-dqn-thesis")
+    params = {name: registry._plan(name, tiny)[0] for name in names}
+    rewards = {"irl-dqn": (STAND_IN_FEATURE_REWARD, "feature"), "irl-dqn-mdp": (STAND_IN_REWARDS[None], "None"),
+               "irl-dqn-thesis": (STAND_IN_REWARDS["thesis"], "thesis")}
+    for name, (r, key) in rewards.items():
+        assert params[name]["reward"]["fingerprint"] == registry.reward_fingerprint(r)
+        assert params[name]["reward"]["record"] == {"stand-in": key}
     same = lambda p: {k: v for k, v in p.items() if k not in ("agent", "reward")}  # noqa: E731
-    assert same(params["irl-dqn"]) == same(params["irl-dqn-thesis"])  # task, DQN settings and seed too
+    assert same(params["irl-dqn"]) == same(params["irl-dqn-mdp"]) == same(params["irl-dqn-thesis"])
 
 
 @pytest.mark.parametrize("name, rules", [("penttinen", penttinen.THESIS), ("penttinen-cpa", penttinen.CPA)])
