@@ -72,5 +72,5 @@ def test_the_choice_is_the_same_when_the_intent_is_swapped_or_unreadable(monkeyp
 
 def test_select_takes_the_highest_mean_criterion_over_seeds():
     table = pd.DataFrame({"candidate": ["a", "a", "b", "b"], "seed": [0, 1, 0, 1],
-                          selection.CRITERION: [-2.5, -1.1, -1.9, -1.8]})
-    assert selection.select(table) == "b"  # means -1.8 and -1.85
+                          selection.CRITERION: [-2.5, -1.1, -1.6, -1.7]})
+    assert selection.select(table) == "b"  # a's best seed is higher, its mean (-1.8) is not: b's is -1.65

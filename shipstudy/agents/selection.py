@@ -131,3 +131,16 @@ def selected(prof: config.Profile | None = None, workers: int | None = None) -> 
     name = record["meta"]["selected"]  # a navigation variant: its base profile's choice, fitted on its own runs
     r, r_record = reward(prof, candidates()[name])
     return name, r, r_record
+
+
+def summary(scored: pd.DataFrame) -> pd.DataFrame:
+    """Per candidate: the criterion's mean and spread over seeds, and the seed-0 behaviour columns."""
+    by = scored.groupby("candidate", sort=False)
+    out = by[[CRITERION]].mean()
+    out[f"{CRITERION} (sd)"] = by[CRITERION].std(ddof=0)
+    out["seeds"] = by["seed"].count()
+    first = scored[scored["seed"] == 0].set_index("candidate")
+    for column in ("D_CPA visitation gap", "planner collided", "planner left channel"):
+        if column in first:
+            out[column] = first[column]
+    return out
