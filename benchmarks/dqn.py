@@ -4,7 +4,7 @@ Prints, medians of a few repeats, each against its reference in the same run:
 
 * stepping only (random actions, no learning): the batched environment (:class:`shipstudy.agents.vecenv.ShipVecEnv`,
   32 environments) and the gymnasium environment (``gym.make``, one environment), each compiled
-  (:mod:`shipstudy.sim.compiled`, the default) and on the NumPy reference (``compiled=False``);
+  (:mod:`shipstudy.sim.world_compiled`, the default) and on the NumPy reference (``compiled=False``);
 * DQN training (:func:`shipstudy.agents.dqn.train` on the ship task, ground-truth reward, random
   encounters): simulator steps per second with the compiled and the NumPy world, and with one environment;
 * the learner alone: the time of one gradient step (:func:`shipstudy.agents.dqn.td_update` at the task's

@@ -2,7 +2,7 @@
 
 A full evaluation is the destination angle, the D_CPA feature and the 41-heading D_CPA trace (with
 its max-D_CPA angle) of one situation against 3 ships. The three paths run in this process on the
-same random situations: the compiled kernel (:func:`shipstudy.kernels.observe_fast`, what the
+same random situations: the compiled kernel (:func:`shipstudy.features_compiled.observe_fast`, what the
 transition sampler and the students' perception run), the batched NumPy path
 (:func:`shipstudy.features.observe`) and the plain-Python per-ship reference
 (:func:`shipstudy.features.observe_reference`); the figures that matter are their ratios (this
@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from shipstudy import features as F, kernels as K
+from shipstudy import features as F, features_compiled
 
 
 def situations(n: int, seed: int = 0):
@@ -31,7 +31,7 @@ def situations(n: int, seed: int = 0):
 
 
 def time_chunked(observe, args, chunk: int) -> float:
-    """Seconds for ``observe`` (features.observe or kernels.observe_fast) over all situations."""
+    """Seconds for ``observe`` (features.observe or features_compiled.observe_fast) over all situations."""
     rudder, own, heading, dest, others, oh, ov = args
     t0 = time.perf_counter()
     for i in range(0, len(rudder), chunk):
@@ -52,7 +52,7 @@ def time_reference(args, n: int) -> float:
 def check(args, n: int = 2000) -> None:
     """The compiled kernel gives the NumPy path's features (max-D_CPA angle exactly)."""
     head = tuple(a[:n] for a in args)
-    fast = K.observe_fast(*head[:3], 9.26, *head[3:])  # also compiles outside the timing
+    fast = features_compiled.observe_fast(*head[:3], 9.26, *head[3:])  # also compiles outside the timing
     ref = F.observe(*head[:3], 9.26, *head[3:])
     assert (fast[:, 3] == ref[:, 3]).all() and np.allclose(fast, ref, rtol=0, atol=1e-9)
 
@@ -67,11 +67,11 @@ def main() -> None:
     data = situations(a.situations)
     check(data)
     print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    compiled = [a.situations / time_chunked(K.observe_fast, data, a.chunk) for _ in range(a.repeats)]
+    compiled = [a.situations / time_chunked(features_compiled.observe_fast, data, a.chunk) for _ in range(a.repeats)]
     batched = [a.situations / time_chunked(F.observe, data, a.chunk) for _ in range(a.repeats)]
     reference = [a.reference / time_reference(data, a.reference) for _ in range(a.repeats)]
     jit, fast, slow = (statistics.median(x) for x in (compiled, batched, reference))
-    print(f"compiled kernel (kernels.observe_fast) : {jit:12,.0f} evaluations/s "
+    print(f"compiled kernel (features_compiled.observe_fast) : {jit:12,.0f} evaluations/s "
           f"(median of {a.repeats}, chunk {a.chunk})")
     print(f"batched NumPy (features.observe)       : {fast:12,.0f} evaluations/s "
           f"(median of {a.repeats}, chunk {a.chunk})")

@@ -23,9 +23,9 @@ broadcasts over leading axes; the other ships sit on the last axis (``(..., n_sh
 
 Three implementations, one arithmetic: the batched NumPy functions here are the readable
 reference; :func:`observe_reference` (plain Python, one ship at a time) is the test oracle; the
-compiled scalar kernel :mod:`shipstudy.kernels` is what the fast callers run (its
-:func:`~shipstudy.kernels.observe_fast` is :func:`observe` compiled, the same arguments and
-values). ``tests/test_kernels.py`` holds all three to the same max-D_CPA angles and states.
+compiled scalar kernel :mod:`shipstudy.features_compiled` is what the fast callers run (its
+:func:`~shipstudy.features_compiled.observe_fast` is :func:`observe` compiled, the same arguments and
+values). ``tests/test_features_compiled.py`` holds all three to the same max-D_CPA angles and states.
 """
 
 from __future__ import annotations
@@ -198,7 +198,7 @@ def observe(rudder, own_pos, own_heading, own_speed, destination, others_pos, ot
     The D_CPA feature is the trace's value at relative heading 0, so one trace gives both; with a
     ``channel`` polygon its edge enters the trace (:func:`dcpa_trace`). ``destination`` is the
     point the destination angle is measured to (the active waypoint of a route).
-    :func:`shipstudy.kernels.observe_fast` computes the same, compiled and without temporaries.
+    :func:`shipstudy.features_compiled.observe_fast` computes the same, compiled and without temporaries.
     """
     angles, trace = dcpa_trace(own_pos, own_heading, own_speed, others_pos, others_heading,
                                others_speed, valid, channel)
@@ -220,7 +220,7 @@ def observe_reference(rudder: float, own_pos, own_heading: float, own_speed: flo
     """The four features of one situation, in plain Python (``math``), one ship at a time.
 
     The readable per-ship reference that :func:`observe` and the compiled kernel
-    (:mod:`shipstudy.kernels`) are tested and benchmarked against. ``others`` is a list of
+    (:mod:`shipstudy.features_compiled`) are tested and benchmarked against. ``others`` is a list of
     ``((x, y), heading_deg, speed)``; ``channel`` a list of polygon vertices ``(x, y)`` or None.
     """
     import math

@@ -6,7 +6,7 @@ import pytest
 from shipstudy import config, geo
 from shipstudy.errors import InputError
 from shipstudy.evaluation import families, metrics, report, stats
-from shipstudy.sim import ais, compiled as C, land as L, scenario as S, world as W
+from shipstudy.sim import ais, land as L, scenario as S, world as W, world_compiled
 from shipstudy.sim.env import ShipNavigationEnv
 from shipstudy.sim.episode import outcome, run_episode
 
@@ -42,7 +42,7 @@ def test_the_raster_is_its_polygons_and_the_compiled_lookup_is_the_reference():
     np.testing.assert_array_equal(compiled, mask.on_land(pts))
     # the compiled events of a batch: grounded where the NumPy reference says
     w = W.make_world(pts[:500], 0.0, 5.0, [0.0, 0.0])
-    _, events, _ = C.observe_events(w, C.Channels(500), False, land=mask)
+    _, events, _ = world_compiled.observe_events(w, world_compiled.Channels(500), False, land=mask)
     np.testing.assert_array_equal(events["grounded"], W.grounded(w, mask))
     assert 0 < events["grounded"].sum() < 500
 

@@ -12,7 +12,7 @@ from shipstudy.irl import epic, trajectory
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import basis, decisions, library as lib, rollout
 from shipstudy.school import writer
-from shipstudy.sim import compiled, dynamics, world as W
+from shipstudy.sim import dynamics, world as W, world_compiled
 from shipstudy.sim.dynamics import nomoto_step
 
 
@@ -88,19 +88,19 @@ def test_rollout_features_are_those_of_the_environment_step_by_step(quick_run):
                              own_rudder=one.rudder[0], own_yaw_rate=one.own[0, 3], route=one.waypoints[1:])
         world.active[:] = one.active[0]
         world.destination[:] = one.waypoints[one.active[0]]
-        channels = compiled.Channels(1)
+        channels = world_compiled.Channels(1)
         channels.set(0, one.channel)
         w = one.rudder_window[0]
         for t in range(60):
             if t % 5 == 0:
                 w = min(max(w + plans[0, p, t // 5] - 1, 0), 6)
-            world = compiled.step(world, states.RUDDER_VALUES[w])
+            world = world_compiled.step(world, states.RUDDER_VALUES[w])
             world.others_pos[0] = one.others_pos[t0 + t + 1]
             speed = np.hypot(*one.others_vel[t0 + t + 1].T)
             world.others_heading[0] = np.degrees(np.arctan2(*one.others_vel[t0 + t + 1].T)) % 360
             world.others_speed[0] = speed
             if (t + 1) % 5 == 0:
-                obs, _, near = compiled.observe_events(world, channels, True)
+                obs, _, near = world_compiled.observe_events(world, channels, True)
                 np.testing.assert_allclose(features[0, p, (t + 1) // 5 - 1], obs[0], rtol=0, atol=0.05)
     assert closest.shape == (1, 2) and np.all(closest > 0)
 
@@ -146,7 +146,7 @@ def _sail(reward: FeatureReward, rng: np.random.Generator, n_vessels: int) -> di
         if t % 5 == 0:
             a = planner.plan_action(reward, world, 0, None, 60, 5, temperature=0.3, rng=rng)
             window = min(max(window + a - 1, 0), 6)
-        world = compiled.step(world, states.RUDDER_VALUES[window])
+        world = world_compiled.step(world, states.RUDDER_VALUES[window])
         for k, v in (("pos", world.own_pos[0]), ("heading", world.own_heading[0]), ("rudder", world.own_rudder[0]),
                      ("others", world.others_pos[0].copy()), ("others_heading", world.others_heading[0].copy())):
             rows[k].append(v)
@@ -188,6 +188,6 @@ def test_the_planner_turns_away_from_a_ship_it_would_hit():
     for t in range(600):
         if t % 5 == 0:
             window = min(max(window + planner.plan_action(reward, world, 0) - 1, 0), 6)
-        world = compiled.step(world, states.RUDDER_VALUES[window])
+        world = world_compiled.step(world, states.RUDDER_VALUES[window])
         near = min(near, float(W.closest_distance(world)[0]))
     assert near > dynamics.COLLISION_DISTANCE * 2

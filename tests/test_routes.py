@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from shipstudy import features as F, kernels as K
+from shipstudy import features as F, features_compiled
 from shipstudy.errors import InputError
 from shipstudy.sim import routes, scenario as S, world as W
 from shipstudy.sim.env import ShipNavigationEnv
@@ -119,9 +119,9 @@ def test_compiled_and_reference_traces_agree_in_a_channel():
     oh, ov = rng.uniform(0, 360, (n, 2)), rng.uniform(0, 8, (n, 2))
     dest = np.tile([0.0, 19000.0], (n, 1))
     slow = F.observe(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
-    fast = K.observe_fast(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
+    fast = features_compiled.observe_fast(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
     np.testing.assert_allclose(fast, slow, rtol=0, atol=1e-6)
-    np.testing.assert_array_equal(K.encode_fast(fast), K.encode_fast(slow))
+    np.testing.assert_array_equal(features_compiled.encode_fast(fast), features_compiled.encode_fast(slow))
     for i in range(0, n, 200):
         ref = F.observe_reference(0.0, pos[i], heading[i], 9.26, dest[i],
                                   [(tuple(others[i, j]), oh[i, j], ov[i, j]) for j in range(2)], channel=CHANNEL)

@@ -84,7 +84,7 @@ def test_predicted_features_match_the_reference():
     fast = predicted_features(own, heading, 9.26, dest, group, others, o_heading, o_speed, valid)
     ref = features.observe(np.zeros(G * per), own, heading, np.full(G * per, 9.26), dest,
                            others[group], o_heading[group], o_speed[group], valid[group])
-    # The same compiled kernel as everywhere (tests/test_kernels.py): no tie falls another way.
+    # The same compiled kernel as everywhere (tests/test_features_compiled.py): no tie falls another way.
     np.testing.assert_array_equal(fast[:, 2], ref[:, 3])
     np.testing.assert_allclose(fast[:, :2], ref[:, 1:3], rtol=0, atol=1e-9)
     np.testing.assert_array_equal(states.encode_many(0.0, *fast.T), states.encode_observation(ref))

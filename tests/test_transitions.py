@@ -51,7 +51,7 @@ def test_kernel_matches_foundation_on_random_situations(design, step_seconds):
         assert arrived.sum() > 100
     np.testing.assert_array_equal(s0, r0)
     np.testing.assert_array_equal(s1, r1)
-    # The same arithmetic (shipstudy.kernels): the max-D_CPA angle exactly, the rest to rounding.
+    # The same arithmetic (shipstudy.features_compiled): the max-D_CPA angle exactly, the rest to rounding.
     np.testing.assert_array_equal(feats[..., 3], np.stack([obs0, obs1], axis=1)[..., 3])
     np.testing.assert_allclose(feats[:, 0], obs0, rtol=0, atol=1e-9)
     np.testing.assert_allclose(feats[:, 1], obs1, rtol=0, atol=1e-9)

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from shipstudy import kernels, states
+from shipstudy import features_compiled, states
 from shipstudy.agents.policies import Agent, BatchPolicy
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import library as lib, rollout
@@ -47,7 +47,7 @@ def _situation(world: W.World, i: int, horizon_s: int, channel: np.ndarray | Non
         actions=np.zeros((1, 0), np.int8), waypoints=np.ascontiguousarray(world.waypoints[i, :n_w]),
         others_pos=np.ascontiguousarray(pos[:, valid]), others_vel=np.ascontiguousarray(np.broadcast_to(
             vel[valid], (horizon_s + 1, int(valid.sum()), 2))), logged_rudder=np.zeros(0),
-        channel=kernels.channel_array(channel))
+        channel=features_compiled.channel_array(channel))
 
 
 def plan_action(reward: FeatureReward, world: W.World, i: int = 0, channel: np.ndarray | None = None,

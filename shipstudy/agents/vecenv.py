@@ -2,7 +2,7 @@
 
 The DQN of the thesis learns from millions of one-second steps; one gymnasium environment at a
 time spends most of that in Python overhead, so training steps ``B`` situations together through
-the compiled world (:mod:`shipstudy.sim.compiled`), as :class:`~shipstudy.sim.env.ShipNavigationEnv`
+the compiled world (:mod:`shipstudy.sim.world_compiled`), as :class:`~shipstudy.sim.env.ShipNavigationEnv`
 does: its physics, observation, rudder windows, episode ends and rewards, which a test checks on a
 seeded rollout. ``compiled=False`` steps the NumPy reference (:func:`shipstudy.sim.world.step`,
 :func:`shipstudy.sim.world.observe`) instead, with the same results.
@@ -35,9 +35,9 @@ from typing import Callable
 
 import numpy as np
 
-from shipstudy import kernels, states
+from shipstudy import features_compiled, states
 from shipstudy.geo import heading_vector, points_in_polygon
-from shipstudy.sim import compiled as C, dynamics, routes, world as W
+from shipstudy.sim import dynamics, routes, world as W, world_compiled
 from shipstudy.sim.scenario import Scenario, Vessel
 
 OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
@@ -74,7 +74,7 @@ class BatchStateReward:
 
     def __call__(self, obs: np.ndarray, events: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Components ``{"state", "channel"}``, each ``(B,)``, of observations ``(B, 4)``."""
-        return {"state": np.asarray(self.table, float)[kernels.encode_fast(obs)],
+        return {"state": np.asarray(self.table, float)[features_compiled.encode_fast(obs)],
                 "channel": np.where(events["left_channel"], self.channel, 0.0)}
 
 
@@ -109,7 +109,7 @@ class ShipVecEnv:
         n_slots: most other ships in one scenario (padding slots are ignored).
         absorbing: events that are absorbing for a learner (``info["terminal"]``).
         navigation: what the features are measured against (as the gym env's, :mod:`shipstudy.sim.routes`).
-        compiled: step through :mod:`shipstudy.sim.compiled` (False: the NumPy reference).
+        compiled: step through :mod:`shipstudy.sim.world_compiled` (False: the NumPy reference).
 
     Actions of :meth:`step` are the gym environment's: 0 port, 1 keep, 2 starboard (one rudder
     window); :meth:`step_rudder` sets rudder angles [deg] directly, as the gym env's ``step_rudder``.
@@ -158,7 +158,7 @@ class ShipVecEnv:
         self.max_steps = np.zeros(B, int)
         self.returns = np.zeros(B)
         self.channels: list[np.ndarray | None] = [None] * B
-        self.channel_rows = C.Channels(B)
+        self.channel_rows = world_compiled.Channels(B)
         self.scenarios: list[Scenario | None] = [None] * B
         for i, sc in enumerate(scenarios):
             self.start(i, sc)
@@ -230,8 +230,9 @@ class ShipVecEnv:
 
     def _advance(self, rudder: np.ndarray, auto_reset: bool = True) -> StepResult:
         if self.compiled:
-            self.world = C.step(self.world, rudder)
-            features, events, _ = C.observe_events(self.world, self.channel_rows, self.navigation.channel_edges)
+            self.world = world_compiled.step(self.world, rudder)
+            features, events, _ = world_compiled.observe_events(self.world, self.channel_rows,
+                                                                self.navigation.channel_edges)
             obs = np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
         else:
             self.world = W.step(self.world, rudder)
@@ -262,7 +263,7 @@ class ShipVecEnv:
         index = np.arange(self.n_envs) if index is None else np.asarray(index, int)
         w = self.world.take(index)
         if self.compiled:
-            features = C.observe_events(w, self.channel_rows, self.navigation.channel_edges, index)[0]
+            features = world_compiled.observe_events(w, self.channel_rows, self.navigation.channel_edges, index)[0]
             return np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
         if not self.navigation.channel_edges:
             return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)

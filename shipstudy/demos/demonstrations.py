@@ -3,7 +3,7 @@
 For every kept run (:mod:`shipstudy.demos.grading`):
 
 1. **Features per sample** (:func:`shipstudy.features.observe`, by its compiled twin
-   :func:`shipstudy.kernels.observe_fast`): rudder, destination angle, D_CPA and max-D_CPA angle.
+   :func:`shipstudy.features_compiled.observe_fast`): rudder, destination angle, D_CPA and max-D_CPA angle.
    The destination is the run's last position (thesis §4.2.5); under a ``navigation`` with routes
    (:mod:`shipstudy.sim.routes`, the study's default) the destination angle is measured to the
    active waypoint of the exercise channel's centreline route from the run's start to that
@@ -53,7 +53,7 @@ from pathlib import Path
 import numpy as np
 from tqdm.auto import tqdm
 
-from shipstudy import artifacts, config, geo, kernels, states
+from shipstudy import artifacts, config, features_compiled, geo, states
 from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError, whole_seconds
 from shipstudy.sim import maps, routes
@@ -101,7 +101,7 @@ def run_features(run: logs.Run, navigation: str = routes.DEFAULT) -> np.ndarray:
     own, polygon = run.own, maps.channel_polygon(EXERCISE_MAP)
     nav, w = exercise_navigation(run, navigation)
     dest = w[routes.replay(w, run.own_pos)]
-    return kernels.observe_fast(
+    return features_compiled.observe_fast(
         own["rudder_deg"].to_numpy(), run.own_pos, own["heading_deg"].to_numpy(), own["speed_ms"].to_numpy(),
         dest, run.others_pos, run.others_course, run.others_speed, run.valid, polygon if nav.channel_edges else None)
 

@@ -3,7 +3,7 @@
 :func:`shipstudy.evaluation.runner.evaluate` sails a family's variants; one gymnasium episode at a
 time, each second of each episode costs a Python round trip through the environment. Here the
 ``B`` variants start together in one :class:`shipstudy.agents.vecenv.ShipVecEnv` (the compiled
-world, :mod:`shipstudy.sim.compiled`, whose steps equal the gymnasium environment's, tested), the
+world, :mod:`shipstudy.sim.world_compiled`, whose steps equal the gymnasium environment's, tested), the
 agent acts on the ``B`` observations at once (:meth:`shipstudy.agents.policies.Agent.batched`), and
 each episode's :class:`~shipstudy.sim.episode.Episode` (track, ending, total reward) is cut from the
 batch's snapshots where it ended: the same records as :func:`shipstudy.sim.episode.run_episode`

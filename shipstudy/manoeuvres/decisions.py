@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from shipstudy import geo, kernels, states
+from shipstudy import features_compiled, geo, states
 from shipstudy.demos import demonstrations, logs
 from shipstudy.sim import dynamics, maps, routes
 
@@ -157,7 +157,7 @@ def run_decisions(run: logs.Run, horizon_s: int, delta: int, navigation: str = r
         actions=actions.astype(np.int8), waypoints=np.ascontiguousarray(waypoints, float),
         others_pos=np.ascontiguousarray(run.others_pos, float),
         others_vel=np.ascontiguousarray(geo.heading_vector(run.others_course, run.others_speed), float),
-        logged_rudder=np.asarray(rudder, float), channel=kernels.channel_array(channel))
+        logged_rudder=np.asarray(rudder, float), channel=features_compiled.channel_array(channel))
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(dynamics.RUDDER_LIMIT))
+features_compiled.refresh_caches(globals(), features_compiled.fingerprint(dynamics.RUDDER_LIMIT))

@@ -4,10 +4,10 @@ A plan is a sequence of the DQN's actions (0 port, 1 keep, 2 starboard: the rudd
 port, kept, one to starboard), one every Δ seconds, from the rudder window of the decision's
 logged rudder (:mod:`shipstudy.manoeuvres.library`). :func:`rollout` sails every plan of every
 decision of a run second by second with the simulator's own ship step
-(:func:`shipstudy.sim.compiled.own_ship_step`, the Nomoto model) and route switch rule
-(:func:`shipstudy.sim.compiled.next_waypoint`), the other vessels where the log has them, and
+(:func:`shipstudy.sim.world_compiled.own_ship_step`, the Nomoto model) and route switch rule
+(:func:`shipstudy.sim.world_compiled.next_waypoint`), the other vessels where the log has them, and
 every ``every`` seconds takes the thesis's four features as the environment does
-(:func:`shipstudy.kernels.dcpa_trace`: rudder, destination angle to the active waypoint, D_CPA,
+(:func:`shipstudy.features_compiled.dcpa_trace`: rudder, destination angle to the active waypoint, D_CPA,
 max-D_CPA angle, the channel's edge in the trace when the navigation says so), and the closest
 distance to any vessel over the plan. The decisions run in parallel threads (numba ``prange``).
 
@@ -22,9 +22,9 @@ from pathlib import Path
 import numpy as np
 from numba import njit, prange
 
-from shipstudy import kernels, states
+from shipstudy import features_compiled, states
 from shipstudy.manoeuvres.decisions import DECAY, RunDecisions
-from shipstudy.sim import compiled
+from shipstudy.sim import world_compiled
 
 OBSERVE_EVERY_S = 5
 """Seconds between two samples of the features along a plan."""
@@ -32,12 +32,12 @@ OBSERVE_EVERY_S = 5
 
 @njit(cache=True, inline="always")
 def _observe(rudder, x, y, heading, speed, waypoints, active, others_pos, others_vel, valid, channel, trace, out):
-    """The four features of one moment into ``out`` ``(4,)`` (as ``sim.compiled.observe_events``)."""
-    kernels.dcpa_trace(x, y, heading, speed, others_pos, others_vel, valid, channel, trace)
+    """The four features of one moment into ``out`` ``(4,)`` (as ``sim.world_compiled.observe_events``)."""
+    features_compiled.dcpa_trace(x, y, heading, speed, others_pos, others_vel, valid, channel, trace)
     out[0] = rudder
-    out[1] = kernels.destination_angle(x, y, heading, waypoints[active, 0], waypoints[active, 1])
-    out[2] = trace[kernels.ZERO]
-    out[3] = kernels.max_dcpa_angle(trace)
+    out[1] = features_compiled.destination_angle(x, y, heading, waypoints[active, 0], waypoints[active, 1])
+    out[2] = trace[features_compiled.ZERO]
+    out[3] = features_compiled.max_dcpa_angle(trace)
 
 
 @njit(parallel=True, cache=True)
@@ -47,7 +47,7 @@ def _rollout(time, own, window, active, plans, others_pos, others_vel, waypoints
     n_decisions, n_plans, n_actions = plans.shape
     n_ships, n_waypoints = others_pos.shape[1], waypoints.shape[0]
     for d in prange(n_decisions):
-        trace = np.empty(kernels.N_TRACE)
+        trace = np.empty(features_compiled.N_TRACE)
         valid = np.ones(n_ships, np.bool_)
         for p in range(n_plans):
             x, y, h, yaw, speed = own[d, 0], own[d, 1], own[d, 2], own[d, 3], own[d, 4]
@@ -55,8 +55,8 @@ def _rollout(time, own, window, active, plans, others_pos, others_vel, waypoints
             for t in range(n_actions * delta):
                 if t % delta == 0:
                     w = min(max(w + plans[d, p, t // delta] - 1, 0), windows.shape[0] - 1)
-                x, y, h, yaw = compiled.own_ship_step(x, y, h, yaw, windows[w], speed, 1.0, DECAY)
-                k = compiled.next_waypoint(waypoints, n_waypoints, k, x, y)
+                x, y, h, yaw = world_compiled.own_ship_step(x, y, h, yaw, windows[w], speed, 1.0, DECAY)
+                k = world_compiled.next_waypoint(waypoints, n_waypoints, k, x, y)
                 now = time[d] + t + 1
                 for j in range(n_ships):
                     near = min(near, np.hypot(others_pos[now, j, 0] - x, others_pos[now, j, 1] - y))
@@ -99,7 +99,7 @@ def rollout(decisions: RunDecisions, plans: np.ndarray, every: int = OBSERVE_EVE
 @njit(cache=True)
 def _replay(x, y, heading, yaw, speed, rudder, out) -> None:
     for t in range(out.shape[0]):
-        x, y, heading, yaw = compiled.own_ship_step(x, y, heading, yaw, rudder[t], speed, 1.0, DECAY)
+        x, y, heading, yaw = world_compiled.own_ship_step(x, y, heading, yaw, rudder[t], speed, 1.0, DECAY)
         out[t, 0], out[t, 1], out[t, 2] = x, y, heading % 360.0
 
 
@@ -113,4 +113,5 @@ def replay_logged(decisions: RunDecisions, i: int, seconds: int) -> np.ndarray:
     return out
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(Path(__file__), compiled.STEP_FINGERPRINT))
+features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(__file__),
+                                                                          world_compiled.STEP_FINGERPRINT))

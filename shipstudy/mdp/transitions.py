@@ -3,7 +3,7 @@
 Thesis §4.2.4. The thesis estimated the probability of moving from state ``s`` to state ``s'``
 under action ``a`` by counting tens of millions of random one-second steps of the simulator,
 and noted that rarely visited states get unreliable probabilities. This module does the same
-sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`) and keeps a slow
+sampling as one compiled, batched computation (:mod:`shipstudy.mdp.transition_sampler`) and keeps a slow
 per-sample reference built from the foundation's :class:`~shipstudy.sim.world.World`; how well the
 samples cover the states is audited in :mod:`shipstudy.mdp.coverage`.
 
@@ -102,7 +102,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     """
     import numba
 
-    from shipstudy.mdp import kernel as _fast
+    from shipstudy.mdp import transition_sampler
 
     n, n_steps = len(sits), whole_seconds(step_seconds)
     workers = min(n_workers or numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS)
@@ -116,7 +116,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     previous = numba.get_num_threads()
     numba.set_num_threads(workers)
     try:
-        _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, n_steps, out,
+        transition_sampler.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, n_steps, out,
                                 max(1, min(n, 8 * workers)))
     finally:
         numba.set_num_threads(previous)
@@ -203,7 +203,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
     """Counts of the first ``n_samples`` kept samples, and how many candidates were drawn."""
     from tqdm.auto import tqdm
 
-    from shipstudy.mdp import kernel as _fast
+    from shipstudy.mdp import transition_sampler
 
     flat = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
     per_chunk = max(1, chunk_size // BLOCK_SIZE)
@@ -221,7 +221,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
             s, s_next = transition_states(sits, n_workers, accept=accept, step_seconds=design.step_seconds)
             keep = np.flatnonzero(s_next >= 0)
             s_next[keep[n_samples - kept:]] = -1  # beyond the budget: the first ones count
-            _fast.accumulate(flat, s, sits.action.astype(np.int32), s_next,
+            transition_sampler.accumulate(flat, s, sits.action.astype(np.int32), s_next,
                              states.N_ACTIONS, states.N_STATES)
             bar.update(min(keep.size, n_samples - kept))
             kept += min(keep.size, n_samples - kept)

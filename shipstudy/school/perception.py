@@ -4,8 +4,8 @@ A student scores every candidate rudder command by the features of the situation
 (:mod:`shipstudy.school.students`): for 135 runs, 9 candidates and 3 look-ahead times that is
 some 3600 situations per decision, 900 decisions per run. :func:`predicted_features` computes
 their destination angle, D_CPA and max-D_CPA angle with the compiled feature kernel
-(:func:`shipstudy.kernels.observe_many`), the features :func:`shipstudy.features.observe` gives
-(``tests/test_kernels.py`` checks it).
+(:func:`shipstudy.features_compiled.observe_many`), the features :func:`shipstudy.features.observe` gives
+(``tests/test_features_compiled.py`` checks it).
 
 What a student perceives beyond the features is given as arguments, not computed here: the ships
 it has noticed (its lookout) as the ``valid`` mask, and its misjudgement of distances is applied
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from shipstudy import kernels
+from shipstudy import features_compiled
 from shipstudy.geo import heading_vector
 
 
@@ -38,15 +38,15 @@ def predicted_features(own_pos, own_heading, own_speed, destination, group, othe
 
     Returns:
         ``(N, 3)``: destination angle [deg], D_CPA [m], max-D_CPA angle [deg]:
-        :func:`shipstudy.features.observe`'s columns 1-3 (see :mod:`shipstudy.kernels`).
+        :func:`shipstudy.features.observe`'s columns 1-3 (see :mod:`shipstudy.features_compiled`).
     """
     n = np.shape(own_pos)[0]
     out = np.empty((n, 4))
-    kernels.observe_many(
+    features_compiled.observe_many(
         np.zeros(n), np.ascontiguousarray(own_pos, float), np.ascontiguousarray(own_heading, float),
         np.ascontiguousarray(np.broadcast_to(own_speed, (n,)), float),
         np.ascontiguousarray(destination, float), np.ascontiguousarray(group, np.int64),
         np.ascontiguousarray(others_pos, float),
         np.ascontiguousarray(heading_vector(others_heading, others_speed), float),
-        np.ascontiguousarray(valid, np.bool_), kernels.channel_array(channel), out)
+        np.ascontiguousarray(valid, np.bool_), features_compiled.channel_array(channel), out)
     return out[:, 1:]

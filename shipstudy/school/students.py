@@ -32,11 +32,11 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numba import njit
 
-from shipstudy import geo, kernels
+from shipstudy import features_compiled, geo
 from shipstudy.school import groundtruth
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
-from shipstudy.sim import compiled, dynamics, world as W
+from shipstudy.sim import dynamics, world as W, world_compiled
 
 CANDIDATES_DEG = np.array([-25.0, -15.0, -8.0, -3.0, 0.0, 3.0, 8.0, 15.0, 25.0])
 """Candidate rudder commands [deg, positive to starboard]."""
@@ -170,7 +170,7 @@ def _predict_steps(pos0, heading0, yaw0, rudder0, speed, hold, candidates, dt, d
             for k in range(pos.shape[0]):
                 order = candidates[c] if k < hold[b] else 0.0
                 r = r + min(max(order - r, -rate), rate)  # rate_limit
-                x, y, h, yaw = compiled.own_ship_step(x, y, h, yaw, r, speed[b], dt, decay)
+                x, y, h, yaw = world_compiled.own_ship_step(x, y, h, yaw, r, speed[b], dt, decay)
                 pos[k, b, c, 0], pos[k, b, c, 1], heading[k, b, c], rudder[k, b, c] = x, y, h, r
 
 
@@ -349,4 +349,5 @@ class StudentController:
         return float(self.helm.step(u.steps, u.world)[0])
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(compiled.STEP_FINGERPRINT, "school.students._predict_steps"))
+features_compiled.refresh_caches(globals(), features_compiled.fingerprint(world_compiled.STEP_FINGERPRINT,
+                                                                          "school.students._predict_steps"))

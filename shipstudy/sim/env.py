@@ -8,9 +8,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from shipstudy import kernels, states
+from shipstudy import features_compiled, states
 from shipstudy.geo import points_in_polygon
-from shipstudy.sim import compiled as C, dynamics, render as _render, routes, world as W
+from shipstudy.sim import dynamics, render as _render, routes, world as W, world_compiled
 from shipstudy.sim.rewards import EventReward
 from shipstudy.sim.scenario import Scenario, load, random_encounter
 
@@ -67,7 +67,7 @@ class ShipNavigationEnv(gym.Env):
     ## Arguments
     ``gym.make("shipstudy/ShipNavigation-v0", scenario=None, reward=None, render_mode="rgb_array",
     navigation="channel", compiled=True)``; ``info["waypoint"]`` is the index of the active waypoint
-    (1: the route's first). ``compiled`` steps the world by :mod:`shipstudy.sim.compiled`; False
+    (1: the route's first). ``compiled`` steps the world by :mod:`shipstudy.sim.world_compiled`; False
     takes the NumPy reference (:mod:`shipstudy.sim.world`), with the same observations, rewards and
     events.
     """
@@ -91,7 +91,7 @@ class ShipNavigationEnv(gym.Env):
         self.n_vessels = n_vessels
         self.navigation = routes.navigation(navigation)
         self.compiled = bool(compiled)
-        self._channels = C.Channels(1)
+        self._channels = world_compiled.Channels(1)
         self.scenario: Scenario | None = None
         self.world: W.World | None = None
 
@@ -118,7 +118,7 @@ class ShipNavigationEnv(gym.Env):
         self._tracks = [(self.world.own_pos[0].copy(), self.world.others_pos[0].copy())]
         self._channels.set(0, sc.channel)
         obs = self._observation()
-        return obs, {"state": int(kernels.encode_fast(obs)), "scenario": sc.name,
+        return obs, {"state": int(features_compiled.encode_fast(obs)), "scenario": sc.name,
                      "waypoint": int(self.world.active[0])}
 
     def step(self, action):
@@ -143,9 +143,9 @@ class ShipNavigationEnv(gym.Env):
 
     def _advance(self, rudder: float):
         if self.compiled:
-            self.world = C.step(self.world, rudder)
-            features, flags, closest = C.observe_events(self.world, self._channels, self.navigation.channel_edges,
-                                                        land=self.scenario.land)
+            self.world = world_compiled.step(self.world, rudder)
+            features, flags, closest = world_compiled.observe_events(
+                self.world, self._channels, self.navigation.channel_edges, land=self.scenario.land)
             obs = self._clip(features[0])
             events = {k: bool(v[0]) for k, v in flags.items()}
             closest = float(closest[0])
@@ -158,7 +158,7 @@ class ShipNavigationEnv(gym.Env):
         components = self.reward_fn(obs, events)
         terminated = bool(events["arrived"] or events["collided"] or events["left_channel"] or events["grounded"])
         truncated = bool(self.steps >= self.scenario.max_steps and not terminated)
-        info = {"reward_components": components, "state": int(kernels.encode_fast(obs)),
+        info = {"reward_components": components, "state": int(features_compiled.encode_fast(obs)),
                 "min_distance": closest, "step": self.steps, "waypoint": int(self.world.active[0]), **events}
         return obs, float(sum(components.values())), terminated, truncated, info
 
@@ -181,7 +181,8 @@ class ShipNavigationEnv(gym.Env):
 
     def _observation(self) -> np.ndarray:
         if self.compiled:
-            return self._clip(C.observe_events(self.world, self._channels, self.navigation.channel_edges)[0][0])
+            features = world_compiled.observe_events(self.world, self._channels, self.navigation.channel_edges)[0]
+            return self._clip(features[0])
         edges = self.scenario.channel if self.navigation.channel_edges else None
         return self._clip(W.observe(self.world, edges)[0])
 

@@ -4,7 +4,7 @@ The thesis's simulator bounds the sea by its channel (§3.2.2, §4.2.2); real tr
 coasts. A :class:`LandMask` is a raster of square cells (:data:`CELL_M`) in a scenario's local
 frame, 1 where the cell's centre is on land: own ship **runs aground** when her position falls in a
 land cell (:meth:`LandMask.on_land`, the NumPy reference, and :func:`on_land_one`, the same
-arithmetic compiled for :mod:`shipstudy.sim.compiled`), which ends the episode as a collision
+arithmetic compiled for :mod:`shipstudy.sim.world_compiled`), which ends the episode as a collision
 does. Her reference point is her position; depth is not modelled (shallows charted at sea are sea).
 Outside the raster is sea.
 
@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from shipstudy import config, geo, kernels
+from shipstudy import config, features_compiled, geo
 
 CELL_M = 25.0
 """Side of a raster cell [m]: the accuracy of OpenStreetMap's coastline is of this order, and a
@@ -236,4 +236,4 @@ def coastline_held(frame: geo.Frame) -> LandMask | None:
     return LandMask(grid, float(j0 * side), float(i0 * side), CELL_M, SOURCE)
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(Path(__file__)))
+features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(__file__)))

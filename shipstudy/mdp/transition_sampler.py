@@ -3,7 +3,7 @@
 :func:`transition_kernel` does, for every sample of a block, what the NumPy foundation does for
 a :class:`~shipstudy.sim.world.World` of one situation:
 
-1. the four features of the situation and its state (:func:`shipstudy.kernels.observe_one`, the
+1. the four features of the situation and its state (:func:`shipstudy.features_compiled.observe_one`, the
    compiled :func:`shipstudy.features.observe` and :func:`shipstudy.states.encode_many`);
 2. ``n_steps`` one-second simulator steps with the rudder the action selects held
    (:func:`shipstudy.sim.world.step` applied ``n_steps`` times; the own ship's yaw rate carried
@@ -18,10 +18,10 @@ among numba's threads; each lane owns its scratch arrays, so the threads share n
 
 The arithmetic follows the foundation operation by operation, with two deliberate differences
 that save trigonometry: the D_CPA trace rotates the own velocity onto its headings (see
-:mod:`shipstudy.kernels`), and another ship's velocity is its speed times the unit vector to its
+:mod:`shipstudy.features_compiled`), and another ship's velocity is its speed times the unit vector to its
 destination instead of ``heading_vector(bearing(...), speed)``. Both change features by rounding
 only (about 1e-11 m and deg, also after many steps); the states and max-D_CPA angles are the foundation's:
-``tests/test_transitions.py`` and ``tests/test_kernels.py`` check this on random and edge situations.
+``tests/test_transitions.py`` and ``tests/test_features_compiled.py`` check this on random and edge situations.
 
 The situations are those of :mod:`shipstudy.mdp.transitions`: the own ship at the origin, the other
 ships steering straight at the own ship's destination.
@@ -32,8 +32,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from shipstudy import kernels, states
-from shipstudy.sim import compiled, dynamics
+from shipstudy import features_compiled, states
+from shipstudy.sim import dynamics, world_compiled
 
 _RUDDER = states.RUDDER_VALUES.copy()
 _N_RUDDER = len(_RUDDER)
@@ -93,7 +93,7 @@ def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, ou
     dx, dy = destination[i, 0], destination[i, 1]
     _ships_at_start(i, others, dx, dy, other_speed, pos, vel)
     rudder0 = _RUDDER[rudder_index[i]]
-    dest0, dcpa0, max0, s0 = kernels.observe_one(rudder0, 0.0, 0.0, heading[i], own_speed, dx, dy,
+    dest0, dcpa0, max0, s0 = features_compiled.observe_one(rudder0, 0.0, 0.0, heading[i], own_speed, dx, dy,
                                                  pos, vel, valid, _OPEN_WATER, trace)
     state_out[i] = s0
     if u[i] >= accept[s0]:  # rejected by the state-based thinning
@@ -103,11 +103,11 @@ def _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, ou
     rudder1 = _RUDDER[min(max(rudder_index[i] + action[i] - 1, 0), _N_RUDDER - 1)]
     x1, y1, heading1, yaw1 = 0.0, 0.0, heading[i], yaw_rate[i]
     for _ in range(n_steps):
-        x1, y1, heading1, yaw1 = compiled.own_ship_step(x1, y1, heading1, yaw1, rudder1, own_speed,
+        x1, y1, heading1, yaw1 = world_compiled.own_ship_step(x1, y1, heading1, yaw1, rudder1, own_speed,
                                                         dynamics.DT, _DECAY)
         heading1 = heading1 % 360.0  # as world.step stores it
         _step_ships(dx, dy, other_speed, pos, vel)
-    dest1, dcpa1, max1, s1 = kernels.observe_one(rudder1, x1, y1, heading1, own_speed, dx, dy,
+    dest1, dcpa1, max1, s1 = features_compiled.observe_one(rudder1, x1, y1, heading1, own_speed, dx, dy,
                                                  pos, vel, valid, _OPEN_WATER, trace)
     next_out[i] = s1
     if features_out.shape[0] > 0:
@@ -122,7 +122,7 @@ def _transition_range(start, stop, sit, accept, own_speed, other_speed, n_steps,
     """Samples ``start .. stop - 1`` one after the other, with scratch arrays of their own."""
     n_ships = sit[5].shape[1]
     scratch = (np.empty((n_ships, 2)), np.empty((n_ships, 2)), np.ones(n_ships, np.bool_),
-               np.empty(kernels.N_TRACE))
+               np.empty(features_compiled.N_TRACE))
     for i in range(start, stop):
         _one_transition(i, sit, accept, own_speed, other_speed, n_steps, scratch, out)
 
@@ -159,6 +159,6 @@ def accumulate(counts, state, action, next_state, n_actions, n_states) -> None:
             counts[(state[i] * n_actions + action[i]) * n_states + next_state[i]] += 1
 
 
-kernels.refresh_caches(globals(), kernels.fingerprint(
-    kernels.KERNEL_FINGERPRINT, compiled.STEP_FINGERPRINT, _RUDDER.tolist(), _DECAY, dynamics.DT, dynamics.NOMOTO_K,
-    dynamics.NOMOTO_T))
+features_compiled.refresh_caches(globals(), features_compiled.fingerprint(
+    features_compiled.KERNEL_FINGERPRINT, world_compiled.STEP_FINGERPRINT, _RUDDER.tolist(), _DECAY, dynamics.DT,
+    dynamics.NOMOTO_K, dynamics.NOMOTO_T))

@@ -1,4 +1,4 @@
-"""The compiled world (shipstudy.sim.compiled) against the NumPy reference: the same numbers, bit for bit.
+"""The compiled world (shipstudy.sim.world_compiled) against the NumPy reference: the same numbers, bit for bit.
 
 Bit for bit where NumPy's ``sin`` and ``cos`` are the platform's libm (as numba's are): on a CPU
 where NumPy takes its own vector code for them (AVX-512 builds), the two paths differ in the last
@@ -16,7 +16,7 @@ from shipstudy import features
 from shipstudy.agents import vecenv
 from shipstudy.evaluation import families
 from shipstudy.geo import points_in_polygon
-from shipstudy.sim import compiled as C, maps, scenario as SC, world as W
+from shipstudy.sim import maps, scenario as SC, world as W, world_compiled
 from shipstudy.sim.rewards import StateReward
 
 RUDDERS = np.array([-27.0, -15, -6, 0, 6, 15, 27])
@@ -51,7 +51,7 @@ def test_step_is_the_reference_bit_for_bit_over_many_steps():
     a = b = random_world(rng)
     for _ in range(400):
         r = rng.choice(RUDDERS, a.batch_size) + rng.normal(0, 1, a.batch_size)
-        a, b = W.step(a, r), C.step(b, r)
+        a, b = W.step(a, r), world_compiled.step(b, r)
     for name in WORLD_FIELDS:
         assert_same(getattr(b, name), getattr(a, name), err_msg=name)
     assert (a.active > 1).any() and (a.others_speed == 0).any()  # waypoints passed, ships arrived
@@ -66,7 +66,7 @@ def test_step_leaves_the_world_alone_and_replays_recorded_ships():
     w = W.make_world(w.own_pos, w.own_heading, w.own_speed, w.destination, w.others_pos, w.others_heading,
                      w.others_speed, replay=replay)
     before = w.copy()
-    a, b = W.step(w, 6.0), C.step(w, 6.0)
+    a, b = W.step(w, 6.0), world_compiled.step(w, 6.0)
     for name in WORLD_FIELDS:
         assert_same(getattr(w, name), getattr(before, name))
         assert_same(getattr(b, name), getattr(a, name), err_msg=name)
@@ -81,10 +81,10 @@ def test_observation_and_events_are_the_reference(edges):
         w = W.step(w, rng.choice(RUDDERS, w.batch_size))
     channel = maps.channel_polygon("eurogeul")
     w.own_pos[::2] = channel.mean(axis=0) + rng.uniform(-3000, 3000, (300, 2))  # some in, some out
-    rows = C.Channels(w.batch_size)
+    rows = world_compiled.Channels(w.batch_size)
     for i in range(0, w.batch_size, 2):
         rows.set(i, channel)
-    obs, events, closest = C.observe_events(w, rows, edges)
+    obs, events, closest = world_compiled.observe_events(w, rows, edges)
     inside = points_in_polygon(w.own_pos[::2], channel)
     assert 0 < inside.sum() < len(inside)
     expected = np.empty_like(obs)

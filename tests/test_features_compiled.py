@@ -1,8 +1,8 @@
 """The compiled feature kernel against the NumPy features and the per-ship reference (thesis §3.3, §4.2.1).
 
 Five ways to the features of a situation must agree: the compiled kernel
-(:func:`shipstudy.kernels.observe_fast`), the NumPy path (:func:`shipstudy.features.observe`), the
-transition sampler's kernel (:mod:`shipstudy.mdp.kernel`), the students' perception
+(:func:`shipstudy.features_compiled.observe_fast`), the NumPy path (:func:`shipstudy.features.observe`), the
+transition sampler's kernel (:mod:`shipstudy.mdp.transition_sampler`), the students' perception
 (:func:`shipstudy.school.perception.predicted_features`) and the plain-Python per-ship reference
 (:func:`shipstudy.features.observe_reference`): the max-D_CPA angle and the state exactly, the
 D_CPA and the destination angle to 1e-9.
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from shipstudy import features as F, geo, kernels as K, states
+from shipstudy import features as F, features_compiled, geo, states
 from shipstudy.mdp import sampling, transitions as T
 from shipstudy.school.perception import predicted_features
 from shipstudy.sim import world as W
@@ -112,13 +112,13 @@ def situations():
 
 def test_compiled_kernel_equals_numpy_and_reference(situations):
     sit, numpy_obs = situations
-    fast = K.observe_fast(sit["rudder"], sit["own"], sit["heading"], sit["speed"], sit["dest"],
+    fast = features_compiled.observe_fast(sit["rudder"], sit["own"], sit["heading"], sit["speed"], sit["dest"],
                           sit["others"], sit["oh"], sit["ov"], sit["valid"])
     ref = np.array([reference(sit, i) for i in range(N_SITUATIONS)])
     assert_same_features(fast, numpy_obs, "compiled vs NumPy")
     assert_same_features(ref, numpy_obs, "reference vs NumPy")
     np.testing.assert_array_equal(fast[:, 2], numpy_obs[:, 2])  # the D_CPA to the bit
-    np.testing.assert_array_equal(K.encode_fast(fast), states.encode_observation(fast))
+    np.testing.assert_array_equal(features_compiled.encode_fast(fast), states.encode_observation(fast))
     # The cases are not trivial, and the edge cases are there.
     angle = numpy_obs[:, 3]
     assert (numpy_obs[:, 2] < F.DCPA_CAP).mean() > 0.3 and (angle != 0).mean() > 0.3
@@ -138,10 +138,10 @@ def test_compiled_trace_equals_numpy_trace(situations):
     _, numpy_trace = F.dcpa_trace(sit["own"], sit["heading"], sit["speed"], sit["others"], sit["oh"],
                                   sit["ov"], sit["valid"])
     vel = geo.heading_vector(sit["oh"], sit["ov"])
-    trace = np.empty(K.N_TRACE)
+    trace = np.empty(features_compiled.N_TRACE)
     for i in range(0, N_SITUATIONS, 7):
-        K.dcpa_trace(*sit["own"][i], sit["heading"][i], sit["speed"][i], sit["others"][i], vel[i],
-                     sit["valid"][i], K.channel_array(None), trace)
+        features_compiled.dcpa_trace(*sit["own"][i], sit["heading"][i], sit["speed"][i], sit["others"][i], vel[i],
+                     sit["valid"][i], features_compiled.channel_array(None), trace)
         # the own velocity rotated onto each heading: rounding apart, exact at 0 deg
         np.testing.assert_allclose(trace, numpy_trace[i], rtol=0, atol=ATOL, err_msg=str(i))
         assert trace[20] == numpy_trace[i, 20]
@@ -181,7 +181,7 @@ def test_transition_kernel_equals_numpy_and_reference_before_and_after_the_step(
         numpy_obs = W.observe(w)
         assert_same_features(feats[:, k], numpy_obs, f"transition kernel vs NumPy, step {k}")
         np.testing.assert_array_equal((s0, s1)[k], states.encode_observation(numpy_obs))
-        fast = K.observe_fast(w.own_rudder, w.own_pos, w.own_heading, w.own_speed, w.destination,
+        fast = features_compiled.observe_fast(w.own_rudder, w.own_pos, w.own_heading, w.own_speed, w.destination,
                               w.others_pos, w.others_heading, w.others_speed, w.valid)
         assert_same_features(feats[:, k], fast, f"transition kernel vs compiled, step {k}")
         for i in range(0, n, 10):
@@ -193,15 +193,15 @@ def test_transition_kernel_equals_numpy_and_reference_before_and_after_the_step(
 
 def test_observe_fast_broadcasts_like_observe():
     one = (6.0, np.zeros(2), 0.0, 9.26, [1000.0, 1000.0], [[1000.0, 2000.0]], [270.0], [6.0])
-    assert K.observe_fast(*one).shape == (4,)
-    np.testing.assert_allclose(K.observe_fast(*one), F.observe(*one), rtol=0, atol=ATOL)
+    assert features_compiled.observe_fast(*one).shape == (4,)
+    np.testing.assert_allclose(features_compiled.observe_fast(*one), F.observe(*one), rtol=0, atol=ATOL)
     alone = (0.0, np.zeros(2), 30.0, 9.26, [0.0, 1000.0], np.zeros((0, 2)), np.zeros(0), np.zeros(0))
-    np.testing.assert_allclose(K.observe_fast(*alone), [0.0, -30.0, F.DCPA_CAP, 0.0], atol=1e-12)
+    np.testing.assert_allclose(features_compiled.observe_fast(*alone), [0.0, -30.0, F.DCPA_CAP, 0.0], atol=1e-12)
     rng = np.random.default_rng(1)  # leading axes (2, 3), a scalar own speed, ships shared per row
     grid = (rng.uniform(-9, 9, (2, 3)), rng.uniform(-500, 500, (2, 3, 2)), rng.uniform(0, 360, (2, 3)),
             9.26, [0.0, 5000.0], rng.uniform(-3000, 3000, (2, 1, 5, 2)), rng.uniform(0, 360, (2, 1, 5)),
             np.full((2, 1, 5), 6.0))
-    fast, ref = K.observe_fast(*grid), F.observe(*grid)
+    fast, ref = features_compiled.observe_fast(*grid), F.observe(*grid)
     assert fast.shape == ref.shape == (2, 3, 4)
     np.testing.assert_array_equal(fast[..., 3], ref[..., 3])
     np.testing.assert_allclose(fast, ref, rtol=0, atol=ATOL)
@@ -212,16 +212,17 @@ def test_observe_fast_broadcasts_like_observe():
 
 def test_dcpa_by_hand():
     none = np.zeros((0, 2))
-    assert K.dcpa(0.0, 0.0, 0.0, 10.0, none, none, np.zeros(0, bool)) == F.DCPA_CAP
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, none, none, np.zeros(0, bool)) == F.DCPA_CAP
     ahead = np.array([[100.0, 1000.0]])  # head-on on a 100 m offset: passes at 100 m after 50 s
-    assert K.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 100.0
-    assert K.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.zeros(1, bool)) == F.DCPA_CAP
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 100.0
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.zeros(1, bool)) == F.DCPA_CAP
     behind = np.array([[0.0, -1000.0]])  # diverging: TCPA < 0 clipped to 0, the distance now
-    assert K.dcpa(0.0, 0.0, 0.0, 10.0, behind, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 1000.0
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, behind, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 1000.0
     far = np.array([[0.0, 30000.0]])  # meets after 1500 s: at 900 s still 12 km apart, capped
-    assert K.dcpa(0.0, 0.0, 0.0, 10.0, far, np.array([[0.0, -10.0]]), np.ones(1, bool)) == F.DCPA_CAP
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, far, np.array([[0.0, -10.0]]), np.ones(1, bool)) == F.DCPA_CAP
     alongside = np.array([[300.0, -300.0]])  # the same velocity: TCPA 0, the distance now
-    assert K.dcpa(0.0, 0.0, 5.0, 5.0, alongside, np.array([[5.0, 5.0]]), np.ones(1, bool)) == np.hypot(300, 300)
+    assert (features_compiled.dcpa(0.0, 0.0, 5.0, 5.0, alongside, np.array([[5.0, 5.0]]), np.ones(1, bool))
+            == np.hypot(300, 300))
 
 
 def test_max_dcpa_angle_rules_by_hand():
@@ -234,7 +235,7 @@ def test_max_dcpa_angle_rules_by_hand():
              (100.0 - a, -20.0), (1000 - np.abs(np.abs(a) - 8) * 10, 8.0),
              (np.where(a >= 3, 50.0, 10.0), 3.0)]  # a plateau: its nearest point
     for trace, expected in cases:
-        assert K.max_dcpa_angle(trace) == F.max_dcpa_angle(a, trace) == expected
+        assert features_compiled.max_dcpa_angle(trace) == F.max_dcpa_angle(a, trace) == expected
 
 
 def test_state_index_on_every_window_edge():
@@ -246,16 +247,16 @@ def test_state_index_on_every_window_edge():
                                       vals, [0.0, -0.0, 1e9, -1e9]]))
     rng = np.random.default_rng(0)
     obs = np.stack([rng.choice(v, 20_000) for v in values], axis=-1)
-    np.testing.assert_array_equal(K.encode_fast(obs), states.encode_observation(obs))
+    np.testing.assert_array_equal(features_compiled.encode_fast(obs), states.encode_observation(obs))
     with pytest.raises(ValueError, match="NaN"):
-        K.state_index(0.0, np.nan, 0.0, 0.0)
+        features_compiled.state_index(0.0, np.nan, 0.0, 0.0)
 
 
 def test_destination_angle_by_hand():
-    assert K.destination_angle(0.0, 0.0, 0.0, 1000.0, 0.0) == 90.0
-    assert K.destination_angle(0.0, 0.0, 0.0, 0.0, -1000.0) == 180.0  # 180 is in (-180, 180]
-    assert K.destination_angle(0.0, 0.0, 90.0, 1000.0, 1000.0) == -45.0
-    assert K.destination_angle(5.0, 5.0, 30.0, 5.0, 5.0) == -30.0  # on the destination: bearing 0
+    assert features_compiled.destination_angle(0.0, 0.0, 0.0, 1000.0, 0.0) == 90.0
+    assert features_compiled.destination_angle(0.0, 0.0, 0.0, 0.0, -1000.0) == 180.0  # 180 is in (-180, 180]
+    assert features_compiled.destination_angle(0.0, 0.0, 90.0, 1000.0, 1000.0) == -45.0
+    assert features_compiled.destination_angle(5.0, 5.0, 30.0, 5.0, 5.0) == -30.0  # on the destination: bearing 0
 
 
 # --- numba's cache follows the kernels ------------------------------------------------------------
@@ -268,16 +269,16 @@ def test_a_caller_is_compiled_again_when_a_kernel_it_calls_changes(tmp_path):
     (tmp_path / "caller.py").write_text(textwrap.dedent("""
         from pathlib import Path
         from numba import njit
-        from shipstudy import kernels
+        from shipstudy import features_compiled
         import dep
 
         @njit(cache=True)
         def g(x):
             return dep.f(x) * 10
 
-        kernels.refresh_caches(globals(), kernels.fingerprint(Path(dep.__file__)))
+        features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(dep.__file__)))
     """))
-    root = Path(K.__file__).resolve().parent.parent
+    root = Path(features_compiled.__file__).resolve().parent.parent
 
     def run() -> str:
         code = f"import sys; sys.path[:0] = [{str(tmp_path)!r}, {str(root)!r}]; import caller; print(caller.g(1))"

@@ -10,17 +10,17 @@ without NumPy's temporaries and per-call overhead:
   (:mod:`shipstudy.sim.dynamics`), the other ships' straight lines (steering at a destination
   and stopping on it), the route's switch rule (:func:`shipstudy.sim.routes.advance`) and the
   clock; replayed ships are then placed by the NumPy code (``world.place_replayed``);
-* :func:`observe_events`: the four features of every situation by :func:`shipstudy.kernels.observe_one`
+* :func:`observe_events`: the four features of every situation by :func:`shipstudy.features_compiled.observe_one`
   (with the channel's edge in the D_CPA trace when asked), and the events, running aground
   included (the land raster looked up by :func:`shipstudy.sim.land.on_land_one`).
 
 **Exactness.** The physics repeat the reference's operations in its order (the same ``exp``,
 ``sin`` and ``cos``), so positions, headings, yaw rates, the
 active waypoints and the events are the reference's bit for bit; so are the features: the D_CPA
-trace of :mod:`shipstudy.kernels` gives the reference's D_CPA and max-D_CPA angle, and the two
+trace of :mod:`shipstudy.features_compiled` gives the reference's D_CPA and max-D_CPA angle, and the two
 bearings that need ``arctan2`` (an other ship's to her destination, the own ship's to hers) are
 taken by NumPy before the kernel runs, since NumPy's ``arctan2`` differs from libm's in the last
-bit. ``tests/test_compiled.py`` checks seeded
+bit. ``tests/test_world_compiled.py`` checks seeded
 rollouts of both environments against the NumPy path: the same observations, rewards and events.
 
 Channels: each situation may have its own polygon; :class:`Channels` concatenates the polygons
@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from shipstudy import geo, kernels
+from shipstudy import features_compiled, geo
 from shipstudy.sim import dynamics, land as L, routes, world as W
 
 _DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
@@ -53,7 +53,7 @@ def own_ship_step(x, y, heading, yaw_rate, rudder, speed, dt, decay) -> tuple[fl
     given, as the caller computes it once) then :func:`shipstudy.sim.dynamics.advance` along the
     mean of the two headings, their operations in their order; the heading is returned unwrapped.
     The compiled callers all step the own ship by it: :func:`step` here, the transition sampler
-    (:mod:`shipstudy.mdp.kernel`) and the students' look-ahead (:func:`shipstudy.school.students.predict`).
+    (:mod:`shipstudy.mdp.transition_sampler`) and the students' look-ahead (:func:`shipstudy.school.students.predict`).
     """
     steady = dynamics.NOMOTO_K * min(max(rudder, -dynamics.RUDDER_LIMIT), dynamics.RUDDER_LIMIT)
     excess = yaw_rate - steady
@@ -168,7 +168,7 @@ class Channels:
             return
         key = id(polygon)
         if key not in self._rows or self._rows[key][2] is not polygon:
-            poly = kernels.channel_array(polygon)
+            poly = features_compiled.channel_array(polygon)
             self._rows[key] = (len(self.vertices), len(self.vertices) + len(poly), polygon)
             self.vertices = np.concatenate([self.vertices, poly])
         self.start[i], self.stop[i] = self._rows[key][:2]
@@ -189,17 +189,17 @@ def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearin
     situation shares (``(0, 0)``: none)."""
     n = others_pos.shape[1]
     vel = np.empty((n, 2))
-    trace = np.empty(kernels.N_TRACE)
+    trace = np.empty(features_compiled.N_TRACE)
     no_channel = vertices[:0]
     for i in range(own_pos.shape[0]):
         x, y = own_pos[i, 0], own_pos[i, 1]
         for j in range(n):
-            vel[j, 0], vel[j, 1] = kernels.ship_velocity(others_heading[i, j], others_speed[i, j])
+            vel[j, 0], vel[j, 1] = features_compiled.ship_velocity(others_heading[i, j], others_speed[i, j])
         polygon = vertices[start[i]:stop[i]]
-        kernels.dcpa_trace(x, y, own_heading[i], own_speed[i], others_pos[i], vel, valid[i],
+        features_compiled.dcpa_trace(x, y, own_heading[i], own_speed[i], others_pos[i], vel, valid[i],
                            polygon if edges else no_channel, trace)
-        obs[i, 0], obs[i, 1] = rudder[i], kernels.relative_angle(bearing[i], own_heading[i])
-        obs[i, 2], obs[i, 3] = trace[kernels.ZERO], kernels.max_dcpa_angle(trace)
+        obs[i, 0], obs[i, 1] = rudder[i], features_compiled.relative_angle(bearing[i], own_heading[i])
+        obs[i, 2], obs[i, 3] = trace[features_compiled.ZERO], features_compiled.max_dcpa_angle(trace)
         near = np.inf
         for j in range(n):
             if valid[i, j]:
@@ -207,7 +207,7 @@ def _observe_events(rudder, own_pos, own_heading, own_speed, destination, bearin
         closest[i] = near
         collided[i] = near < collision
         arrived[i] = at_last[i] and np.hypot(destination[i, 0] - x, destination[i, 1] - y) < radius
-        left[i] = stop[i] > start[i] and not kernels.inside(x, y, polygon)
+        left[i] = stop[i] > start[i] and not features_compiled.inside(x, y, polygon)
         grounded[i] = L.on_land_one(land, land_x0, land_y0, land_cell, x, y)
 
 
@@ -244,10 +244,10 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None, 
     return obs, {"arrived": arrived, "collided": collided, "left_channel": left, "grounded": grounded}, closest
 
 
-STEP_FINGERPRINT = kernels.fingerprint(
-    Path(__file__), Path(L.__file__), kernels.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K,
+STEP_FINGERPRINT = features_compiled.fingerprint(
+    Path(__file__), Path(L.__file__), features_compiled.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K,
     dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
 """What this module's compiled functions are made from (its source, the kernels', the constants they
 freeze): a module whose compiled code calls :func:`own_ship_step` includes it in its own stamp."""
 
-kernels.refresh_caches(globals(), STEP_FINGERPRINT)
+features_compiled.refresh_caches(globals(), STEP_FINGERPRINT)

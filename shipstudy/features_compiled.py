@@ -19,7 +19,7 @@ as numba scalar functions:
 
 Its callers: :func:`observe_fast` and :func:`encode_fast` here (the compiled twins of
 :func:`shipstudy.features.observe` and :func:`shipstudy.states.encode_observation`), the transition
-sampler (:mod:`shipstudy.mdp.kernel`) and the students' perception (:mod:`shipstudy.school.perception`).
+sampler (:mod:`shipstudy.mdp.transition_sampler`) and the students' perception (:mod:`shipstudy.school.perception`).
 
 **Exactness.** Every function does the NumPy path's operations in the same order (TCPA
 ``-(p . v) / |v|^2``, 0 when ``|v|^2 <= 1e-12``, clipped; the distance ``sqrt(x^2 + y^2)``), with one
@@ -31,7 +31,7 @@ the other trace values agree to about 1e-12 m, and the ties that occur by constr
 (a trace symmetric about 0 deg at heading north; plateaus where TCPA is clipped to 0 or the D_CPA
 capped, which do not depend on the own velocity), so the max-D_CPA angles and the states are
 equal. The destination angle may differ in the last bit (NumPy's ``arctan2`` is its own SIMD code).
-``tests/test_kernels.py`` checks all this on 10 000 random and edge situations, against the
+``tests/test_features_compiled.py`` checks all this on 10 000 random and edge situations, against the
 per-ship reference too.
 
 **numba's cache.** ``cache=True`` keys a compiled function on its own file only: a function that
