@@ -37,21 +37,19 @@ per-ship reference too.
 **numba's cache.** ``cache=True`` keys a compiled function on its own file only: a function that
 calls these kernels from another module, or freezes another module's constants (as every
 function here freezes those of ``features`` and ``states``), would keep its old machine code
-after that module changed (numba issue #1833). :func:`refresh_caches` flushes a module's cache
-when a fingerprint of what it was compiled from has changed; this module and its callers call it
-at import.
+after that module changed (numba issue #1833). :func:`shipstudy.numba_cache.refresh_caches` flushes a module's
+cache when a fingerprint of what it was compiled from has changed; this module and its callers call
+it at import.
 """
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import numpy as np
 from numba import njit
-from numba.core.registry import CPUDispatcher
 
-from shipstudy import features, states
+from shipstudy import features, numba_cache, states
 from shipstudy.geo import heading_vector
 
 TRACE_ANGLES = features.TRACE_ANGLES.copy()
@@ -357,47 +355,10 @@ def encode_fast(obs) -> np.ndarray:
 # --- numba's cache -------------------------------------------------------------------------------
 
 
-def fingerprint(*depends_on) -> str:
-    """SHA-256 of what compiled code was made from: files (``Path``: their bytes), other values (``repr``)."""
-    h = hashlib.sha256()
-    for item in depends_on:
-        h.update(Path(item).read_bytes() if isinstance(item, Path) else repr(item).encode())
-        h.update(b"\0")
-    return h.hexdigest()
-
-
-KERNEL_FINGERPRINT = fingerprint(Path(__file__), TRACE_ANGLES.tolist(), _SIN_TRACE.tolist(),
-                                 _COS_TRACE.tolist(), _HORIZON, _CAP, _SHARE,
-                                 [v.tolist() for v in states.FEATURE_VALUES], _SYMMETRIC)
+KERNEL_FINGERPRINT = numba_cache.fingerprint(Path(__file__), TRACE_ANGLES.tolist(), _SIN_TRACE.tolist(),
+                                             _COS_TRACE.tolist(), _HORIZON, _CAP, _SHARE,
+                                             [v.tolist() for v in states.FEATURE_VALUES], _SYMMETRIC)
 """What this module's compiled functions are made from: its source and the constants they freeze."""
 
 
-def refresh_caches(namespace: dict, stamp: str) -> None:
-    """Flush numba's on-disk cache of a module's compiled functions when ``stamp`` changed.
-
-    The last stamp is kept in a small file beside the module's cache; a different one (or none)
-    empties the cache index of every ``@njit(cache=True)`` function defined in the module, so
-    each is compiled again on its first call. Call it at import, after the definitions.
-
-    Args:
-        namespace: the module's ``globals()``.
-        stamp: a :func:`fingerprint` of everything outside the module its functions depend on
-            (a caller of these kernels includes :data:`KERNEL_FINGERPRINT`).
-    """
-    module = namespace["__name__"]
-    cached = [f for f in namespace.values() if isinstance(f, CPUDispatcher)
-              and f.py_func.__module__ == module and hasattr(f._cache, "_cache_path")]
-    if not cached:
-        return
-    marker = Path(cached[0]._cache._cache_path) / f"{module}.fingerprint"
-    try:
-        if marker.exists() and marker.read_text() == stamp:
-            return
-        for f in cached:
-            f._cache.flush()
-        marker.write_text(stamp)
-    except OSError:  # a read-only cache: numba compiles in memory anyway
-        pass
-
-
-refresh_caches(globals(), KERNEL_FINGERPRINT)
+numba_cache.refresh_caches(globals(), KERNEL_FINGERPRINT)

@@ -269,14 +269,14 @@ def test_a_caller_is_compiled_again_when_a_kernel_it_calls_changes(tmp_path):
     (tmp_path / "caller.py").write_text(textwrap.dedent("""
         from pathlib import Path
         from numba import njit
-        from shipstudy import features_compiled
+        from shipstudy import numba_cache
         import dep
 
         @njit(cache=True)
         def g(x):
             return dep.f(x) * 10
 
-        features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(dep.__file__)))
+        numba_cache.refresh_caches(globals(), numba_cache.fingerprint(Path(dep.__file__)))
     """))
     root = Path(features_compiled.__file__).resolve().parent.parent
 

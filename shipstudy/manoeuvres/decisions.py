@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from shipstudy import features_compiled, geo, states
+from shipstudy import features_compiled, geo, numba_cache, states
 from shipstudy.demos import demonstrations, logs
 from shipstudy.sim import dynamics, maps, routes
 
@@ -160,4 +160,4 @@ def run_decisions(run: logs.Run, horizon_s: int, delta: int, navigation: str = r
         logged_rudder=np.asarray(rudder, float), channel=features_compiled.channel_array(channel))
 
 
-features_compiled.refresh_caches(globals(), features_compiled.fingerprint(dynamics.RUDDER_LIMIT))
+numba_cache.refresh_caches(globals(), numba_cache.fingerprint(dynamics.RUDDER_LIMIT))

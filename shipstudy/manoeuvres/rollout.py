@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit, prange
 
-from shipstudy import features_compiled, states
+from shipstudy import features_compiled, numba_cache, states
 from shipstudy.manoeuvres.decisions import DECAY, RunDecisions
 from shipstudy.sim import world_compiled
 
@@ -113,5 +113,5 @@ def replay_logged(decisions: RunDecisions, i: int, seconds: int) -> np.ndarray:
     return out
 
 
-features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(__file__),
+numba_cache.refresh_caches(globals(), numba_cache.fingerprint(Path(__file__),
                                                                           world_compiled.STEP_FINGERPRINT))

@@ -32,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from shipstudy import features_compiled, states
+from shipstudy import features_compiled, numba_cache, states
 from shipstudy.sim import dynamics, world_compiled
 
 _RUDDER = states.RUDDER_VALUES.copy()
@@ -159,6 +159,6 @@ def accumulate(counts, state, action, next_state, n_actions, n_states) -> None:
             counts[(state[i] * n_actions + action[i]) * n_states + next_state[i]] += 1
 
 
-features_compiled.refresh_caches(globals(), features_compiled.fingerprint(
+numba_cache.refresh_caches(globals(), numba_cache.fingerprint(
     features_compiled.KERNEL_FINGERPRINT, world_compiled.STEP_FINGERPRINT, _RUDDER.tolist(), _DECAY, dynamics.DT,
     dynamics.NOMOTO_K, dynamics.NOMOTO_T))

@@ -32,7 +32,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numba import njit
 
-from shipstudy import features_compiled, geo
+from shipstudy import geo, numba_cache
 from shipstudy.school import groundtruth
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import edge_distance
@@ -349,5 +349,5 @@ class StudentController:
         return float(self.helm.step(u.steps, u.world)[0])
 
 
-features_compiled.refresh_caches(globals(), features_compiled.fingerprint(world_compiled.STEP_FINGERPRINT,
+numba_cache.refresh_caches(globals(), numba_cache.fingerprint(world_compiled.STEP_FINGERPRINT,
                                                                           "school.students._predict_steps"))

@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from shipstudy import config, features_compiled, geo
+from shipstudy import config, geo, numba_cache
 
 CELL_M = 25.0
 """Side of a raster cell [m]: the accuracy of OpenStreetMap's coastline is of this order, and a
@@ -236,4 +236,4 @@ def coastline_held(frame: geo.Frame) -> LandMask | None:
     return LandMask(grid, float(j0 * side), float(i0 * side), CELL_M, SOURCE)
 
 
-features_compiled.refresh_caches(globals(), features_compiled.fingerprint(Path(__file__)))
+numba_cache.refresh_caches(globals(), numba_cache.fingerprint(Path(__file__)))

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from shipstudy import features_compiled, geo
+from shipstudy import features_compiled, geo, numba_cache
 from shipstudy.sim import dynamics, land as L, routes, world as W
 
 _DECAY = float(np.exp(-dynamics.DT / dynamics.NOMOTO_T))
@@ -244,10 +244,10 @@ def observe_events(world: W.World, channels: Channels, edges: bool, index=None, 
     return obs, {"arrived": arrived, "collided": collided, "left_channel": left, "grounded": grounded}, closest
 
 
-STEP_FINGERPRINT = features_compiled.fingerprint(
+STEP_FINGERPRINT = numba_cache.fingerprint(
     Path(__file__), Path(L.__file__), features_compiled.KERNEL_FINGERPRINT, _DECAY, dynamics.DT, dynamics.NOMOTO_K,
     dynamics.NOMOTO_T, dynamics.RUDDER_LIMIT, routes.SWITCH_AHEAD_M)
 """What this module's compiled functions are made from (its source, the kernels', the constants they
 freeze): a module whose compiled code calls :func:`own_ship_step` includes it in its own stamp."""
 
-features_compiled.refresh_caches(globals(), STEP_FINGERPRINT)
+numba_cache.refresh_caches(globals(), STEP_FINGERPRINT)
