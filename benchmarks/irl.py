@@ -39,7 +39,7 @@ import torch
 
 from shipstudy import config, states
 from shipstudy.irl import forms, maxent as irl, problem
-from shipstudy.mdp import solvers as mdp
+from shipstudy.mdp import solvers, transition_operator
 
 FLOOR_SECONDS = 3.0
 """Target for one full 1715-state deep fit (200 epochs, horizon 100) on the study machine's 2 cores [s]."""
@@ -223,7 +223,7 @@ def plain_torch_fit(phi, op, demos, gamma, horizon, epochs, seed=0, lr=0.003, l2
     inputs, demos = torch.from_numpy(phi.astype(np.float32)), demos[:, :horizon, :2].astype(np.int64)
     start, mu = problem.start_distribution(demos, op.n_states), problem.empirical_svf(demos, op.n_states)
     sources, seconds = plain_sources(op, demos, horizon, gamma), []
-    with mdp.solver_threads():
+    with solvers.solver_threads():
         for _ in range(epochs):
             began = time.perf_counter()
             reward = model(inputs)
@@ -256,11 +256,11 @@ def epoch_breakdown(phi, op, demos, gamma, horizon, repeats: int = 20) -> dict[s
         times.setdefault(name, []).append(time.perf_counter() - began)
         return out
 
-    with mdp.solver_threads():
+    with solvers.solver_threads():
         for _ in range(repeats):
             reward = timed("network forward", lambda: model(pb.inputs))
             r = reward.detach().double()
-            log_pi = timed("backward soft value iteration", lambda: mdp.maxent_log_policy(op, r, gamma, horizon,
+            log_pi = timed("backward soft value iteration", lambda: solvers.maxent_log_policy(op, r, gamma, horizon,
                                                                                           out=values))
             pi = timed("policy exp", lambda: irl._policy(log_pi, out=policy))
             visits = timed("forward E[mu] + likelihood sweep", lambda: irl._roll_forward(op, pi, start, sources,
@@ -301,14 +301,14 @@ def time_solver_threads(op, demos, gamma, horizon, threads: int, repeats: int = 
     """Median wall time [s] of one MaxEnt forward-backward with 1 and with ``threads`` solver threads."""
     reward = np.random.default_rng(0).normal(size=op.n_states)
     start = problem.start_distribution(demos, op.n_states)
-    chosen, times = mdp.SOLVER_THREADS, {1: [], threads: []}
+    chosen, times = solvers.SOLVER_THREADS, {1: [], threads: []}
     for _ in range(repeats):  # interleaved, so that both see the same load
         for n in times:
-            mdp.SOLVER_THREADS = n
+            solvers.SOLVER_THREADS = n
             began = time.perf_counter()
-            mdp.maxent_forward_backward(op, reward, gamma, start, horizon)
+            solvers.maxent_forward_backward(op, reward, gamma, start, horizon)
             times[n].append(time.perf_counter() - began)
-    mdp.SOLVER_THREADS = chosen
+    solvers.SOLVER_THREADS = chosen
     return {n: statistics.median(t) for n, t in times.items()}
 
 
@@ -322,7 +322,7 @@ def time_numpy_epochs(P, phi, demos, gamma, horizon, n_epochs, hidden) -> tuple[
         times.append(time.perf_counter() - began)
         first = svf if first is None else first
     reward, _ = numpy_reward_and_backprop(phi, weights, 0.0)
-    check, _ = mdp.maxent_forward_backward(P, reward, gamma, problem.start_distribution(demos, len(phi)), horizon)
+    check, _ = solvers.maxent_forward_backward(P, reward, gamma, problem.start_distribution(demos, len(phi)), horizon)
     return statistics.median(times), np.abs(check - first).max()
 
 
@@ -367,13 +367,13 @@ def main() -> None:
     args = parse_args()
     torch.set_num_threads(args.threads)
     if args.solver_threads is not None:
-        mdp.SOLVER_THREADS = args.solver_threads or args.threads
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads ({mdp.SOLVER_THREADS} in the IRL fits), "
+        solvers.SOLVER_THREADS = args.solver_threads or args.threads
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads ({solvers.SOLVER_THREADS} in the IRL fits), "
           f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f} at start")
     P, demos, source = load_problem(args)
     print(f"inputs: {source}")
     began = time.perf_counter()
-    op = mdp.as_operator(P)
+    op = transition_operator.as_operator(P)
     nnz = op.matrix._nnz() if op.sparse else np.count_nonzero(P)
     print(f"P {P.shape}, {nnz / (P.shape[0] * P.shape[1]):.1f} nonzeros per row, {len(demos)} demos, "
           f"{'sparse CSR' if op.sparse else 'dense'} operator built in {time.perf_counter() - began:.2f} s")

@@ -13,7 +13,7 @@ import torch
 from mdps import branch
 
 from shipstudy.irl import alger, forms, maxent as irl, metrics, problem
-from shipstudy.mdp import solvers as mdp
+from shipstudy.mdp import solvers as mdp, transition_operator
 
 STAY, UP, DOWN, WEST, EAST = range(5)
 
@@ -65,7 +65,7 @@ def ring_world():
     rows, cols = np.divmod(np.arange(n * n), n)
     true = (np.abs(np.hypot(rows - 4, cols - 4) - 3.0) < 0.75).astype(float)
     demos = sample_demos(P, 5.0 * true, gamma, n_traj=64, length=20, seed=0)
-    return mdp.as_operator(P), coordinates(n), true, demos, gamma
+    return transition_operator.as_operator(P), coordinates(n), true, demos, gamma
 
 
 # ---------------------------------------------------------------------------------------------
@@ -174,7 +174,7 @@ def test_likelihood_gradient_matches_the_plain_dense_reference(ring_world):
     rng = np.random.default_rng(2)
     for reward in (rng.normal(size=op.n_states), rng.normal(size=(op.n_states, op.n_actions))):
         _, expected, _ = reference_epoch(P, reward, gamma, demos, 12)
-        for path in (mdp.as_operator(P, sparse=True), mdp.as_operator(P, sparse=False)):
+        for path in (transition_operator.as_operator(P, sparse=True), transition_operator.as_operator(P, sparse=False)):
             got = irl.likelihood_gradient(path, reward, gamma, demos, horizon=12)
             np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-13)
 
@@ -196,7 +196,7 @@ def test_deep_fit_follows_the_plain_dense_reference_epoch_by_epoch(ring_world):
         reward.backward(-torch.from_numpy(grad).float())
         optimiser.step()
     expected = model(inputs).detach().double().numpy()
-    for path in (mdp.as_operator(P, sparse=True), mdp.as_operator(P, sparse=False)):
+    for path in (transition_operator.as_operator(P, sparse=True), transition_operator.as_operator(P, sparse=False)):
         fit = irl.deep_maxent_irl(phi, path, demos, gamma, epochs=epochs, lr=lr, hidden=(16, 16), l2=l2, seed=3,
                                   return_history=True)
         # The curves are float64 sums (equal to rounding); the network is float32, where a gradient
@@ -336,7 +336,7 @@ def test_alger_value_iteration_stops_when_the_last_state_settles():
     # Q(0, .) = (r(1) + gamma v(1), r(2) + gamma v(2)) = (1 + gamma, 0): far from the converged
     # (1 / (1 - gamma), 0).
     gamma = 0.9
-    op = mdp.as_operator(branch())
+    op = transition_operator.as_operator(branch())
     log_policy = alger.log_policy(op, torch.tensor([0.0, 1.0, 0.0], dtype=torch.float64), gamma, 1e-2)
     p_to_1 = 1.0 / (1.0 + np.exp(-(1.0 + gamma)))
     np.testing.assert_allclose(np.exp(log_policy[:, 0].numpy()), [p_to_1, 1 - p_to_1], rtol=1e-12)

@@ -11,7 +11,7 @@ import pytest
 import torch
 from mdps import branch
 
-from shipstudy.mdp import rollouts, solvers as mdp
+from shipstudy.mdp import rollouts, solvers, transition_operator
 
 LEFT, RIGHT = 0, 1
 STAY, UP, DOWN, WEST, EAST = range(5)
@@ -55,7 +55,7 @@ def random_sparse_P(n_states: int, n_actions: int, nnz: int, seed: int) -> np.nd
 
 def test_value_iteration_on_chain_matches_hand_solution():
     # r = (0, 0, 1), gamma = 1/2. Best: walk right and stay. V2 = 1 + V2/2 -> 2; V1 = V2/2 = 1; V0 = 1/2.
-    v, q = mdp.value_iteration(chain(), [0.0, 0.0, 1.0], 0.5)
+    v, q = solvers.value_iteration(chain(), [0.0, 0.0, 1.0], 0.5)
     np.testing.assert_allclose(v, [0.5, 1.0, 2.0], atol=1e-9)
     # Q(s, a) = r(s) + V(next)/2.
     np.testing.assert_allclose(q, [[0.25, 0.5], [0.25, 1.0], [1.5, 2.0]], atol=1e-9)
@@ -69,7 +69,7 @@ def test_value_iteration_on_grid_matches_closed_form():
     reward[-1] = 1.0
     rows, cols = np.divmod(np.arange(n * n), n)
     distance = (n - 1 - rows) + (n - 1 - cols)
-    v, _ = mdp.value_iteration(grid(n), reward, gamma)
+    v, _ = solvers.value_iteration(grid(n), reward, gamma)
     np.testing.assert_allclose(v, gamma**distance / (1 - gamma), rtol=1e-9)
 
 
@@ -77,7 +77,7 @@ def test_optimal_policy_on_grid_walks_towards_the_goal():
     n = 4
     P, reward = grid(n), np.zeros(n * n)
     reward[-1] = 1.0
-    policy = mdp.optimal_policy(P, reward, 0.9)
+    policy = solvers.optimal_policy(P, reward, 0.9)
     rows, cols = np.divmod(np.arange(n * n), n)
     distance = (n - 1 - rows) + (n - 1 - cols)
     next_state = P[np.arange(n * n), policy].argmax(axis=1)
@@ -88,7 +88,7 @@ def test_optimal_policy_on_grid_walks_towards_the_goal():
 def test_finite_horizon_value_iteration_on_chain():
     # gamma = 1, T = 3, r = (0, 0, 1): V[t](s) = the most reward collectable in the T - t steps left.
     # V[2] = r = (0, 0, 1); V[1] = r + max over neighbours of V[2] = (0, 1, 2); V[0] = (1, 2, 3).
-    v, q = mdp.value_iteration(chain(), [0.0, 0.0, 1.0], 1.0, horizon=3)
+    v, q = solvers.value_iteration(chain(), [0.0, 0.0, 1.0], 1.0, horizon=3)
     np.testing.assert_allclose(v, [[1, 2, 3], [0, 1, 2], [0, 0, 1]])
     np.testing.assert_allclose(q[2], [[0, 0], [0, 0], [1, 1]])  # last step: no future
     np.testing.assert_allclose(q[1, 1], [0 + 0, 0 + 1])  # state 1: left reaches V[2](0), right V[2](2)
@@ -105,18 +105,18 @@ def test_soft_value_iteration_on_branch_matches_closed_form():
     gamma, r = 0.8, np.array([0.3, 1.0, -1.0])
     v1, v2 = (r[1] + np.log(2)) / (1 - gamma), (r[2] + np.log(2)) / (1 - gamma)
     v0 = r[0] + np.log(np.exp(gamma * v1) + np.exp(gamma * v2))
-    v, q = mdp.soft_value_iteration(branch(), r, gamma)
+    v, q = solvers.soft_value_iteration(branch(), r, gamma)
     np.testing.assert_allclose(v, [v0, v1, v2], rtol=1e-9)
     np.testing.assert_allclose(q[0], [r[0] + gamma * v1, r[0] + gamma * v2], rtol=1e-9)
     p_to_1 = 1.0 / (1.0 + np.exp(gamma * (v2 - v1)))
-    np.testing.assert_allclose(mdp.maxent_policy(q)[0], [p_to_1, 1 - p_to_1], rtol=1e-9)
-    np.testing.assert_allclose(mdp.maxent_policy(q)[1:], 0.5)  # both actions of a sink are equal
+    np.testing.assert_allclose(solvers.maxent_policy(q)[0], [p_to_1, 1 - p_to_1], rtol=1e-9)
+    np.testing.assert_allclose(solvers.maxent_policy(q)[1:], 0.5)  # both actions of a sink are equal
 
 
 def test_finite_horizon_soft_values_on_branch_match_geometric_sum():
     # A sink with k steps left: V = (r + log 2)(1 + gamma + ... + gamma^{k-1}).
     gamma, T, r = 0.7, 5, np.array([0.0, 2.0, 0.5])
-    v, _ = mdp.soft_value_iteration(branch(), r, gamma, horizon=T)
+    v, _ = solvers.soft_value_iteration(branch(), r, gamma, horizon=T)
     for t in range(T):
         steps_left = T - t
         geometric = (1 - gamma**steps_left) / (1 - gamma)
@@ -128,9 +128,9 @@ def test_soft_value_iteration_is_stable_for_huge_rewards():
     # V0 = gamma V1 + log(1 + e^{gamma (V2 - V1)}).
     gamma, r = 0.9, np.array([0.0, 1000.0, 990.0])
     v1, v2 = (r[1] + np.log(2)) / (1 - gamma), (r[2] + np.log(2)) / (1 - gamma)
-    v, q = mdp.soft_value_iteration(branch(), r, gamma)
+    v, q = solvers.soft_value_iteration(branch(), r, gamma)
     np.testing.assert_allclose(v, [gamma * v1 + np.log1p(np.exp(gamma * (v2 - v1))), v1, v2], rtol=1e-9)
-    policy = mdp.maxent_policy(q)
+    policy = solvers.maxent_policy(q)
     assert np.isfinite(policy).all()
     np.testing.assert_allclose(policy[0, 1], np.exp(gamma * (v2 - v1)), rtol=1e-6)
 
@@ -140,9 +140,9 @@ def test_soft_value_iteration_with_a_vanishing_alternative():
     # losing action's probability is below 1e-40 (the solver floors exponents at -100).
     gamma, r = 0.9, np.array([0.0, 1000.0, -1000.0])
     v1, v2 = (r[1] + np.log(2)) / (1 - gamma), (r[2] + np.log(2)) / (1 - gamma)
-    v, q = mdp.soft_value_iteration(branch(), r, gamma)
+    v, q = solvers.soft_value_iteration(branch(), r, gamma)
     np.testing.assert_allclose(v, [gamma * v1, v1, v2], rtol=1e-9)
-    svf, log_policy = mdp.maxent_forward_backward(branch(), r, gamma, 0, 5)
+    svf, log_policy = solvers.maxent_forward_backward(branch(), r, gamma, 0, 5)
     np.testing.assert_allclose(svf, [1.0, 4.0, 0.0], atol=1e-40)
     assert log_policy[0, 0, 1] < -1000
 
@@ -151,8 +151,8 @@ def test_soft_values_lie_between_hard_values_and_hard_plus_entropy_bound():
     # max_a Q <= log sum_a exp Q <= max_a Q + log A, so V_hard <= V_soft <= V_hard + log A / (1 - gamma).
     P, gamma = random_sparse_P(30, 3, 5, seed=1), 0.9
     reward = np.random.default_rng(2).normal(size=30)
-    v_hard, _ = mdp.value_iteration(P, reward, gamma)
-    v_soft, _ = mdp.soft_value_iteration(P, reward, gamma)
+    v_hard, _ = solvers.value_iteration(P, reward, gamma)
+    v_soft, _ = solvers.soft_value_iteration(P, reward, gamma)
     assert (v_soft >= v_hard - 1e-9).all()
     assert (v_soft <= v_hard + np.log(3) / (1 - gamma) + 1e-9).all()
 
@@ -166,7 +166,7 @@ def test_expected_svf_on_branch():
     # From state 0 with policy (p, 1 - p): D_0 = (1, 0, 0), then (0, p, 1 - p) for every later step.
     p, T = 0.3, 6
     policy = np.array([[p, 1 - p], [0.5, 0.5], [0.5, 0.5]])
-    svf = mdp.expected_svf(branch(), policy, 0, T)
+    svf = solvers.expected_svf(branch(), policy, 0, T)
     np.testing.assert_allclose(svf, [1.0, (T - 1) * p, (T - 1) * (1 - p)], atol=1e-12)
 
 
@@ -177,7 +177,7 @@ def test_expected_svf_of_a_two_state_switch_matches_closed_form():
     P = np.zeros((2, 2, 2))
     P[0, 0, 0] = P[1, 0, 1] = P[0, 1, 1] = P[1, 1, 0] = 1.0
     q, T = 0.2, 7
-    svf = mdp.expected_svf(P, np.array([[1 - q, q], [1 - q, q]]), [1.0, 0.0], T)
+    svf = solvers.expected_svf(P, np.array([[1 - q, q], [1 - q, q]]), [1.0, 0.0], T)
     visits_0 = T / 2 + (1 - (1 - 2 * q) ** T) / (4 * q)
     np.testing.assert_allclose(svf, [visits_0, T - visits_0], rtol=1e-12)
 
@@ -187,10 +187,10 @@ def test_expected_svf_with_time_varying_policy_on_chain():
     # 0, 1, 2; from 2 (right hits the wall) 2, 2, 2. The last step's policy is never used: no step follows it.
     right, left = np.eye(2)[[RIGHT] * 3], np.eye(2)[[LEFT] * 3]
     policy = np.stack([right, right, left])  # (T, n_states, n_actions)
-    svf = mdp.expected_svf(chain(), policy, [0.5, 0.0, 0.5], 3)
+    svf = solvers.expected_svf(chain(), policy, [0.5, 0.0, 0.5], 3)
     np.testing.assert_allclose(svf, [0.5 * 1, 0.5 * 1, 0.5 * 1 + 0.5 * 3])
     # A deterministic stationary policy given as actions per state: always right from 0.
-    np.testing.assert_allclose(mdp.expected_svf(chain(), np.array([RIGHT] * 3), 0, 4), [1, 1, 2])
+    np.testing.assert_allclose(solvers.expected_svf(chain(), np.array([RIGHT] * 3), 0, 4), [1, 1, 2])
 
 
 def test_maxent_forward_backward_on_branch():
@@ -199,7 +199,7 @@ def test_maxent_forward_backward_on_branch():
     gamma, T, r = 0.9, 4, np.array([0.0, 1.0, 0.0])
     later = (r[1:] + np.log(2)) * (1 - gamma ** (T - 1)) / (1 - gamma)
     p_to_1 = 1.0 / (1.0 + np.exp(gamma * (later[1] - later[0])))
-    svf, log_policy = mdp.maxent_forward_backward(branch(), r, gamma, 0, T)
+    svf, log_policy = solvers.maxent_forward_backward(branch(), r, gamma, 0, T)
     np.testing.assert_allclose(svf, [1.0, (T - 1) * p_to_1, (T - 1) * (1 - p_to_1)], rtol=1e-12)
     np.testing.assert_allclose(np.exp(log_policy[0, 0]), [p_to_1, 1 - p_to_1], rtol=1e-12)
     assert log_policy.shape == (T, 3, 2)
@@ -215,9 +215,9 @@ def test_policy_value_on_chain():
     # Always left from r = (0, 0, 1): V0 = 0 forever; V1 = 0 + gamma V0 = 0; V2 = 1 + gamma V1 = 1.
     # The 50/50 policy, gamma = 1/2: V0 = V0/4 + V1/4, V1 = V0/4 + V2/4, V2 = 1 + V1/4 + V2/4,
     # so V1 = 3 V0, V2 = 11 V0 and 33 V0 / 4 = 1 + 3 V0 / 4, i.e. V0 = 2/15.
-    v = mdp.policy_value(chain(), np.array([LEFT] * 3), [0.0, 0.0, 1.0], 0.5)
+    v = solvers.policy_value(chain(), np.array([LEFT] * 3), [0.0, 0.0, 1.0], 0.5)
     np.testing.assert_allclose(v, [0.0, 0.0, 1.0], atol=1e-9)
-    v = mdp.policy_value(chain(), np.full((3, 2), 0.5), [0.0, 0.0, 1.0], 0.5)
+    v = solvers.policy_value(chain(), np.full((3, 2), 0.5), [0.0, 0.0, 1.0], 0.5)
     np.testing.assert_allclose(v, [2 / 15, 6 / 15, 22 / 15], atol=1e-9)
 
 
@@ -226,9 +226,9 @@ def test_expected_value_difference_on_branch():
     # V*(0) = 0 + gamma / (1 - gamma); the learned policy goes to 2, worth 0. Sinks lose nothing.
     gamma, true, learned = 0.75, [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]
     loss_at_0 = gamma / (1 - gamma)
-    assert mdp.expected_value_difference(branch(), true, learned, gamma, start=0) == pytest.approx(loss_at_0)
-    assert mdp.expected_value_difference(branch(), true, learned, gamma) == pytest.approx(loss_at_0 / 3)
-    assert mdp.expected_value_difference(branch(), true, true, gamma) == pytest.approx(0.0, abs=1e-9)
+    assert solvers.expected_value_difference(branch(), true, learned, gamma, start=0) == pytest.approx(loss_at_0)
+    assert solvers.expected_value_difference(branch(), true, learned, gamma) == pytest.approx(loss_at_0 / 3)
+    assert solvers.expected_value_difference(branch(), true, true, gamma) == pytest.approx(0.0, abs=1e-9)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -238,28 +238,28 @@ def test_expected_value_difference_on_branch():
 
 def test_operator_round_trips_P_and_chooses_its_path_by_size_and_density():
     small = chain()
-    np.testing.assert_array_equal(mdp.as_operator(small).to_numpy(), small)
-    assert not mdp.as_operator(small).sparse  # 18 entries: too small for the sparse path
+    np.testing.assert_array_equal(transition_operator.as_operator(small).to_numpy(), small)
+    assert not transition_operator.as_operator(small).sparse  # 18 entries: too small for the sparse path
     large = random_sparse_P(300, 3, 10, seed=0)  # 270 000 entries, 3 % nonzero
-    op = mdp.as_operator(large)
+    op = transition_operator.as_operator(large)
     assert op.sparse
     np.testing.assert_allclose(op.to_numpy(), large, rtol=1e-15)
-    assert mdp.as_operator(op) is op  # a prepared operator is reused, not rebuilt
+    assert transition_operator.as_operator(op) is op  # a prepared operator is reused, not rebuilt
 
 
 def test_as_operator_rejects_non_stochastic_P():
     P = chain()
     P[1, 0, 0] = 0.5  # row (1, left) now sums to 0.5
     with pytest.raises(ValueError, match="sum to 1"):
-        mdp.as_operator(P)
+        transition_operator.as_operator(P)
     with pytest.raises(ValueError, match="shape"):
-        mdp.as_operator(np.ones((3, 2, 4)) / 4)
+        transition_operator.as_operator(np.ones((3, 2, 4)) / 4)
 
 
 @pytest.fixture(scope="module")
 def both_paths():
     P = random_sparse_P(80, 3, 20, seed=3)
-    return P, mdp.as_operator(P, sparse=False), mdp.as_operator(P, sparse=True)
+    return P, transition_operator.as_operator(P, sparse=False), transition_operator.as_operator(P, sparse=True)
 
 
 def test_sparse_and_dense_paths_agree(both_paths):
@@ -267,20 +267,21 @@ def test_sparse_and_dense_paths_agree(both_paths):
     assert sparse.sparse and not dense.sparse
     rng = np.random.default_rng(4)
     reward, start = rng.normal(size=80), rng.dirichlet(np.ones(80))
-    for solve in (mdp.value_iteration, mdp.soft_value_iteration):
+    for solve in (solvers.value_iteration, solvers.soft_value_iteration):
         for horizon in (None, 12):
             for a, b in zip(solve(dense, reward, 0.9, horizon=horizon), solve(sparse, reward, 0.9, horizon=horizon)):
                 np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-10)
     policy = rng.dirichlet(np.ones(3), size=80)
-    np.testing.assert_allclose(mdp.expected_svf(dense, policy, start, 30), mdp.expected_svf(sparse, policy, start, 30))
-    for a, b in zip(mdp.maxent_forward_backward(dense, reward, 0.95, start, 25),
-                    mdp.maxent_forward_backward(sparse, reward, 0.95, start, 25)):
+    np.testing.assert_allclose(solvers.expected_svf(dense, policy, start, 30),
+                               solvers.expected_svf(sparse, policy, start, 30))
+    for a, b in zip(solvers.maxent_forward_backward(dense, reward, 0.95, start, 25),
+                    solvers.maxent_forward_backward(sparse, reward, 0.95, start, 25)):
         np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-12)
-    np.testing.assert_allclose(mdp.policy_value(dense, policy, reward, 0.9),
-                               mdp.policy_value(sparse, policy, reward, 0.9))
+    np.testing.assert_allclose(solvers.policy_value(dense, policy, reward, 0.9),
+                               solvers.policy_value(sparse, policy, reward, 0.9))
     other = rng.normal(size=80)
-    assert mdp.expected_value_difference(dense, reward, other, 0.9) == pytest.approx(
-        mdp.expected_value_difference(sparse, reward, other, 0.9))
+    assert solvers.expected_value_difference(dense, reward, other, 0.9) == pytest.approx(
+        solvers.expected_value_difference(sparse, reward, other, 0.9))
 
 
 def test_maxent_log_policy_fills_reused_buffers_as_a_fresh_solve(both_paths):
@@ -290,8 +291,8 @@ def test_maxent_log_policy_fills_reused_buffers_as_a_fresh_solve(both_paths):
     buffers = (torch.full((12, 80), np.nan, dtype=torch.float64), torch.full((12, 3, 80), np.nan, dtype=torch.float64))
     for op in (dense, sparse):
         for reward in (rng.normal(size=80), 50.0 * rng.normal(size=(80, 3)), rng.normal(size=80)):
-            _, expected = mdp.maxent_forward_backward(op, reward, 0.9, 0, 12)
-            got = mdp.maxent_log_policy(op, torch.from_numpy(np.ascontiguousarray(reward.T)), 0.9, 12, out=buffers)
+            _, expected = solvers.maxent_forward_backward(op, reward, 0.9, 0, 12)
+            got = solvers.maxent_log_policy(op, torch.from_numpy(np.ascontiguousarray(reward.T)), 0.9, 12, out=buffers)
             assert got.data_ptr() == buffers[1].data_ptr()
             np.testing.assert_array_equal(got.transpose(1, 2).numpy(), expected)
             np.testing.assert_allclose(np.exp(expected).sum(axis=2), 1.0, rtol=1e-12)
@@ -321,18 +322,19 @@ def test_state_action_reward_on_branch_matches_hand_solution():
     r_sa = np.repeat(r_state[:, None], 2, axis=1)
     r_sa[0, 1] -= 20.0  # reaching state 2 costs 20 once
     gamma = 0.9
-    v, q = mdp.value_iteration(P, r_sa, gamma)
+    v, q = solvers.value_iteration(P, r_sa, gamma)
     # Q(0, 0) = 0 + 0.9 * 0; Q(0, 1) = -20 + 0.9 * (1 / 0.1) = -11.
     assert q[0, 0] == pytest.approx(0.0, abs=1e-9)
     assert q[0, 1] == pytest.approx(-20.0 + 0.9 * 10.0, abs=1e-7)
-    assert mdp.optimal_policy(P, r_sa, gamma)[0] == 0
-    assert mdp.optimal_policy(P, r_state, gamma)[0] == 1
+    assert solvers.optimal_policy(P, r_sa, gamma)[0] == 0
+    assert solvers.optimal_policy(P, r_state, gamma)[0] == 1
     # A state reward given as (n_states, n_actions) with equal columns is the same problem.
     same = np.repeat(r_state[:, None], 2, axis=1)
-    np.testing.assert_allclose(mdp.value_iteration(P, same, gamma)[0], mdp.value_iteration(P, r_state, gamma)[0])
-    np.testing.assert_allclose(mdp.policy_value(P, 0 * mdp.optimal_policy(P, r_sa, gamma), r_sa, gamma)[0], 0.0,
+    np.testing.assert_allclose(solvers.value_iteration(P, same, gamma)[0],
+                               solvers.value_iteration(P, r_state, gamma)[0])
+    np.testing.assert_allclose(solvers.policy_value(P, 0 * solvers.optimal_policy(P, r_sa, gamma), r_sa, gamma)[0], 0.0,
                                atol=1e-9)
-    np.testing.assert_allclose(mdp.policy_value(P, np.array([1, 0, 0]), r_sa, gamma)[0], -11.0, atol=1e-7)
+    np.testing.assert_allclose(solvers.policy_value(P, np.array([1, 0, 0]), r_sa, gamma)[0], -11.0, atol=1e-7)
 
 
 def test_state_action_visits_sum_to_the_state_visits_and_match_the_policy():
@@ -340,8 +342,8 @@ def test_state_action_visits_sum_to_the_state_visits_and_match_the_policy():
     rng = np.random.default_rng(0)
     r_sa = rng.normal(size=(6, 3))
     start = np.full(6, 1 / 6)
-    svf, log_pi = mdp.maxent_forward_backward(P, r_sa, 0.9, start, 7)
-    svf_sa, log_pi2 = mdp.maxent_forward_backward(P, r_sa, 0.9, start, 7, state_action=True)
+    svf, log_pi = solvers.maxent_forward_backward(P, r_sa, 0.9, start, 7)
+    svf_sa, log_pi2 = solvers.maxent_forward_backward(P, r_sa, 0.9, start, 7, state_action=True)
     np.testing.assert_allclose(log_pi, log_pi2)
     assert svf_sa.shape == (6, 3)
     np.testing.assert_allclose(svf_sa.sum(axis=1), svf, atol=1e-12)
@@ -353,7 +355,7 @@ def test_state_action_visits_sum_to_the_state_visits_and_match_the_policy():
         d = np.einsum("s,sa,sap->p", d, pi[t], P)
     np.testing.assert_allclose(svf_sa, want, atol=1e-12)
     with pytest.raises(ValueError, match="reward must have shape"):
-        mdp.value_iteration(P, np.zeros((6, 2)), 0.9)
+        solvers.value_iteration(P, np.zeros((6, 2)), 0.9)
 
 
 def test_sample_trajectories_follows_a_deterministic_chain_and_the_policy_frequencies():

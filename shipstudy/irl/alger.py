@@ -44,7 +44,8 @@ import torch
 from tqdm.auto import tqdm
 
 from shipstudy.irl.problem import IRLResult, Problem, demo_log_likelihood, new_history, record
-from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, expected_svf, solver_threads
+from shipstudy.mdp.solvers import LOG_FLOOR, expected_svf, solver_threads
+from shipstudy.mdp.transition_operator import TransitionOperator
 
 __all__ = ["fit", "network", "forward", "log_policy", "step"]
 

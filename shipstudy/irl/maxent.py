@@ -76,7 +76,8 @@ from tqdm.auto import tqdm
 
 from shipstudy.irl import alger, forms
 from shipstudy.irl.problem import IRLResult, Problem, new_history, prepare, record
-from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_log_policy, solver_threads
+from shipstudy.mdp.solvers import LOG_FLOOR, maxent_log_policy, solver_threads
+from shipstudy.mdp.transition_operator import TransitionOperator
 
 __all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl", "likelihood_gradient"]
 
@@ -174,7 +175,7 @@ def likelihood_gradient(P, reward, gamma: float, demos, horizon: int | None = No
     the one the paper method's fits follow by default (the module docstring derives it).
 
     Args:
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         reward: ``(n_states,)``, or ``(n_states, n_actions)`` for a reward per state and action.
         gamma: discount of the backward pass.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
@@ -268,7 +269,7 @@ def maxent_irl(
 
     Args:
         features: ``(n_states, n_features)``.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount of the soft backward pass (1 allowed: the horizon is finite).
         epochs: gradient steps.
@@ -335,7 +336,7 @@ def deep_maxent_irl(
     Args:
         features: ``(n_states, n_features)``, e.g. :func:`shipstudy.states.state_features` or
             :func:`shipstudy.states.one_hot_features`.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount (``"alger"`` needs ``gamma < 1``; ``"wulfmeier"`` allows 1).
         epochs: gradient steps.

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
-from shipstudy.mdp.solvers import TransitionOperator, as_operator
+from shipstudy.mdp.transition_operator import TransitionOperator, as_operator
 
 __all__ = [
     "IRLResult",
@@ -176,7 +176,7 @@ def prepare(features, P, demos, horizon: int | None) -> Problem:
 
     Args:
         features: ``(n_states, n_features)``.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         horizon: steps of the visitation frequencies, at most the demo length (None: the length).
     """

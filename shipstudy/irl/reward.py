@@ -30,7 +30,7 @@ import pandas as pd
 from shipstudy import artifacts, config, states
 from shipstudy.demos import demonstrations
 from shipstudy.irl import forms, maxent as irl, metrics, problem
-from shipstudy.mdp import rollouts, sampling, solvers as mdp, transitions
+from shipstudy.mdp import rollouts, sampling, solvers, transition_operator, transitions
 from shipstudy.school import groundtruth
 
 FORMAT = 2
@@ -118,9 +118,10 @@ def design(settings: FitSettings) -> sampling.SamplingDesign:
     return sampling.at_interval("plain", settings.delta)
 
 
-def operator(prof: config.Profile, delta: int = 1) -> mdp.TransitionOperator:
+def operator(prof: config.Profile, delta: int = 1) -> transition_operator.TransitionOperator:
     """``P`` at decision interval ``delta`` [s], prepared for repeated products (built first if needed)."""
-    return mdp.as_operator(transitions.load_P(prof, sampling.at_interval("plain", delta), verbose=False))
+    P = transitions.load_P(prof, sampling.at_interval("plain", delta), verbose=False)
+    return transition_operator.as_operator(P)
 
 
 def demos_at(prof: config.Profile, settings: FitSettings, mirror: bool | None = None) -> dict:
@@ -138,7 +139,7 @@ def fit(settings: FitSettings = FitSettings(), prof: config.Profile | None = Non
     return fit_on(settings, prof, op, demonstrations.select(demos_at(prof, settings), "train"), progress)
 
 
-def fit_on(settings: FitSettings, prof: config.Profile, op: mdp.TransitionOperator, demos: np.ndarray,
+def fit_on(settings: FitSettings, prof: config.Profile, op: transition_operator.TransitionOperator, demos: np.ndarray,
            progress: bool = False) -> irl.IRLResult:
     """The fit of ``settings`` on given trajectories ``(k, L, 2)`` and ``P`` (the profile's epochs,
     horizon and seed): what :func:`fit` runs on the experts and :func:`recovery_check` on drawn ones."""
@@ -245,16 +246,16 @@ def recovery(rewards: dict[str, np.ndarray], prof: config.Profile | None = None,
     held, train = demonstrations.select(demos, "held_out"), demonstrations.select(demos, "train")
     start = problem.start_distribution(held, states.N_STATES)
     true = groundtruth.reward_vector()
-    v_best = start @ mdp.policy_value(op, mdp.optimal_policy(op, true, gamma), true, gamma)
-    policies = {name: mdp.optimal_policy(op, r, gamma) for name, r in rewards.items()}
+    v_best = start @ solvers.policy_value(op, solvers.optimal_policy(op, true, gamma), true, gamma)
+    policies = {name: solvers.optimal_policy(op, r, gamma) for name, r in rewards.items()}
     policies.update({"tabular BC": tabular_bc_policy(train),
                      "always keep": np.full(states.N_STATES, states.KEEP),
-                     "zero reward": mdp.optimal_policy(op, np.zeros(states.N_STATES), gamma)})
+                     "zero reward": solvers.optimal_policy(op, np.zeros(states.N_STATES), gamma)})
     rows = []
     for name, policy in policies.items():
         r = None if rewards.get(name) is None else forms.state_part(rewards[name])
         rows.append({"reward": name,
-                     "EVD": float(v_best - start @ mdp.policy_value(op, policy, true, gamma)),
+                     "EVD": float(v_best - start @ solvers.policy_value(op, policy, true, gamma)),
                      "correlation": metrics.reward_correlation(true, r) if r is not None and np.std(r) > 0 else np.nan,
                      "agreement (held-out)": metrics.action_agreement(policy, held),
                      "agreement on turns": turn_agreement(policy, held)})
@@ -319,7 +320,7 @@ def recovery_check(prof: config.Profile | None = None, settings: FitSettings | N
     train = demonstrations.select(demos_at(prof, settings), "train")
     start = problem.start_distribution(train, states.N_STATES)
     true = groundtruth.reward_vector()
-    _, log_policy = mdp.maxent_forward_backward(op, scale * true, settings.gamma, start, train.shape[1])
+    _, log_policy = solvers.maxent_forward_backward(op, scale * true, settings.gamma, start, train.shape[1])
     rng = np.random.default_rng(np.random.SeedSequence([prof.seed, seed, 77]))
     drawn = rollouts.sample_trajectories(P, np.exp(log_policy), train[:, 0, 0], rng)
     rows, rewards = {}, {}

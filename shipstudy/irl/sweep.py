@@ -41,7 +41,7 @@ from shipstudy import config, parallel, states
 from shipstudy.demos import demonstrations
 from shipstudy.irl import metrics, reward as stage
 from shipstudy.irl.problem import demo_log_likelihood, start_distribution
-from shipstudy.mdp import solvers as mdp
+from shipstudy.mdp import solvers
 
 DECISION_INTERVAL = 5
 """Δ [s] of the candidates: the decision interval of the ship DQNs
@@ -92,8 +92,8 @@ def criteria(reward: np.ndarray, settings: stage.FitSettings, prof: config.Profi
     held = demonstrations.select(stage.demos_at(prof, settings, mirror=False), "held_out")
     horizon = min(prof.irl_horizon, held.shape[1])
     start = start_distribution(held, states.N_STATES)
-    _, log_policy = mdp.maxent_forward_backward(op, reward, settings.gamma, start, horizon)
-    policy = mdp.optimal_policy(op, reward, stage.EVAL_GAMMA)
+    _, log_policy = solvers.maxent_forward_backward(op, reward, settings.gamma, start, horizon)
+    policy = solvers.optimal_policy(op, reward, stage.EVAL_GAMMA)
     return {CRITERION: demo_log_likelihood(log_policy, held, horizon),
             "agreement": metrics.action_agreement(policy, held),
             "agreement on turns": stage.turn_agreement(policy, held)}

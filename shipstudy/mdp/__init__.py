@@ -2,6 +2,7 @@
 
 ``transitions`` samples random simulator steps and counts them; ``transition_sampler`` is its compiled
 sampling loop; ``coverage`` audits how well each state-action pair is sampled; ``solvers`` holds
-value iteration, soft value iteration and visitation frequencies over ``P``; ``plots`` draws
+value iteration, soft value iteration and visitation frequencies over ``P``, which
+``transition_operator`` prepares for their repeated products; ``plots`` draws
 this stage's figures.
 """

@@ -24,31 +24,32 @@ Conventions, used by every function below:
 * ``start`` is a distribution over start states, ``(n_states,)``, or one start state (int).
 
 Every function accepts ``P`` either as a NumPy array or as a :class:`TransitionOperator` prepared
-once by :func:`as_operator`, which holds ``P`` as a dense or a sparse (torch CSR) matrix, chosen by
-size and density. A fit that solves the same MDP every epoch should prepare it once.
+once by :func:`~shipstudy.mdp.transition_operator.as_operator`, which holds ``P`` as a dense or a
+sparse (torch CSR) matrix, chosen by size and density (:mod:`shipstudy.mdp.transition_operator`,
+with the conversions between the public layout here, states first, and the operator's, actions
+first). A fit that solves the same MDP every epoch should prepare it once.
 """
 
 from __future__ import annotations
 
-import warnings
 from contextlib import contextmanager
-from dataclasses import dataclass
 
 import numpy as np
 import torch
 
-SPARSE_MIN_SIZE = 200_000
-"""Smallest ``n_states * n_actions * n_states`` for which the sparse path is chosen automatically."""
-SPARSE_MAX_DENSITY = 0.1
-"""Largest fraction of nonzero entries of ``P`` for which the sparse path is chosen automatically."""
-ROW_SUM_TOL = 1e-6
-"""Tolerance on ``sum_s' P[s, a, s'] = 1``."""
+from shipstudy.mdp.transition_operator import (
+    TransitionOperator,
+    as_operator,
+    policy_tensor,
+    reward_tensor,
+    start_tensor,
+    states_first,
+)
+
 LOG_FLOOR = -100.0
 """Exponents below this are raised to it before ``exp``: a log-probability of -100 is already
 ``4e-44``, nothing beside 1, and ``exp`` of an argument below about -708 (an underflow) takes a
 slow path, 20-30 times slower, which sharply peaked policies would otherwise hit every step."""
-DTYPE = torch.float64
-"""Floating-point type of every product (tests compare against hand arithmetic to 1e-12)."""
 SOLVER_THREADS: int | None = 1
 """Torch threads inside the Bellman and visitation loops (and the IRL fits that call them); None
 keeps the caller's setting.
@@ -70,173 +71,6 @@ def solver_threads():
         yield
     finally:
         torch.set_num_threads(before)
-
-
-# ---------------------------------------------------------------------------------------------
-# The transition operator
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, eq=False)
-class TransitionOperator:
-    """``P[s, a, s']`` prepared for repeated products, as a dense or sparse (CSR) torch matrix.
-
-    Rows are action-major: row ``a * n_states + s`` of :attr:`matrix` is ``P[s, a, :]``, so that
-    reductions over actions run over the first axis of an ``(n_actions, n_states)`` array.
-    """
-
-    n_states: int
-    n_actions: int
-    matrix: torch.Tensor
-    """``(n_actions * n_states, n_states)``, dense or ``torch.sparse_csr``."""
-    matrix_t: torch.Tensor
-    """Its transpose, ``(n_states, n_actions * n_states)``, stored separately in the same layout."""
-    sparse: bool
-    """True when the matrices are torch sparse CSR tensors."""
-
-    @property
-    def dtype(self) -> torch.dtype:
-        """Floating-point type of the products."""
-        return self.matrix.dtype
-
-    def expect(self, value: torch.Tensor) -> torch.Tensor:
-        """Expected next-state value ``sum_s' P[s, a, s'] value[s']``, shape ``(n_actions, n_states)``.
-
-        Args:
-            value: ``(n_states,)``.
-        """
-        return torch.mv(self.matrix, value).view(self.n_actions, self.n_states)
-
-    def push(self, weight: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
-        """Next-state mass ``sum_{s, a} weight[a, s] P[s, a, s']``, shape ``(n_states,)``.
-
-        Args:
-            weight: ``(n_actions, n_states)``, e.g. state probability times action probability.
-            out: a contiguous ``(n_states,)`` buffer to write into (a loop's, reused), or None.
-        """
-        return torch.mv(self.matrix_t, weight.reshape(-1), out=out)
-
-    def to_numpy(self) -> np.ndarray:
-        """The dense ``P``, shape ``(n_states, n_actions, n_states)``."""
-        dense = self.matrix.to_dense() if self.sparse else self.matrix
-        return dense.view(self.n_actions, self.n_states, self.n_states).permute(1, 0, 2).numpy().copy()
-
-
-def _check_transitions(P: np.ndarray) -> None:
-    """Raise ValueError unless ``P`` is a ``(n_states, n_actions, n_states)`` stochastic array."""
-    if P.ndim != 3 or P.shape[0] != P.shape[2]:
-        raise ValueError(f"P must have shape (n_states, n_actions, n_states), got {P.shape}")
-    if (P < 0).any():
-        raise ValueError("P has negative probabilities")
-    worst = np.abs(P.sum(axis=2) - 1.0).max()
-    if worst > ROW_SUM_TOL:
-        raise ValueError(f"rows P[s, a, :] must sum to 1 (worst deviation {worst:.3g})")
-
-
-def _csr(rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, shape: tuple) -> torch.Tensor:
-    """A torch CSR matrix from coordinates whose ``rows`` are sorted.
-
-    Indices are int32, which MKL's sparse kernels take as they are (int64 ones cost a conversion
-    on every product, about half the time of a matrix-vector product here).
-    """
-    crow = np.zeros(shape[0] + 1, dtype=np.int32)
-    np.cumsum(np.bincount(rows, minlength=shape[0]), out=crow[1:])
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message=".*[Ss]parse CSR tensor support is in beta.*")
-        return torch.sparse_csr_tensor(
-            torch.from_numpy(crow),
-            torch.from_numpy(cols.astype(np.int32)),
-            torch.from_numpy(vals).to(DTYPE),
-            size=shape,
-            check_invariants=True,
-        )
-
-
-def as_operator(P, sparse: bool | None = None) -> TransitionOperator:
-    """Prepare ``P`` for repeated products (build once per MDP, reuse every epoch).
-
-    Args:
-        P: ``(n_states, n_actions, n_states)`` array, or an operator (returned as it is unless
-            ``sparse`` asks for the other form).
-        sparse: force the sparse (True) or dense (False) path; None chooses sparse when ``P``
-            has at least :data:`SPARSE_MIN_SIZE` entries of which at most
-            :data:`SPARSE_MAX_DENSITY` are nonzero.
-
-    Returns:
-        The :class:`TransitionOperator`.
-    """
-    if isinstance(P, TransitionOperator):
-        if sparse is None or sparse == P.sparse:
-            return P
-        P = P.to_numpy()
-    P = np.asarray(P, dtype=float)
-    _check_transitions(P)
-    n_states, n_actions, _ = P.shape
-    flat = np.ascontiguousarray(P.transpose(1, 0, 2)).reshape(n_actions * n_states, n_states)
-    if sparse is None:
-        sparse = P.size >= SPARSE_MIN_SIZE and np.count_nonzero(flat) <= SPARSE_MAX_DENSITY * P.size
-    if not sparse:
-        matrix = torch.from_numpy(flat).to(DTYPE)
-        return TransitionOperator(n_states, n_actions, matrix, matrix.t().contiguous(), False)
-    rows, cols = np.nonzero(flat)
-    vals = flat[rows, cols]
-    order = np.lexsort((rows, cols))  # sort by column, then row: the transpose's row order
-    matrix = _csr(rows, cols, vals, flat.shape)
-    matrix_t = _csr(cols[order], rows[order], vals[order], flat.shape[::-1])
-    return TransitionOperator(n_states, n_actions, matrix, matrix_t, True)
-
-
-# ---------------------------------------------------------------------------------------------
-# Conversions between the public layout (states first) and the internal one (actions first)
-# ---------------------------------------------------------------------------------------------
-
-
-def _vector(x, op: TransitionOperator, name: str) -> torch.Tensor:
-    """``x`` as a ``(n_states,)`` tensor of the operator's dtype."""
-    t = torch.as_tensor(np.asarray(x), dtype=op.dtype)
-    if t.shape != (op.n_states,):
-        raise ValueError(f"{name} must have shape ({op.n_states},), got {tuple(t.shape)}")
-    return t
-
-
-def _reward(x, op: TransitionOperator) -> torch.Tensor:
-    """A reward as a tensor: ``(n_states,)`` per state, or ``(n_actions, n_states)`` (actions first)
-    from a public ``(n_states, n_actions)`` per state and action; both broadcast against Q."""
-    r = np.asarray(x)
-    if r.shape == (op.n_states, op.n_actions) and r.ndim == 2:
-        return torch.as_tensor(r, dtype=op.dtype).t().contiguous()
-    if r.shape != (op.n_states,):
-        raise ValueError(f"reward must have shape ({op.n_states},) or ({op.n_states}, {op.n_actions}), "
-                         f"got {r.shape}")
-    return torch.as_tensor(r, dtype=op.dtype)
-
-
-def _start(start, op: TransitionOperator) -> torch.Tensor:
-    """Start distribution ``(n_states,)`` from a distribution or a single state index."""
-    if np.ndim(start) == 0:
-        d = torch.zeros(op.n_states, dtype=op.dtype)
-        d[int(start)] = 1.0
-        return d
-    d = _vector(start, op, "start")
-    if (d < 0).any() or abs(float(d.sum()) - 1.0) > ROW_SUM_TOL:
-        raise ValueError("start must be a probability distribution over states")
-    return d
-
-
-def _policy_internal(policy, op: TransitionOperator) -> torch.Tensor:
-    """Policy as action probabilities, actions first: ``(n_actions, n_states)`` or ``(T, n_actions, n_states)``."""
-    p = np.asarray(policy)
-    if p.shape == (op.n_states,) and np.issubdtype(p.dtype, np.integer):
-        p = np.eye(op.n_actions)[p]
-    if p.shape[-2:] != (op.n_states, op.n_actions) or p.ndim not in (2, 3):
-        raise ValueError(f"policy shape {p.shape} is not (n_states,), (n_states, n_actions) "
-                         "or (T, n_states, n_actions)")
-    return torch.as_tensor(p, dtype=op.dtype).transpose(-1, -2)
-
-
-def _public(q: torch.Tensor) -> np.ndarray:
-    """Actions-first tensor ``(..., n_actions, n_states)`` as a states-first array ``(..., n_states, n_actions)``."""
-    return q.transpose(-1, -2).numpy()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -318,8 +152,8 @@ def value_iteration(
         ``(T, n_states)`` and ``(T, n_states, n_actions)`` indexed by time step for a finite one.
     """
     op = as_operator(P)
-    v, q = _backup(op, _reward(reward, op), gamma, horizon, False, tol, max_iter)
-    return v.numpy(), _public(q)
+    v, q = _backup(op, reward_tensor(reward, op), gamma, horizon, False, tol, max_iter)
+    return v.numpy(), states_first(q)
 
 
 def soft_value_iteration(
@@ -331,8 +165,8 @@ def soft_value_iteration(
     Arguments and returns are those of :func:`value_iteration`.
     """
     op = as_operator(P)
-    v, q = _backup(op, _reward(reward, op), gamma, horizon, True, tol, max_iter)
-    return v.numpy(), _public(q)
+    v, q = _backup(op, reward_tensor(reward, op), gamma, horizon, True, tol, max_iter)
+    return v.numpy(), states_first(q)
 
 
 def maxent_policy(q: np.ndarray) -> np.ndarray:
@@ -407,7 +241,7 @@ def expected_svf(P, policy, start, horizon: int) -> np.ndarray:
         ``(n_states,)``.
     """
     op = as_operator(P)
-    return _forward(op, _policy_internal(policy, op), _start(start, op), horizon).numpy()
+    return _forward(op, policy_tensor(policy, op), start_tensor(start, op), horizon).numpy()
 
 
 def maxent_forward_backward(P, reward, gamma: float, start, horizon: int,
@@ -431,9 +265,10 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int,
         ``state_action``) summing to ``T``, and ``log policy_t(a | s)``, shape ``(T, n_states, n_actions)``.
     """
     op = as_operator(P)
-    log_policy = maxent_log_policy(op, _reward(reward, op), gamma, horizon)
-    svf = _forward(op, log_policy.clamp_min(LOG_FLOOR).exp_(), _start(start, op), horizon, state_action=state_action)
-    return (_public(svf) if state_action else svf.numpy()), _public(log_policy)
+    log_policy = maxent_log_policy(op, reward_tensor(reward, op), gamma, horizon)
+    svf = _forward(op, log_policy.clamp_min(LOG_FLOOR).exp_(), start_tensor(start, op), horizon,
+                   state_action=state_action)
+    return (states_first(svf) if state_action else svf.numpy()), states_first(log_policy)
 
 
 def maxent_log_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, horizon: int,
@@ -461,7 +296,7 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
         ``V_policy``, ``(n_states,)``.
     """
     op = as_operator(P)
-    pi, r = _policy_internal(policy, op), _reward(reward, op)
+    pi, r = policy_tensor(policy, op), reward_tensor(reward, op)
     if pi.dim() != 2 or not 0.0 <= gamma < 1.0:
         raise ValueError("policy_value needs a stationary policy and 0 <= gamma < 1")
     v = torch.zeros(op.n_states, dtype=op.dtype)
@@ -493,7 +328,7 @@ def expected_value_difference(P, true_reward, learned_reward, gamma: float, star
     """
     op = as_operator(P)
     start = np.full(op.n_states, 1.0 / op.n_states) if start is None else start
-    d = _start(start, op).numpy()
+    d = start_tensor(start, op).numpy()
     v_best = policy_value(op, optimal_policy(op, true_reward, gamma), true_reward, gamma)
     v_learned = policy_value(op, optimal_policy(op, learned_reward, gamma), true_reward, gamma)
     return float(d @ (v_best - v_learned))
