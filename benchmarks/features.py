@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from shipstudy import features as F, features_compiled
+from shipstudy import features, features_compiled
 
 
 def situations(n: int, seed: int = 0):
@@ -44,7 +44,7 @@ def time_reference(args, n: int) -> float:
     rudder, own, heading, dest, others, oh, ov = args
     t0 = time.perf_counter()
     for i in range(n):
-        F.observe_reference(rudder[i], own[i], heading[i], 9.26, dest[i],
+        features.observe_reference(rudder[i], own[i], heading[i], 9.26, dest[i],
                             [(tuple(others[i, j]), oh[i, j], ov[i, j]) for j in range(3)])
     return time.perf_counter() - t0
 
@@ -53,7 +53,7 @@ def check(args, n: int = 2000) -> None:
     """The compiled kernel gives the NumPy path's features (max-D_CPA angle exactly)."""
     head = tuple(a[:n] for a in args)
     fast = features_compiled.observe_fast(*head[:3], 9.26, *head[3:])  # also compiles outside the timing
-    ref = F.observe(*head[:3], 9.26, *head[3:])
+    ref = features.observe(*head[:3], 9.26, *head[3:])
     assert (fast[:, 3] == ref[:, 3]).all() and np.allclose(fast, ref, rtol=0, atol=1e-9)
 
 
@@ -68,7 +68,7 @@ def main() -> None:
     check(data)
     print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     compiled = [a.situations / time_chunked(features_compiled.observe_fast, data, a.chunk) for _ in range(a.repeats)]
-    batched = [a.situations / time_chunked(F.observe, data, a.chunk) for _ in range(a.repeats)]
+    batched = [a.situations / time_chunked(features.observe, data, a.chunk) for _ in range(a.repeats)]
     reference = [a.reference / time_reference(data, a.reference) for _ in range(a.repeats)]
     jit, fast, slow = (statistics.median(x) for x in (compiled, batched, reference))
     print(f"compiled kernel (features_compiled.observe_fast) : {jit:12,.0f} evaluations/s "

@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import features, school
-from shipstudy.school import students as S, writer
+from shipstudy.school import students, writer
 from shipstudy.school.perception import predicted_features
 
 REPEATS = 5
@@ -65,7 +65,7 @@ def bench_generation(n_runs: int, seed: int) -> Path:
 def bench_perception(seed: int) -> None:
     """Compiled features of one decision's predictions against the foundation's reference."""
     rng = np.random.default_rng(seed)
-    B, C, E, n = 135, len(S.CANDIDATES_DEG), S.N_LOOKS, 10
+    B, C, E, n = 135, len(students.CANDIDATES_DEG), students.N_LOOKS, 10
     N = B * C * E
     others = rng.uniform(-15000, 15000, (B * E, n, 2))
     o_heading, o_speed = rng.uniform(0, 360, (B * E, n)), rng.uniform(0, 12, (B * E, n))

@@ -27,7 +27,7 @@ import numba
 import pandas as pd
 
 from shipstudy import config
-from shipstudy.mdp import coverage as C, sampling, transitions as T
+from shipstudy.mdp import coverage, sampling, transitions
 
 
 def timed(fn, *args, **kwargs) -> tuple[float, float, object]:
@@ -52,24 +52,24 @@ def main() -> None:
     parser.add_argument("--audit", action="store_true", help="also compare designs at --samples")
     a = parser.parse_args()
     threads = numba.config.NUMBA_NUM_THREADS
-    T.count_transitions(sampling.BLOCK_SIZE, a.seed, progress=False)  # compile / load the kernel cache
+    transitions.count_transitions(sampling.BLOCK_SIZE, a.seed, progress=False)  # compile / load the kernel cache
     print(f"before: {load()}; numba: {threads} threads, {numba.threading_layer()} layer")
 
-    wall, cpu, counts = timed(T.count_transitions, a.samples, a.seed, progress=False)
+    wall, cpu, counts = timed(transitions.count_transitions, a.samples, a.seed, progress=False)
     rss_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
     print(f"full estimate   : {a.samples:,} samples in {wall:.1f} s wall, {cpu:.1f} s CPU "
           f"({a.samples / wall:,.0f} samples/s); peak RSS of the process {rss_gb:.2f} GB; "
-          f"{len(T.unsampled_pairs(counts))} pairs never sampled")
+          f"{len(transitions.unsampled_pairs(counts))} pairs never sampled")
 
     rates = {}
     for n_workers in sorted({1, threads}):
-        runs = [timed(T.count_transitions, a.rate_samples, a.seed + 1 + r, n_workers=n_workers,
+        runs = [timed(transitions.count_transitions, a.rate_samples, a.seed + 1 + r, n_workers=n_workers,
                       progress=False) for r in range(a.repeats)]
         rates[n_workers] = statistics.median(a.rate_samples / w for w, _, _ in runs)
         cpu_rate = statistics.median(a.rate_samples / c for _, c, _ in runs)
         print(f"fast, {n_workers} thread(s): {rates[n_workers]:12,.0f} samples/s wall, "
               f"{cpu_rate:12,.0f} samples per CPU-second (median of {a.repeats} x {a.rate_samples:,})")
-    slow = statistics.median(a.reference / timed(T.reference_estimate, a.reference, a.seed + r)[0]
+    slow = statistics.median(a.reference / timed(transitions.reference_estimate, a.reference, a.seed + r)[0]
                              for r in range(a.repeats))
     fast = rates[threads]
     print(f"reference       : {slow:12,.0f} samples/s (median of {a.repeats} x {a.reference:,})")
@@ -77,7 +77,7 @@ def main() -> None:
     print(f"20 M at the fast rate: {20e6 / fast:.1f} s; at the reference rate: {20e6 / slow / 60:.0f} min")
 
     if a.audit:
-        table, _ = C.compare_designs(a.samples, a.seed, progress=False)
+        table, _ = coverage.compare_designs(a.samples, a.seed, progress=False)
         with pd.option_context("display.width", 160, "display.max_columns", 20):
             print(table.round(3).T)
     print(f"after: {load()}")

@@ -156,7 +156,7 @@ def hand_recording(tmp_path, frame: geo.Frame):
 
 
 def test_a_replayed_ship_is_where_the_recording_says_every_second(tmp_path):
-    from shipstudy.sim import scenario as S
+    from shipstudy.sim import scenario
     from shipstudy.sim.env import ShipNavigationEnv
 
     frame = geo.Frame(50.8, -1.2)
@@ -167,7 +167,7 @@ def test_a_replayed_ship_is_where_the_recording_says_every_second(tmp_path):
            "vessels": [{"track": {"ais": str(path), "mmsi": V9, "start": 30}},
                        {"track": {"ais": str(path), "mmsi": V4}},
                        {"position": [float(v) for v in frame.to_latlon(900.0, 900.0)], "heading": 270.0, "speed": 2.0}]}
-    sc = S.parse(doc)
+    sc = scenario.parse(doc)
     recorded = ais.tracks(ais.read(path), frame)[V9]
     env = ShipNavigationEnv(scenario=sc, navigation="thesis")
     env.reset(seed=0)
@@ -185,7 +185,7 @@ def test_a_replayed_ship_is_where_the_recording_says_every_second(tmp_path):
 
 
 def test_replayed_tracks_are_checked(tmp_path):
-    from shipstudy.sim import scenario as S
+    from shipstudy.sim import scenario
 
     frame = geo.Frame(50.8, -1.2)
     path = hand_recording(tmp_path, frame)
@@ -196,16 +196,16 @@ def test_replayed_tracks_are_checked(tmp_path):
                           ({"track": {"ais": str(path), "mmsi": V9}, "speed": 3.0}, "drop ['speed']"),
                           ({"track": {"ais": str(tmp_path / "none.csv"), "mmsi": V9}}, "no such AIS file")):
         with pytest.raises(InputError, match=words.replace("[", r"\[").replace("]", r"\]")):
-            S.parse({**base, "vessels": [vessel]}, "s.yaml")
+            scenario.parse({**base, "vessels": [vessel]}, "s.yaml")
 
 
 def test_latlon_headings_are_true_and_turned_into_the_grid():
-    from shipstudy.sim import scenario as S
+    from shipstudy.sim import scenario
 
     doc = {"frame": "latlon", "max_steps": 10, "vessels": [],
            "agent": {"position": [50.8, -1.2], "heading": 90.0, "speed": 9.26, "destination": [50.8, -1.1]}}
-    sc = S.parse(doc)
+    sc = scenario.parse(doc)
     assert (sc.frame.lat0, sc.frame.lon0) == (50.8, -1.2)  # centred on the agent's start
     assert sc.agent.heading == pytest.approx(90.0, abs=1e-6)  # on the central meridian
-    in_rotterdam = S.parse({**doc, "centre": [52.0, 3.5]})
+    in_rotterdam = scenario.parse({**doc, "centre": [52.0, 3.5]})
     assert in_rotterdam.agent.heading == pytest.approx(90.0 + 3.64, abs=0.01)

@@ -7,7 +7,7 @@ import pytest
 from shipstudy import geo
 from shipstudy.__main__ import main
 from shipstudy.errors import InputError
-from shipstudy.sim import ais, ais_csv, ais_formats as F, ais_seek
+from shipstudy.sim import ais, ais_csv, ais_formats, ais_seek
 
 DMA = ("# Timestamp,Type of mobile,MMSI,Latitude,Longitude,Navigational status,ROT,SOG,COG,Heading,IMO,Callsign,Name,"
        "Ship type,Cargo type,Width,Length,Type of position fixing device,Draught,Destination,ETA,Data source type,"
@@ -143,7 +143,7 @@ def test_the_not_available_values_and_a_course_taken_from_the_positions(tmp_path
 
 
 def test_non_vessels_are_left_out_by_mmsi_structure_and_counted(tmp_path):
-    assert list(F.station_kind([2190047, 992191234, 111219000, 970123456, 972000001, 123456789, 12345,
+    assert list(ais_formats.station_kind([2190047, 992191234, 111219000, 970123456, 972000001, 123456789, 12345,
                                 219000001, 981234567, 81234567])) == [0, 1, 2, 3, 3, 4, 4, -1, -1, 4]
     text = GENERIC + "".join(f"{m},2020-01-01T00:00:{k:02d},52.0,4.0,0,0\n" for k, m in enumerate(
         [2190047, 992191234, 111219000, 970123456, 123456789, 244000001]))
@@ -222,7 +222,8 @@ def test_an_ordered_read_starts_near_the_window(tmp_path, monkeypatch):
                              for h in range(12) for m in range(0, 60, 5))
     path = write(tmp_path, text)
     window = ais_csv.Window(start=pd.Timestamp("2020-01-01T07:00", tz="UTC"), hours=1.0, ordered=True)
-    offset, before = ais_seek.seek(path, ",", 1, F.TimeFormat("iso"), None, int(window.start.value // 1_000_000))
+    offset, before = ais_seek.seek(path, ",", 1, ais_formats.TimeFormat("iso"), None,
+                                   int(window.start.value // 1_000_000))
     assert 0 < offset and 60 < before < 84  # a little before 07:00, the 84th row
     rec = ais.read(path, window=window)
     assert list(rec.reports["row"]) == list(range(86, 98)) and rec.outside["outside the time window"] == 144 - 12

@@ -6,7 +6,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import shipstudy
-from shipstudy.sim import scenario as SC
+from shipstudy.sim import scenario
 from shipstudy.sim.rewards import StateReward
 
 CROSSING = {
@@ -114,7 +114,7 @@ def test_scenario_yaml_and_latlon(tmp_path):
     path.write_text("frame: latlon\nagent: {position: [51.98, 3.2], heading: 90, speed: 9.26, "
                     "destination: [51.98, 3.3]}\nvessels:\n  - {position: [51.99, 3.25], speed: 6, "
                     "destination: [51.96, 3.25]}\nmax_steps: 1000\n")
-    sc = SC.load(path)
+    sc = scenario.load(path)
     assert sc.name == "s" and sc.max_steps == 1000
     assert sc.vessels[0].heading == pytest.approx(180.0, abs=0.5)  # heading from destination
     assert 6000 < np.hypot(*(sc.agent.destination - sc.agent.position)) < 7000  # 0.1 deg lon ~ 6.9 km
@@ -139,6 +139,6 @@ def test_scenario_yaml_and_latlon(tmp_path):
 def test_scenario_errors_name_file_and_key(tmp_path, text, message):
     path = tmp_path / "bad.yaml"
     path.write_text(text)
-    with pytest.raises(SC.ScenarioError, match=message) as err:
-        SC.load(path)
+    with pytest.raises(scenario.ScenarioError, match=message) as err:
+        scenario.load(path)
     assert str(path) in str(err.value)

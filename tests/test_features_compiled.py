@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from shipstudy import features as F, features_compiled, geo, states
-from shipstudy.mdp import sampling, transitions as T
+from shipstudy import features, features_compiled, geo, states
+from shipstudy.mdp import sampling, transitions
 from shipstudy.school.perception import predicted_features
 from shipstudy.sim import world as W
 
@@ -87,7 +87,7 @@ def random_situations(n: int = N_SITUATIONS, seed: int = 0) -> dict:
 def reference(sit: dict, i: int) -> tuple[float, ...]:
     others = [(tuple(sit["others"][i, j]), sit["oh"][i, j], sit["ov"][i, j])
               for j in range(sit["others"].shape[1]) if sit["valid"][i, j]]
-    return F.observe_reference(sit["rudder"][i], sit["own"][i], sit["heading"][i], sit["speed"][i],
+    return features.observe_reference(sit["rudder"][i], sit["own"][i], sit["heading"][i], sit["speed"][i],
                                sit["dest"][i], others)
 
 
@@ -102,7 +102,7 @@ def assert_same_features(obs: np.ndarray, expected: np.ndarray, what: str) -> No
 @pytest.fixture(scope="module")
 def situations():
     sit = random_situations()
-    numpy_obs = F.observe(sit["rudder"], sit["own"], sit["heading"], sit["speed"], sit["dest"],
+    numpy_obs = features.observe(sit["rudder"], sit["own"], sit["heading"], sit["speed"], sit["dest"],
                           sit["others"], sit["oh"], sit["ov"], sit["valid"])
     return sit, numpy_obs
 
@@ -121,11 +121,11 @@ def test_compiled_kernel_equals_numpy_and_reference(situations):
     np.testing.assert_array_equal(features_compiled.encode_fast(fast), states.encode_observation(fast))
     # The cases are not trivial, and the edge cases are there.
     angle = numpy_obs[:, 3]
-    assert (numpy_obs[:, 2] < F.DCPA_CAP).mean() > 0.3 and (angle != 0).mean() > 0.3
+    assert (numpy_obs[:, 2] < features.DCPA_CAP).mean() > 0.3 and (angle != 0).mean() > 0.3
     assert len(np.unique(states.encode_observation(numpy_obs))) > 500
     b = N_SITUATIONS // 2
     size = N_SITUATIONS // 20
-    assert (numpy_obs[b:b + size, 2] == F.DCPA_CAP).all() and (angle[b:b + size] == 0).all()  # no ships
+    assert (numpy_obs[b:b + size, 2] == features.DCPA_CAP).all() and (angle[b:b + size] == 0).all()  # no ships
     ties = angle[b + 2 * size:b + 3 * size]
     assert (ties == 20.0).mean() > 0.5 and (ties == -20.0).sum() == 0  # starboard wins the tie
     assert (angle[b + 3 * size:b + 5 * size] == 0).all()  # plateaus: ships behind, ships far
@@ -135,7 +135,7 @@ def test_compiled_kernel_equals_numpy_and_reference(situations):
 
 def test_compiled_trace_equals_numpy_trace(situations):
     sit, _ = situations
-    _, numpy_trace = F.dcpa_trace(sit["own"], sit["heading"], sit["speed"], sit["others"], sit["oh"],
+    _, numpy_trace = features.dcpa_trace(sit["own"], sit["heading"], sit["speed"], sit["others"], sit["oh"],
                                   sit["ov"], sit["valid"])
     vel = geo.heading_vector(sit["oh"], sit["ov"])
     trace = np.empty(features_compiled.N_TRACE)
@@ -157,7 +157,7 @@ def test_students_perception_equals_numpy(situations):
     shared = predicted_features(sit["own"][:len(group)], sit["heading"][:len(group)], 9.26,
                                 sit["dest"][:len(group)], group, sit["others"], sit["oh"], sit["ov"],
                                 sit["valid"])
-    ref = F.observe(0.0, sit["own"][:len(group)], sit["heading"][:len(group)], 9.26,
+    ref = features.observe(0.0, sit["own"][:len(group)], sit["heading"][:len(group)], 9.26,
                     sit["dest"][:len(group)], sit["others"][group], sit["oh"][group], sit["ov"][group],
                     sit["valid"][group])
     assert_same_features(np.column_stack([np.zeros(len(group)), shared]), ref, "grouped perception")
@@ -174,7 +174,7 @@ def test_transition_kernel_equals_numpy_and_reference_before_and_after_the_step(
     sits.heading[500:1000] = np.random.default_rng(4).choice([0.0, 359.9999999, 1e-12], 500)
     sits.rudder_index[1000:1200], sits.action[1000:1200] = 0, states.PORT
     sits.rudder_index[1200:1400], sits.action[1200:1400] = 6, states.STARBOARD
-    s0, s1, feats = T.transition_states(sits, with_features=True)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True)
     world = sits.to_world()
     after = W.step(world, sits.next_rudder())
     for k, w in enumerate((world, after)):
@@ -194,14 +194,14 @@ def test_transition_kernel_equals_numpy_and_reference_before_and_after_the_step(
 def test_observe_fast_broadcasts_like_observe():
     one = (6.0, np.zeros(2), 0.0, 9.26, [1000.0, 1000.0], [[1000.0, 2000.0]], [270.0], [6.0])
     assert features_compiled.observe_fast(*one).shape == (4,)
-    np.testing.assert_allclose(features_compiled.observe_fast(*one), F.observe(*one), rtol=0, atol=ATOL)
+    np.testing.assert_allclose(features_compiled.observe_fast(*one), features.observe(*one), rtol=0, atol=ATOL)
     alone = (0.0, np.zeros(2), 30.0, 9.26, [0.0, 1000.0], np.zeros((0, 2)), np.zeros(0), np.zeros(0))
-    np.testing.assert_allclose(features_compiled.observe_fast(*alone), [0.0, -30.0, F.DCPA_CAP, 0.0], atol=1e-12)
+    np.testing.assert_allclose(features_compiled.observe_fast(*alone), [0.0, -30.0, features.DCPA_CAP, 0.0], atol=1e-12)
     rng = np.random.default_rng(1)  # leading axes (2, 3), a scalar own speed, ships shared per row
     grid = (rng.uniform(-9, 9, (2, 3)), rng.uniform(-500, 500, (2, 3, 2)), rng.uniform(0, 360, (2, 3)),
             9.26, [0.0, 5000.0], rng.uniform(-3000, 3000, (2, 1, 5, 2)), rng.uniform(0, 360, (2, 1, 5)),
             np.full((2, 1, 5), 6.0))
-    fast, ref = features_compiled.observe_fast(*grid), F.observe(*grid)
+    fast, ref = features_compiled.observe_fast(*grid), features.observe(*grid)
     assert fast.shape == ref.shape == (2, 3, 4)
     np.testing.assert_array_equal(fast[..., 3], ref[..., 3])
     np.testing.assert_allclose(fast, ref, rtol=0, atol=ATOL)
@@ -212,21 +212,23 @@ def test_observe_fast_broadcasts_like_observe():
 
 def test_dcpa_by_hand():
     none = np.zeros((0, 2))
-    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, none, none, np.zeros(0, bool)) == F.DCPA_CAP
+    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, none, none, np.zeros(0, bool)) == features.DCPA_CAP
     ahead = np.array([[100.0, 1000.0]])  # head-on on a 100 m offset: passes at 100 m after 50 s
     assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 100.0
-    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.zeros(1, bool)) == F.DCPA_CAP
+    assert (features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, ahead, np.array([[0.0, -10.0]]), np.zeros(1, bool))
+            == features.DCPA_CAP)
     behind = np.array([[0.0, -1000.0]])  # diverging: TCPA < 0 clipped to 0, the distance now
     assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, behind, np.array([[0.0, -10.0]]), np.ones(1, bool)) == 1000.0
     far = np.array([[0.0, 30000.0]])  # meets after 1500 s: at 900 s still 12 km apart, capped
-    assert features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, far, np.array([[0.0, -10.0]]), np.ones(1, bool)) == F.DCPA_CAP
+    assert (features_compiled.dcpa(0.0, 0.0, 0.0, 10.0, far, np.array([[0.0, -10.0]]), np.ones(1, bool))
+            == features.DCPA_CAP)
     alongside = np.array([[300.0, -300.0]])  # the same velocity: TCPA 0, the distance now
     assert (features_compiled.dcpa(0.0, 0.0, 5.0, 5.0, alongside, np.array([[5.0, 5.0]]), np.ones(1, bool))
             == np.hypot(300, 300))
 
 
 def test_max_dcpa_angle_rules_by_hand():
-    a = F.TRACE_ANGLES
+    a = features.TRACE_ANGLES
     two_peaks = 500 - 10 * np.minimum(np.abs(a + 12), np.abs(a - 15))
     two_peaks[a == -12], two_peaks[a == 15] = 1000, 900
     near_low = two_peaks.copy()
@@ -235,7 +237,7 @@ def test_max_dcpa_angle_rules_by_hand():
              (100.0 - a, -20.0), (1000 - np.abs(np.abs(a) - 8) * 10, 8.0),
              (np.where(a >= 3, 50.0, 10.0), 3.0)]  # a plateau: its nearest point
     for trace, expected in cases:
-        assert features_compiled.max_dcpa_angle(trace) == F.max_dcpa_angle(a, trace) == expected
+        assert features_compiled.max_dcpa_angle(trace) == features.max_dcpa_angle(a, trace) == expected
 
 
 def test_state_index_on_every_window_edge():

@@ -6,7 +6,7 @@ import pytest
 from shipstudy import config, geo
 from shipstudy.errors import InputError
 from shipstudy.evaluation import families, metrics, report, stats
-from shipstudy.sim import ais, land as L, scenario as S, world as W, world_compiled
+from shipstudy.sim import ais, land as L, scenario, world as W, world_compiled
 from shipstudy.sim.env import ShipNavigationEnv
 from shipstudy.sim.episode import outcome, run_episode
 
@@ -49,11 +49,11 @@ def test_the_raster_is_its_polygons_and_the_compiled_lookup_is_the_reference():
 
 @pytest.mark.parametrize("compiled", [True, False])
 def test_a_ship_steered_onto_the_coast_grounds_and_one_along_it_does_not(compiled):
-    onto = run_episode(Keep(), S.parse(coastal(0.0, [0.0, 3000.0])), env=ShipNavigationEnv(compiled=compiled))
+    onto = run_episode(Keep(), scenario.parse(coastal(0.0, [0.0, 3000.0])), env=ShipNavigationEnv(compiled=compiled))
     assert onto.grounded and not onto.collided and not onto.reached and outcome(onto) == "ran aground"
     assert 500.0 <= onto.track.own_pos[-1, 1] < 500.0 + 9.26  # the first second on land
     assert onto.steps == int(np.ceil(500.0 / 9.26))
-    along = run_episode(Keep(), S.parse(coastal(90.0, [4000.0, 0.0])), env=ShipNavigationEnv(compiled=compiled))
+    along = run_episode(Keep(), scenario.parse(coastal(90.0, [4000.0, 0.0])), env=ShipNavigationEnv(compiled=compiled))
     assert along.reached and not along.grounded and outcome(along) == "reached"
     rec_onto, rec_along = metrics.episode_record(onto), metrics.episode_record(along)
     assert rec_onto["grounded"] and not metrics.success(rec_onto) and metrics.success(rec_along)
@@ -68,7 +68,7 @@ def test_land_in_a_scenario_is_checked():
                         ([[[0.0, 0.0], [1.0, 1.0]]], "at least 3 points"), ([], "at least one polygon"),
                         ([[[-100.0, -100.0], [100.0, -100.0], [0.0, 100.0]]], "agent.'position' is on land")):
         with pytest.raises(InputError, match=words.replace("(", r"\(").replace(")", r"\)")):
-            S.parse({**coastal(0.0, [0.0, 3000.0]), "land": land}, "c.yaml")
+            scenario.parse({**coastal(0.0, [0.0, 3000.0]), "land": land}, "c.yaml")
 
 
 def test_the_shipped_coastline_tiles_keep_the_recording_at_sea(monkeypatch):

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 import yaml
 
-from shipstudy import features as F, features_compiled
+from shipstudy import features, features_compiled
 from shipstudy.errors import InputError
-from shipstudy.sim import routes, scenario as S, world as W
+from shipstudy.sim import routes, scenario, world as W
 from shipstudy.sim.env import ShipNavigationEnv
 
 # A straight channel 1200 m wide along the y axis (north), 20 km long.
@@ -69,31 +69,31 @@ def test_centreline_route_runs_from_ahead_of_the_start_to_the_destination():
 
 def test_edge_run_hand_worked():
     # 100 m from the east (starboard) edge, heading 030: the edge is 100 / sin(30 deg) = 200 m ahead.
-    assert F.edge_run([500.0, 0.0], 30.0, CHANNEL) == pytest.approx(200.0)
-    assert F.edge_run([500.0, 0.0], 0.0, CHANNEL) == F.DCPA_CAP  # along the channel: open water
-    assert F.edge_run([700.0, 0.0], 0.0, CHANNEL) == 0.0  # outside, not heading back in: as a collision
-    assert F.edge_run([700.0, 0.0], 270.0, CHANNEL) == F.DCPA_CAP  # outside, heading back in: safe
-    assert F.edge_run([5000.0, 0.0], 270.0, CHANNEL) == 0.0  # back in, but not within 4.2 km
-    assert F.edge_run([0.0, 0.0], 270.0, CHANNEL) == pytest.approx(600.0)
+    assert features.edge_run([500.0, 0.0], 30.0, CHANNEL) == pytest.approx(200.0)
+    assert features.edge_run([500.0, 0.0], 0.0, CHANNEL) == features.DCPA_CAP  # along the channel: open water
+    assert features.edge_run([700.0, 0.0], 0.0, CHANNEL) == 0.0  # outside, not heading back in: as a collision
+    assert features.edge_run([700.0, 0.0], 270.0, CHANNEL) == features.DCPA_CAP  # outside, heading back in: safe
+    assert features.edge_run([5000.0, 0.0], 270.0, CHANNEL) == 0.0  # back in, but not within 4.2 km
+    assert features.edge_run([0.0, 0.0], 270.0, CHANNEL) == pytest.approx(600.0)
 
 
 def test_ship_near_the_starboard_edge_gets_a_port_side_safest_heading():
     """Heading north 5 deg towards the starboard (east) edge, 100 m from it: the safe headings are
     to port; in open water the same ship has nothing to avoid."""
     pos, heading = np.array([500.0, 2000.0]), 5.0
-    angles, trace = F.dcpa_trace(pos, heading, 9.26, *NO_SHIPS, channel=CHANNEL)
-    chosen = F.max_dcpa_angle(angles, trace)
+    angles, trace = features.dcpa_trace(pos, heading, 9.26, *NO_SHIPS, channel=CHANNEL)
+    chosen = features.max_dcpa_angle(angles, trace)
     assert chosen < 0.0
     assert trace[angles == 0.0][0] == pytest.approx(100.0 / np.sin(np.radians(5.0)), rel=1e-9)
-    assert F.observe(0.0, pos, heading, 9.26, [500.0, 9000.0], *NO_SHIPS)[3] == 0.0
+    assert features.observe(0.0, pos, heading, 9.26, [500.0, 9000.0], *NO_SHIPS)[3] == 0.0
     # The same on the port edge, mirrored.
-    mirrored = F.observe(0.0, [-500.0, 2000.0], -5.0, 9.26, [0.0, 9000.0], *NO_SHIPS, channel=CHANNEL)
+    mirrored = features.observe(0.0, [-500.0, 2000.0], -5.0, 9.26, [0.0, 9000.0], *NO_SHIPS, channel=CHANNEL)
     assert mirrored[3] == -chosen
 
 
 def test_channel_centre_heading_along_is_open_water():
-    obs = F.observe(0.0, [0.0, 2000.0], 0.0, 9.26, [0.0, 9000.0], *NO_SHIPS, channel=CHANNEL)
-    np.testing.assert_array_equal(obs, [0.0, 0.0, F.DCPA_CAP, 0.0])
+    obs = features.observe(0.0, [0.0, 2000.0], 0.0, 9.26, [0.0, 9000.0], *NO_SHIPS, channel=CHANNEL)
+    np.testing.assert_array_equal(obs, [0.0, 0.0, features.DCPA_CAP, 0.0])
 
 
 def test_edge_and_ships_together_the_nearer_danger_wins():
@@ -101,12 +101,12 @@ def test_edge_and_ships_together_the_nearer_danger_wins():
     the fan is safest; in the channel the edge caps the starboard headings beyond 16 deg."""
     pos = np.array([400.0, 2000.0])
     ship = (np.array([[250.0, 5000.0]]), np.array([180.0]), np.array([5.0]))  # nearly head-on, 3 km ahead
-    angles, trace = F.dcpa_trace(pos, 0.0, 9.26, *ship, channel=CHANNEL)
-    _, trace_open = F.dcpa_trace(pos, 0.0, 9.26, *ship)
+    angles, trace = features.dcpa_trace(pos, 0.0, 9.26, *ship, channel=CHANNEL)
+    _, trace_open = features.dcpa_trace(pos, 0.0, 9.26, *ship)
     assert (trace <= trace_open).all() and (trace < trace_open).any()
     np.testing.assert_array_equal(trace[angles <= 16], trace_open[angles <= 16])  # the ship is the nearer danger
-    assert F.max_dcpa_angle(angles, trace_open) == 20.0
-    assert F.max_dcpa_angle(angles, trace) == 16.0
+    assert features.max_dcpa_angle(angles, trace_open) == 20.0
+    assert features.max_dcpa_angle(angles, trace) == 16.0
     assert trace[-1] == pytest.approx(200.0 / np.sin(np.radians(20.0)))
 
 
@@ -118,15 +118,15 @@ def test_compiled_and_reference_traces_agree_in_a_channel():
     others = pos[:, None, :] + rng.uniform(-3000, 3000, (n, 2, 2))
     oh, ov = rng.uniform(0, 360, (n, 2)), rng.uniform(0, 8, (n, 2))
     dest = np.tile([0.0, 19000.0], (n, 1))
-    slow = F.observe(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
+    slow = features.observe(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
     fast = features_compiled.observe_fast(0.0, pos, heading, 9.26, dest, others, oh, ov, channel=CHANNEL)
     np.testing.assert_allclose(fast, slow, rtol=0, atol=1e-6)
     np.testing.assert_array_equal(features_compiled.encode_fast(fast), features_compiled.encode_fast(slow))
     for i in range(0, n, 200):
-        ref = F.observe_reference(0.0, pos[i], heading[i], 9.26, dest[i],
+        ref = features.observe_reference(0.0, pos[i], heading[i], 9.26, dest[i],
                                   [(tuple(others[i, j]), oh[i, j], ov[i, j]) for j in range(2)], channel=CHANNEL)
         np.testing.assert_allclose(ref, slow[i], rtol=0, atol=1e-6)
-    assert (slow[:, 2] < F.observe(0.0, pos, heading, 9.26, dest, others, oh, ov)[:, 2]).mean() > 0.2
+    assert (slow[:, 2] < features.observe(0.0, pos, heading, 9.26, dest, others, oh, ov)[:, 2]).mean() > 0.2
 
 
 # --- scenario files --------------------------------------------------------------------------------
@@ -142,7 +142,7 @@ def _scenario(tmp_path, agent_extra: dict, channel=True):
 
 
 def test_scenario_without_route_reads_as_before(tmp_path):
-    sc = S.load(_scenario(tmp_path, {"destination": [0.0, 9000.0]}))
+    sc = scenario.load(_scenario(tmp_path, {"destination": [0.0, 9000.0]}))
     assert sc.route is None
     env = ShipNavigationEnv(scenario=sc)
     obs, info = env.reset(seed=0)
@@ -150,7 +150,7 @@ def test_scenario_without_route_reads_as_before(tmp_path):
 
 
 def test_scenario_with_route_steers_for_the_active_waypoint(tmp_path):
-    sc = S.load(_scenario(tmp_path, {"route": [[300.0, 3000.0], [0.0, 9000.0]]}))
+    sc = scenario.load(_scenario(tmp_path, {"route": [[300.0, 3000.0], [0.0, 9000.0]]}))
     np.testing.assert_allclose(sc.agent.destination, [0.0, 9000.0])
     obs, _ = ShipNavigationEnv(scenario=sc).reset(seed=0)
     assert obs[1] == pytest.approx(np.degrees(np.arctan2(300.0, 3000.0)), abs=1e-4)
@@ -175,7 +175,7 @@ def test_route_from_a_map_ends_at_the_destination():
 def test_bad_routes_are_one_line_errors_naming_file_and_key(tmp_path, extra, words):
     path = _scenario(tmp_path, extra)
     with pytest.raises(InputError) as err:
-        S.load(path)
+        scenario.load(path)
     message = str(err.value)
     assert words in message and str(path) in message and "\n" not in message
     if "[1]" in words:

@@ -17,7 +17,7 @@ import shipstudy  # noqa: F401  (registers the environment)
 from shipstudy import config, features, geo, school, states
 from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError
-from shipstudy.school import generator, students as S, teachers as T, traffic, writer
+from shipstudy.school import generator, students, teachers, traffic, writer
 from shipstudy.school.perception import predicted_features
 from shipstudy.school.route import eurogeul
 from shipstudy.sim import charts, dynamics, maps, world as W
@@ -99,7 +99,7 @@ def test_others_at_matches_stepping_the_world():
                          others_pos=rng.uniform(-3000, 3000, (4, 5, 2)),
                          others_heading=rng.uniform(0, 360, (4, 5)),
                          others_speed=rng.uniform(1, 12, (4, 5)), others_dest=dest)
-    pos, _, speed = S.others_at(world, np.full((4, 2), [120.0, 900.0]))
+    pos, _, speed = students.others_at(world, np.full((4, 2), [120.0, 900.0]))
     w = world
     for t in range(1, 901):
         w = W.step(w, 0.0)
@@ -111,11 +111,11 @@ def test_others_at_matches_stepping_the_world():
 
 def test_prediction_follows_the_simulator_dynamics():
     world = W.make_world([[0.0, 0.0]], 30.0, 9.26, [[0.0, 9000.0]], own_rudder=2.0)
-    pred = S.predict(world, 40, hold_steps=np.array([25]), dt=1.0)
-    c = int(np.flatnonzero(S.CANDIDATES_DEG == 15.0)[0])
+    pred = students.predict(world, 40, hold_steps=np.array([25]), dt=1.0)
+    c = int(np.flatnonzero(students.CANDIDATES_DEG == 15.0)[0])
     w, rudder = world, np.array([2.0])
     for k in range(40):
-        rudder = S.rate_limit(rudder, np.array([15.0 if k < 25 else 0.0]))
+        rudder = students.rate_limit(rudder, np.array([15.0 if k < 25 else 0.0]))
         w = W.step(w, rudder)
         np.testing.assert_allclose(pred["pos"][k, 0, c], w.own_pos[0], atol=1e-9)
         assert geo.wrap_heading(pred["heading"][k, 0, c]) == pytest.approx(w.own_heading[0])
@@ -124,14 +124,14 @@ def test_prediction_follows_the_simulator_dynamics():
 
 def numpy_predict(world, n_steps, hold_steps, dt):
     """The look-ahead as the NumPy functions compose it (the reference of the compiled one)."""
-    C = len(S.CANDIDATES_DEG)
+    C = len(students.CANDIDATES_DEG)
     pos = np.repeat(world.own_pos[:, None, :], C, axis=1)
     heading = np.repeat(world.own_heading[:, None], C, axis=1)
     yaw = np.repeat(world.own_yaw_rate[:, None], C, axis=1)
     rudder = np.repeat(world.own_rudder[:, None], C, axis=1)
     out = {"pos": [], "heading": [], "rudder": []}
     for k in range(n_steps):
-        rudder = S.rate_limit(rudder, np.where((k < hold_steps)[:, None], S.CANDIDATES_DEG, 0.0), dt)
+        rudder = students.rate_limit(rudder, np.where((k < hold_steps)[:, None], students.CANDIDATES_DEG, 0.0), dt)
         new_heading, yaw = dynamics.nomoto_step(heading, yaw, rudder, dt)
         pos = dynamics.advance(pos, heading, new_heading, world.own_speed[:, None], dt)
         heading = new_heading
@@ -140,14 +140,14 @@ def numpy_predict(world, n_steps, hold_steps, dt):
     return {k: np.stack(v) for k, v in out.items()}
 
 
-@pytest.mark.parametrize("dt", [1.0, S.PLAN_DT_S])
+@pytest.mark.parametrize("dt", [1.0, students.PLAN_DT_S])
 def test_compiled_prediction_is_the_numpy_composition_bit_for_bit(dt):
     rng = np.random.default_rng(3)
     B = 50
     world = W.make_world(rng.uniform(-1e4, 1e4, (B, 2)), rng.uniform(0, 360, B), rng.uniform(3, 10, B),
                          np.zeros((B, 2)), own_rudder=rng.uniform(-35, 35, B), own_yaw_rate=rng.normal(0, 1, B))
     hold = rng.integers(0, 20, B)
-    got, want = S.predict(world, 36, hold, dt), numpy_predict(world, 36, hold, dt)
+    got, want = students.predict(world, 36, hold, dt), numpy_predict(world, 36, hold, dt)
     probe = world.own_heading  # where NumPy's sine is not libm's (AVX-512 builds): to rounding
     libm = all(np.sin(probe) == [math.sin(x) for x in probe])
     for name in ("pos", "heading", "rudder"):
@@ -160,8 +160,8 @@ def test_compiled_prediction_is_the_numpy_composition_bit_for_bit(dt):
 def test_choose_is_greedy_at_low_temperature_and_spreads_at_high():
     score = np.array([[0.0, 0.5, 0.2]] * 4000)
     u = np.random.default_rng(0).random(4000)
-    assert (S.choose(score, np.full(4000, 1e-6), u) == 1).all()
-    picks = np.bincount(S.choose(score, np.full(4000, 10.0), u), minlength=3) / 4000
+    assert (students.choose(score, np.full(4000, 1e-6), u) == 1).all()
+    picks = np.bincount(students.choose(score, np.full(4000, 10.0), u), minlength=3) / 4000
     np.testing.assert_allclose(picks, 1 / 3, atol=0.03)
 
 
@@ -172,7 +172,7 @@ def test_best_student_avoids_a_head_on_ship_in_the_env():
                 "vessels": [{"position": [30, 5500], "heading": 180, "speed": 6.0}], "max_steps": 1500}
     env = gym.make("shipstudy/ShipNavigation-v0")
     env.reset(seed=0, options={"scenario": scenario})
-    ctrl = S.StudentController(school.best_student_skill(), 0)
+    ctrl = students.StudentController(school.best_student_skill(), 0)
     closest = np.inf
     for _ in range(1500):
         _, _, terminated, truncated, info = env.unwrapped.step_rudder(ctrl.control(env))
@@ -189,13 +189,13 @@ def test_teachers_mark_what_they_see():
     t = np.arange(600.0)
     track = np.stack([np.zeros_like(t), 9.26 * t], axis=-1)
     far = np.full((600, 1, 2), 5000.0)
-    clean = T.run_metrics(track, np.zeros(600), far, None)
+    clean = teachers.run_metrics(track, np.zeros(600), far, None)
     assert (clean.collisions, clean.path_efficiency, clean.rudder_rate) == (0, 1.0, 0.0)
-    assert T.mark(clean) == 10.0
-    crash = T.run_metrics(track, np.zeros(600), track[:, None, :] + [100.0, 0.0], None)
+    assert teachers.mark(clean) == 10.0
+    crash = teachers.run_metrics(track, np.zeros(600), track[:, None, :] + [100.0, 0.0], None)
     assert crash.collisions == 1 and crash.min_distance_m == pytest.approx(100.0)
-    assert T.mark(crash) == pytest.approx(10.0 - 4.0 - 3.0 - 2.0)  # collision, close pass, close time
-    g = T.grades(np.array([10.0, 6.3, 0.0]), [T.Teacher(0.5, 0.0), T.Teacher(-0.3, 0.0)],
+    assert teachers.mark(crash) == pytest.approx(10.0 - 4.0 - 3.0 - 2.0)  # collision, close pass, close time
+    g = teachers.grades(np.array([10.0, 6.3, 0.0]), [teachers.Teacher(0.5, 0.0), teachers.Teacher(-0.3, 0.0)],
                  np.random.default_rng(0))
     np.testing.assert_array_equal(g, [[10.0, 9.5], [7.0, 6.0], [0.5, 0.0]])
 
@@ -245,7 +245,7 @@ def test_runs_follow_the_contract_and_stay_in_the_channel(small_school):
         straight = SHORT_ROUTE_M / dynamics.OWN_SPEED
         assert straight - 60 < len(dyn) < 1.3 * straight
         assert dyn["rudder_deg"].abs().max() <= 35 and dyn["sog_kn"].between(17.0, 18.1).all()
-        assert (np.abs(np.diff(dyn["rudder_deg"])) <= S.RUDDER_RATE_DEG_S + 0.011).all()
+        assert (np.abs(np.diff(dyn["rudder_deg"])) <= students.RUDDER_RATE_DEG_S + 0.011).all()
         x, y = geo.to_local(dyn["lat_deg"].to_numpy(), dyn["lon_deg"].to_numpy())
         inside = geo.points_in_polygon(np.stack([x, y], axis=-1), poly)
         assert inside.mean() > 0.9
@@ -350,8 +350,8 @@ def test_a_school_made_by_other_code_is_stale(tmp_path, monkeypatch):
     copied = package / "school" / "generator.py"
     monkeypatch.setattr(generator, "__file__", str(copied))
     assert generator.code_fingerprint() == calls[0]  # a copy of the same code: the same
-    students = package / "school" / "students.py"
-    students.write_text(students.read_text() + "\n# an edit\n")
+    edited = package / "school" / "students.py"
+    edited.write_text(edited.read_text() + "\n# an edit\n")
     assert generator.code_fingerprint() != calls[0]
     school.ensure_dataset(prof, target)
     assert len(calls) == 2

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from shipstudy import features as F, geo, states as S
-from shipstudy.sim import dynamics as D, world as W
+from shipstudy import features, geo, states
+from shipstudy.sim import dynamics, world as W
 
 
 def test_nomoto_heading_matches_closed_form():
@@ -15,7 +15,7 @@ def test_nomoto_heading_matches_closed_form():
     heading, rate = 10.0, 0.0
     hs = []
     for _ in range(200):
-        heading, rate = D.nomoto_step(heading, rate, 15.0)
+        heading, rate = dynamics.nomoto_step(heading, rate, 15.0)
         hs.append(heading)
     t = np.arange(1, 201)
     # Analytic solution of T r' + r = K delta with r(0) = 0, written out here:
@@ -29,7 +29,7 @@ def test_nomoto_heading_matches_closed_form():
 def test_nomoto_decays_from_a_turn_when_rudder_centred():
     heading, rate = 0.0, 1.0
     for _ in range(30):
-        heading, rate = D.nomoto_step(heading, rate, 0.0)
+        heading, rate = dynamics.nomoto_step(heading, rate, 0.0)
     assert rate == pytest.approx(np.exp(-1.0))  # one time constant
     assert heading == pytest.approx(30.0 * (1 - np.exp(-1.0)))  # integral of exp(-t/T)
 
@@ -67,10 +67,10 @@ def test_other_ships_straight_and_to_destination():
 # and stop on arrival), observed by features.observe_reference.
 
 
-def reference_step(s: dict, rudder: float, dt: float = D.DT) -> dict:
+def reference_step(s: dict, rudder: float, dt: float = dynamics.DT) -> dict:
     """One situation after ``dt`` seconds with the own ship's rudder held at ``rudder`` [deg]."""
-    K, T = D.NOMOTO_K, D.NOMOTO_T
-    heading = float(D.nomoto_heading_closed_form(dt, s["heading"], s["yaw_rate"], rudder))
+    K, T = dynamics.NOMOTO_K, dynamics.NOMOTO_T
+    heading = float(dynamics.nomoto_heading_closed_form(dt, s["heading"], s["yaw_rate"], rudder))
     yaw_rate = K * rudder + (s["yaw_rate"] - K * rudder) * math.exp(-dt / T)
     mean = math.radians((s["heading"] + heading) / 2)  # along the mean of the step's headings
     x, y = s["pos"]
@@ -92,7 +92,7 @@ def reference_step(s: dict, rudder: float, dt: float = D.DT) -> dict:
 
 def reference_observe(s: dict) -> tuple[float, ...]:
     """The four features of one situation from the plain-Python reference."""
-    return F.observe_reference(s["rudder"], s["pos"], s["heading"], s["speed"], s["destination"],
+    return features.observe_reference(s["rudder"], s["pos"], s["heading"], s["speed"], s["destination"],
                                [(pos, h, v) for pos, h, v, _ in s["others"]])
 
 
@@ -107,7 +107,7 @@ def random_situations(rng, B=16, n=3):
     arrays = {k: [] for k in ("others_pos", "others_heading", "others_speed", "others_dest", "valid")}
     for i in range(B):
         s = {"pos": tuple(rng.uniform(-2000, 2000, 2)), "heading": rng.uniform(0, 360),
-             "yaw_rate": rng.uniform(-1, 1), "rudder": float(rng.choice(S.RUDDER_VALUES)),
+             "yaw_rate": rng.uniform(-1, 1), "rudder": float(rng.choice(states.RUDDER_VALUES)),
              "speed": rng.uniform(5, 10), "destination": tuple(rng.uniform(-5000, 5000, 2)), "others": []}
         for j in range(i % 4):
             pos = np.asarray(s["pos"]) + rng.uniform(-3000, 3000, 2)
@@ -153,11 +153,11 @@ def assert_observation_matches(obs, expected):
 def test_batched_step_matches_per_ship_reference():
     rng = np.random.default_rng(5)
     situations, world = random_situations(rng)
-    rudder_idx = np.array([int(np.flatnonzero(S.RUDDER_VALUES == s["rudder"])[0]) for s in situations])
+    rudder_idx = np.array([int(np.flatnonzero(states.RUDDER_VALUES == s["rudder"])[0]) for s in situations])
     observed = []
     for _ in range(120):
-        rudder_idx = np.clip(rudder_idx + rng.integers(-1, 2, len(situations)), 0, len(S.RUDDER_VALUES) - 1)
-        rudders = S.RUDDER_VALUES[rudder_idx]
+        rudder_idx = np.clip(rudder_idx + rng.integers(-1, 2, len(situations)), 0, len(states.RUDDER_VALUES) - 1)
+        rudders = states.RUDDER_VALUES[rudder_idx]
         world = W.step(world, rudders)
         situations = [reference_step(s, float(r)) for s, r in zip(situations, rudders)]
         assert_world_matches(world, situations)
@@ -189,9 +189,9 @@ def test_env_step_matches_per_ship_reference():
                                               w.others_dest[0])]}
         for _ in range(40):
             action = int(rng.integers(0, 3))
-            idx = min(max(idx + action - 1, 0), len(S.RUDDER_VALUES) - 1)  # port, keep, starboard
+            idx = min(max(idx + action - 1, 0), len(states.RUDDER_VALUES) - 1)  # port, keep, starboard
             obs = env.step(action)[0]
-            s = reference_step(s, float(S.RUDDER_VALUES[idx]))
+            s = reference_step(s, float(states.RUDDER_VALUES[idx]))
             expected = np.clip(reference_observe(s), env.observation_space.low, env.observation_space.high)
             assert_observation_matches(obs[None], expected[None].astype(np.float32))
             np.testing.assert_allclose(env.world.own_pos[0], s["pos"], rtol=0, atol=1e-6)

@@ -9,7 +9,7 @@ import pytest
 
 from shipstudy import config, features, states
 from shipstudy.errors import InputError
-from shipstudy.mdp import coverage as C, sampling, transitions as T
+from shipstudy.mdp import coverage, sampling, transitions
 from shipstudy.sim import dynamics, world as W
 
 # Chi-square critical values at p = 0.001 (standard tables), by degrees of freedom.
@@ -44,7 +44,7 @@ def test_kernel_matches_foundation_on_random_situations(design, step_seconds):
     gap = rng.uniform(0.0, 40.0, near.size)
     sits.others_pos[near, 0] = sits.destination[near] + gap[:, None] * np.stack(
         [np.sin(np.radians(bearing_deg)), np.cos(np.radians(bearing_deg))], axis=1)
-    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=step_seconds)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True, step_seconds=step_seconds)
     obs0, obs1, r0, r1, after = _foundation(sits, step_seconds)
     if step_seconds > 1:
         arrived = (after.others_speed[near, 0] == 0.0) & (gap > 6.0)  # arrived in a later step
@@ -67,7 +67,7 @@ def test_kernel_matches_foundation_on_edge_situations(step_seconds, short):
     others = np.array([dest - [0.0, short[0]], dest - [short[1], 0.0], dest - [0.0, short[2]]])
     sits = sampling.make_situations([0.0, 359.9999, 180.0, 0.0], [0.0, -1.35, 1.35, 0.0], [3, 0, 6, 0],
                              [1, 0, 2, 1], np.tile(dest, (4, 1)), np.tile(others, (4, 1, 1)))
-    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=step_seconds)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True, step_seconds=step_seconds)
     obs0, obs1, r0, r1, after = _foundation(sits, step_seconds)
     np.testing.assert_array_equal(after.others_speed[0], [0.0, 0.0, 6.0])  # arrived, arrived, not
     np.testing.assert_array_equal(after.others_pos[0, :2], [dest, dest])
@@ -88,7 +88,7 @@ def test_clear_water_turn_to_starboard_by_hand():
     # present distance, above the 4200 m cap: a flat trace, max-D_CPA angle 0.
     others = [[-4900.0, 0.0], [-4800.0, 50.0], [-4800.0, -50.0]]
     sits = sampling.make_situations(90.0, 0.75, 5, states.STARBOARD, [4000.0, 0.0], others)
-    s0, s1, feats = T.transition_states(sits, with_features=True)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True)
     assert s0[0] == states.encode(15.0, 0.0, 4200.0, 0.0)
     np.testing.assert_allclose(feats[0, 0], [15.0, 0.0, 4200.0, 0.0], atol=1e-9)
     # Starboard: rudder 27 deg held 1 s. Closed-form Nomoto: psi = 90 + K d t + (r0 - K d) T (1 - e^-t/T).
@@ -125,15 +125,15 @@ def test_clear_water_turn_over_a_ten_second_interval_by_hand():
     dest_angle = math.degrees(math.atan2(4000.0 - x, 0.0 - y)) - psi(10)
     assert dest_angle == pytest.approx(-8.49, abs=0.01)  # window -12 deg (edges -22 and -6)
 
-    s0, s1, feats = T.transition_states(sits, with_features=True, step_seconds=10)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True, step_seconds=10)
     assert s0[0] == states.encode(15.0, 0.0, 4200.0, 0.0)
     np.testing.assert_allclose(feats[0, 1], [27.0, dest_angle, 4200.0, 0.0], rtol=0, atol=1e-9)
     assert s1[0] == states.encode(27.0, dest_angle, 4200.0, 0.0) == states.encode(27.0, -12.0, 4200.0, 0.0)
-    assert T.reference_states(sits, 10)[1][0] == s1[0]
+    assert transitions.reference_states(sits, 10)[1][0] == s1[0]
     # At 1 s the same action only moves the rudder window (the state above), bit for bit as before.
-    one = T.transition_states(sits, with_features=True)
+    one = transitions.transition_states(sits, with_features=True)
     assert one[1][0] == states.encode(27.0, 0.0, 4200.0, 0.0)
-    np.testing.assert_array_equal(one[2], T.transition_states(sits, with_features=True, step_seconds=1)[2])
+    np.testing.assert_array_equal(one[2], transitions.transition_states(sits, with_features=True, step_seconds=1)[2])
 
 
 def test_head_on_meeting_turning_to_port_by_hand():
@@ -144,7 +144,7 @@ def test_head_on_meeting_turning_to_port_by_hand():
     # two ships are 4.8-4.9 km astern, pulling away (capped).
     others = [[0.0, 4500.0], [0.0, -4900.0], [50.0, -4800.0]]
     sits = sampling.make_situations(0.0, 0.0, 3, states.PORT, [0.0, 4000.0], others)
-    s0, s1, feats = T.transition_states(sits, with_features=True)
+    s0, s1, feats = transitions.transition_states(sits, with_features=True)
     np.testing.assert_allclose(feats[0, 0], [0.0, 0.0, 0.0, 20.0], atol=1e-6)
     assert s0[0] == states.encode(0.0, 0.0, 0.0, 20.0)
     # Port: rudder -6 deg for 1 s from zero yaw rate turns the heading through north to
@@ -171,8 +171,8 @@ def test_head_on_meeting_turning_to_port_by_hand():
                                                      ("plain", 5, 600)])
 def test_fast_and_reference_give_identical_states_on_the_same_samples(design, step_seconds, n):
     sits = sampling.sample_situations(n, seed=5, design=design)
-    fast = T.transition_states(sits, step_seconds=step_seconds)
-    ref = T.reference_states(sits, step_seconds)
+    fast = transitions.transition_states(sits, step_seconds=step_seconds)
+    ref = transitions.reference_states(sits, step_seconds)
     np.testing.assert_array_equal(fast[0], ref[0])
     np.testing.assert_array_equal(fast[1], ref[1])
 
@@ -188,8 +188,8 @@ def test_reference_estimator_agrees_statistically_with_the_fast_one():
     # The reference draws its situations one at a time from the foundation's random encounter,
     # so its random numbers differ: compare distributions. Each feature's window distribution of
     # s, and the kind of move (which of dest angle / D_CPA / max-D_CPA angle windows changed).
-    _, ref = T.reference_estimate(2500, seed=3)
-    fast = T.count_transitions(200_000, seed=4, progress=False)
+    _, ref = transitions.reference_estimate(2500, seed=3)
+    fast = transitions.count_transitions(200_000, seed=4, progress=False)
 
     def summaries(counts):
         per_state = counts.sum(axis=(1, 2)).reshape(states.SHAPE)
@@ -216,14 +216,14 @@ def test_reference_estimator_agrees_statistically_with_the_fast_one():
                                     replace(sampling.DESIGNS["stratified"], pilot_samples=20_000)])
 def test_same_seed_same_counts_whatever_chunk_size_and_threads(design):
     n = 3 * sampling.BLOCK_SIZE + 1234
-    one = T.count_transitions(n, 9, design, chunk_size=sampling.BLOCK_SIZE, n_workers=1, progress=False)
-    two = T.count_transitions(n, 9, design, chunk_size=4 * sampling.BLOCK_SIZE, n_workers=2, progress=False)
+    one = transitions.count_transitions(n, 9, design, chunk_size=sampling.BLOCK_SIZE, n_workers=1, progress=False)
+    two = transitions.count_transitions(n, 9, design, chunk_size=4 * sampling.BLOCK_SIZE, n_workers=2, progress=False)
     np.testing.assert_array_equal(one, two)
     assert one.sum() == n
     # A smaller budget counts the first samples of the larger one.
-    fewer = T.count_transitions(n - 20_000, 9, design, progress=False)
+    fewer = transitions.count_transitions(n - 20_000, 9, design, progress=False)
     assert (fewer <= one).all() and fewer.sum() == n - 20_000
-    other = T.count_transitions(n, 10, design, progress=False)
+    other = transitions.count_transitions(n, 10, design, progress=False)
     assert not np.array_equal(one, other)
 
 
@@ -238,14 +238,14 @@ def test_at_interval_names_and_validates():
     assert five == replace(plain, name="plain-5s", step_seconds=5)
     assert sampling.as_design("plain-5s") == five and sampling.as_design("stratified-10s").keep_rate == 0.25
     assert sampling.at_interval(five, 10).name == "plain-10s" and sampling.at_interval(five, 1) == plain
-    assert T.artifact_path(config.profile("quick"), five).name == "transitions-plain-5s.npz"
-    assert T.artifact_params(10, 0, five)["design"]["step_seconds"] == 5
-    assert T.artifact_params(10, 0, five) != T.artifact_params(10, 0, plain)
+    assert transitions.artifact_path(config.profile("quick"), five).name == "transitions-plain-5s.npz"
+    assert transitions.artifact_params(10, 0, five)["design"]["step_seconds"] == 5
+    assert transitions.artifact_params(10, 0, five) != transitions.artifact_params(10, 0, plain)
     for bad in (0, -3, 2.5, True):
         with pytest.raises(InputError, match="step_seconds"):
             sampling.at_interval(plain, bad)
         with pytest.raises(InputError, match="step_seconds"):
-            T.transition_states(sampling.sample_situations(3, 0), step_seconds=bad)
+            transitions.transition_states(sampling.sample_situations(3, 0), step_seconds=bad)
     with pytest.raises(InputError, match="design"):
         sampling.as_design("clever-5s")
 
@@ -258,36 +258,38 @@ def test_same_situations_at_every_interval():
     a, b = sampling.block_situations(4, 2, design), sampling.block_situations(4, 2, five)
     for name in ("heading", "yaw_rate", "rudder_index", "action", "destination", "others_pos", "u"):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
-    np.testing.assert_array_equal(T.acceptance_table(design, 4), T.acceptance_table(five, 4))
-    one, later = (T.count_transitions(40_000, 4, d, progress=False) for d in (design, five))
+    np.testing.assert_array_equal(transitions.acceptance_table(design, 4), transitions.acceptance_table(five, 4))
+    one, later = (transitions.count_transitions(40_000, 4, d, progress=False) for d in (design, five))
     np.testing.assert_array_equal(one.sum(axis=2), later.sum(axis=2))
     assert not np.array_equal(one, later)
     # The longer interval moves more samples off the rudder-shift target.
-    assert T.rudder_shift_share(later)["share_samples"] < T.rudder_shift_share(one)["share_samples"] - 0.05
+    share = transitions.rudder_shift_share
+    assert share(later)["share_samples"] < share(one)["share_samples"] - 0.05
 
 
 def test_rudder_shift_share_of_hand_built_counts():
     counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
     s = states.encode(0.0, 12.0, 750.0, 0.0)
-    target = T.fallback_next_state()[s, states.STARBOARD]  # rudder 6, the rest held
+    target = transitions.fallback_next_state()[s, states.STARBOARD]  # rudder 6, the rest held
     other = states.encode(6.0, 32.0, 750.0, 0.0)
     counts[s, states.STARBOARD, target], counts[s, states.STARBOARD, other] = 3, 1  # target most likely
     counts[s, states.KEEP, s], counts[s, states.KEEP, other] = 2, 2  # a tie with the target counts
     counts[s, states.PORT, other] = 5  # the target never reached
-    share = T.rudder_shift_share(counts)
+    share = transitions.rudder_shift_share(counts)
     assert share["pairs"] == 3 and share["share_pairs"] == pytest.approx(2 / 3)
     assert share["share_samples"] == pytest.approx(5 / 13)  # (3 + 2) on target of 4 + 4 + 5
-    assert T.rudder_shift_share(counts, min_samples=5) == {"pairs": 1, "share_pairs": 0.0, "share_samples": 0.0}
+    assert (transitions.rudder_shift_share(counts, min_samples=5)
+            == {"pairs": 1, "share_pairs": 0.0, "share_samples": 0.0})
 
 
 # --- the matrix and the never-sampled rule ------------------------------------------------------
 
 
 def test_rows_sum_to_one_and_never_sampled_pairs_follow_the_rudder_shift_rule():
-    P, counts = T.estimate(20_000, seed=2, progress=False)
+    P, counts = transitions.estimate(20_000, seed=2, progress=False)
     assert P.shape == (states.N_STATES, states.N_ACTIONS, states.N_STATES)
     np.testing.assert_allclose(P.sum(axis=2), 1.0, atol=1e-12)
-    unsampled = T.unsampled_pairs(counts)
+    unsampled = transitions.unsampled_pairs(counts)
     assert 0 < len(unsampled) < states.N_STATES * states.N_ACTIONS  # 20k samples leave gaps
     for s, a in unsampled[:50]:
         target = np.flatnonzero(P[s, a])
@@ -300,7 +302,7 @@ def test_rows_sum_to_one_and_never_sampled_pairs_follow_the_rudder_shift_rule():
 
 
 def test_rudder_shift_rule_at_the_limits():
-    fb = T.fallback_next_state()
+    fb = transitions.fallback_next_state()
     hard_port = states.encode(-27.0, 12.0, 750.0, -6.0)
     assert fb[hard_port, states.PORT] == hard_port  # cannot go further
     assert fb[hard_port, states.STARBOARD] == states.encode(-15.0, 12.0, 750.0, -6.0)
@@ -308,7 +310,7 @@ def test_rudder_shift_rule_at_the_limits():
     counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
     counts[hard_port, states.KEEP, 7] = 3
     counts[hard_port, states.KEEP, 9] = 1
-    P = T.transition_matrix(counts)
+    P = transitions.transition_matrix(counts)
     assert P[hard_port, states.KEEP, 7] == 0.75 and P[hard_port, states.KEEP, 9] == 0.25
     assert P[hard_port, states.STARBOARD, fb[hard_port, states.STARBOARD]] == 1.0
 
@@ -328,26 +330,26 @@ def test_stratified_destination_angle_is_uniform_over_windows_and_within_them():
 
 def test_thinning_keeps_rare_states_and_the_share_asked_for():
     design = sampling.DESIGNS["stratified"]
-    accept = T.acceptance_table(design, seed=0)
+    accept = transitions.acceptance_table(design, seed=0)
     assert accept.shape == (states.N_STATES,) and (accept > 0).all() and (accept <= 1).all()
     sits = sampling.sample_situations(50_000, seed=0, design=design)
-    s0, s1 = T.transition_states(sits, accept=accept)
+    s0, s1 = transitions.transition_states(sits, accept=accept)
     kept = s1 >= 0
     assert kept.mean() == pytest.approx(design.keep_rate, abs=0.05)
     np.testing.assert_array_equal(kept, sits.u < accept[s0])  # thinning depends on the state only
-    ref = T.reference_states(sits.take(np.flatnonzero(kept)[:300]))
+    ref = transitions.reference_states(sits.take(np.flatnonzero(kept)[:300]))
     np.testing.assert_array_equal(ref[1], s1[kept][:300])
 
 
 def test_stratified_design_covers_better_and_estimates_the_same_rows():
     # Both knobs reweight by the state alone, so the rows must agree within sampling noise.
-    table, counts = C.compare_designs(300_000, seed=1, progress=False)
+    table, counts = coverage.compare_designs(300_000, seed=1, progress=False)
     plain, strat = table.loc["plain"], table.loc["stratified"]
     assert strat["samples"] == plain["samples"] == 300_000
     assert strat["pairs_below"] < 0.5 * plain["pairs_below"]
     assert strat["states_below"] < plain["states_below"]
     assert strat["kl_to_uniform"] < 0.5 * plain["kl_to_uniform"]
-    test = C.homogeneity_test(counts["plain"], counts["stratified"], min_samples=30)
+    test = coverage.homogeneity_test(counts["plain"], counts["stratified"], min_samples=30)
     assert test["pairs"] > 100 and test["p_value"] > 1e-3
 
 
@@ -357,24 +359,24 @@ def test_stratified_design_covers_better_and_estimates_the_same_rows():
 def test_coverage_of_hand_built_counts():
     counts = np.zeros((states.N_STATES, states.N_ACTIONS, states.N_STATES), np.int32)
     counts[np.arange(states.N_STATES), 1, np.arange(states.N_STATES)] = 40  # uniform, keep only
-    cov = C.coverage(counts)
+    cov = coverage.coverage(counts)
     assert cov["kl_to_uniform"] == pytest.approx(0.0, abs=1e-12)
     assert cov["effective_states"] == pytest.approx(states.N_STATES)
     assert cov["states_below"] == 0 and cov["pairs_below"] == cov["pairs_unsampled"] == 2 * states.N_STATES
     counts[:] = 0
     counts[5, 0, 6] = 100
-    cov = C.coverage(counts)
+    cov = coverage.coverage(counts)
     assert cov["kl_to_uniform"] == pytest.approx(math.log(states.N_STATES))
     assert cov["effective_states"] == pytest.approx(1.0)
-    table = C.state_table(counts)
+    table = coverage.state_table(counts)
     assert table.loc[5, "samples"] == 100 and not table.loc[5, "reliable"]
     assert table.loc[5, "worst_row_error"] == np.inf  # actions 1 and 2 never sampled
     counts[5, 1:, 6] = 50
-    table = C.state_table(counts)
+    table = coverage.state_table(counts)
     assert table.loc[5, "reliable"] and table.loc[5, "worst_row_error"] == 0.0  # certain rows
     counts[5, 2, 7] = 50  # row (5, 2): two next states, 50 each
     expected = 0.5 * 2 * math.sqrt(2 * 0.25 / (math.pi * 100))
-    assert C.state_table(counts).loc[5, "worst_row_error"] == pytest.approx(expected)
+    assert coverage.state_table(counts).loc[5, "worst_row_error"] == pytest.approx(expected)
 
 
 def test_homogeneity_test_tells_same_from_different_rows():
@@ -389,8 +391,8 @@ def test_homogeneity_test_tells_same_from_different_rows():
         return counts
 
     a, b = sample(p), sample(p)
-    assert C.homogeneity_test(a, b)["p_value"] > 1e-3
-    assert C.homogeneity_test(a, sample(q))["p_value"] < 1e-9
+    assert coverage.homogeneity_test(a, b)["p_value"] > 1e-3
+    assert coverage.homogeneity_test(a, sample(q))["p_value"] < 1e-9
 
 
 # --- the stored artifact ----------------------------------------------------------------------------
@@ -399,36 +401,37 @@ def test_homogeneity_test_tells_same_from_different_rows():
 def test_load_or_build_stores_and_reuses_the_counts(tmp_path, monkeypatch):
     monkeypatch.setattr(config, "INTERIM", tmp_path)
     prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
-    arrays, record = T.load_or_build(prof, verbose=False)
+    arrays, record = transitions.load_or_build(prof, verbose=False)
     P, counts = arrays["P"], arrays["counts"]
-    assert T.artifact_path(prof).exists() and record["params"]["n_samples"] == 5000
+    assert transitions.artifact_path(prof).exists() and record["params"]["n_samples"] == 5000
     assert record["params"]["code"]["module"] == "shipstudy.mdp.transitions"
-    assert record["meta"]["n_unsampled_pairs"] == len(T.unsampled_pairs(counts))
-    np.testing.assert_array_equal(counts, T.count_transitions(5000, 3, progress=False))
+    assert record["meta"]["n_unsampled_pairs"] == len(transitions.unsampled_pairs(counts))
+    np.testing.assert_array_equal(counts, transitions.count_transitions(5000, 3, progress=False))
     np.testing.assert_allclose(P.sum(axis=2), 1.0)
-    stamp = T.artifact_path(prof).stat().st_mtime_ns
-    again, _ = T.load_or_build(prof, verbose=False)
-    assert T.artifact_path(prof).stat().st_mtime_ns == stamp  # loaded, not rebuilt
+    stamp = transitions.artifact_path(prof).stat().st_mtime_ns
+    again, _ = transitions.load_or_build(prof, verbose=False)
+    assert transitions.artifact_path(prof).stat().st_mtime_ns == stamp  # loaded, not rebuilt
     np.testing.assert_array_equal(again["counts"], counts)
     np.testing.assert_array_equal(again["P"], P)
-    np.testing.assert_array_equal(T.load_P(prof, verbose=False), P)
+    np.testing.assert_array_equal(transitions.load_P(prof, verbose=False), P)
 
 
 def test_load_or_build_at_an_interval_stores_its_own_artifact(tmp_path, monkeypatch):
     monkeypatch.setattr(config, "INTERIM", tmp_path)
     prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
-    arrays, record = T.load_or_build(prof, "plain-5s", verbose=False)
-    assert T.artifact_path(prof, "plain-5s").exists() and not T.artifact_path(prof).exists()
+    arrays, record = transitions.load_or_build(prof, "plain-5s", verbose=False)
+    assert transitions.artifact_path(prof, "plain-5s").exists() and not transitions.artifact_path(prof).exists()
     assert record["params"]["design"]["step_seconds"] == 5 and record["params"]["design"]["name"] == "plain-5s"
-    np.testing.assert_array_equal(arrays["counts"], T.count_transitions(5000, 3, "plain-5s", progress=False))
-    np.testing.assert_array_equal(T.load_P(prof, sampling.at_interval("plain", 5), verbose=False), arrays["P"])
-    P, counts = T.estimate(5000, 3, "plain-5s", progress=False)
+    np.testing.assert_array_equal(arrays["counts"], transitions.count_transitions(5000, 3, "plain-5s", progress=False))
+    np.testing.assert_array_equal(transitions.load_P(prof, sampling.at_interval("plain", 5), verbose=False),
+                                  arrays["P"])
+    P, counts = transitions.estimate(5000, 3, "plain-5s", progress=False)
     np.testing.assert_array_equal(counts, arrays["counts"])
     np.testing.assert_array_equal(P, arrays["P"])
 
 
 def test_bad_budget_is_refused():
     with pytest.raises(ValueError, match="n_samples"):
-        T.count_transitions(-1, 0)
+        transitions.count_transitions(-1, 0)
     with pytest.raises(ValueError, match="design"):
-        T.count_transitions(10, 0, design="clever")
+        transitions.count_transitions(10, 0, design="clever")

@@ -16,7 +16,7 @@ from shipstudy import features
 from shipstudy.agents import vecenv
 from shipstudy.evaluation import families
 from shipstudy.geo import points_in_polygon
-from shipstudy.sim import maps, scenario as SC, world as W, world_compiled
+from shipstudy.sim import maps, scenario, world as W, world_compiled
 from shipstudy.sim.rewards import StateReward
 
 RUDDERS = np.array([-27.0, -15, -6, 0, 6, 15, 27])
@@ -102,10 +102,10 @@ def test_observation_and_events_are_the_reference(edges):
         w.others_speed, w.valid)[::2, 2]) or not edges  # the edge does enter the trace
 
 
-def gym_rollout(compiled, scenario, navigation, seed, steps=1500):
+def gym_rollout(compiled, situation, navigation, seed, steps=1500):
     env = gym.make(shipstudy.ENV_ID, compiled=compiled, navigation=navigation,
                    reward=StateReward(np.random.default_rng(9).normal(size=1715)))
-    obs, info = env.reset(seed=seed, options=None if scenario is None else {"scenario": scenario})
+    obs, info = env.reset(seed=seed, options=None if situation is None else {"scenario": situation})
     rng = np.random.default_rng(seed)
     out = [(obs, 0.0, info["state"])]
     for _ in range(steps):
@@ -121,9 +121,9 @@ def gym_rollout(compiled, scenario, navigation, seed, steps=1500):
                                                ("rotterdam", "thesis"), ("solent-ais", "channel"),
                                                ("crossing-starboard", "routes")])
 def test_gym_env_rollouts_are_the_reference(family, navigation):
-    scenario = None if family is None else families.load(family).variant(0, 3)
+    situation = None if family is None else families.load(family).variant(0, 3)
     for seed in (0, 1):
-        a, b = gym_rollout(True, scenario, navigation, seed), gym_rollout(False, scenario, navigation, seed)
+        a, b = gym_rollout(True, situation, navigation, seed), gym_rollout(False, situation, navigation, seed)
         assert len(a) == len(b) > 1
         for x, y in zip(a, b):
             assert_same(x[0], y[0])
@@ -150,7 +150,7 @@ def test_grounding_rollouts_are_the_reference():
 
 
 def test_batched_env_rollouts_are_the_reference():
-    rotterdam = SC.load(families.load("rotterdam").variant(0, 0))
+    rotterdam = scenario.load(families.load("rotterdam").variant(0, 0))
     sampler = vecenv.mixture_sampler([(1.0, vecenv.encounter_sampler(None, 3)), (1.0, lambda rng: rotterdam)])
     reward = vecenv.BatchStateReward(np.random.default_rng(9).normal(size=1715))
     slots = max(3, len(rotterdam.vessels))

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import states
-from shipstudy.mdp import sampling, transitions as T
+from shipstudy.mdp import sampling, transitions
 
 RELIABLE_SAMPLES = 30
 """Samples a pair ``(s, a)`` needs for its row to count as reliable. With ``n`` samples each
@@ -107,7 +107,7 @@ def pairs_below(counts_by_design: dict, thresholds=(30, 100, 300, 1000)) -> pd.D
 
 def describe_transitions(sits: sampling.Situations) -> pd.DataFrame:
     """Features, windows and states before and after the step of a few situations, one row each."""
-    s, s_next, feats = T.transition_states(sits, with_features=True)
+    s, s_next, feats = transitions.transition_states(sits, with_features=True)
     table = {}
     for when, k in (("before", 0), ("after", 1)):
         for j, name in enumerate(states.FEATURE_NAMES):
@@ -192,7 +192,7 @@ def compare_designs(n_samples: int, seed: int, designs=("plain", "stratified"),
     for design in designs:
         d = sampling.as_design(design)
         t0 = time.perf_counter()
-        all_counts[d.name], candidates = T.count_with_candidates(n_samples, seed, d, progress=progress)
+        all_counts[d.name], candidates = transitions.count_with_candidates(n_samples, seed, d, progress=progress)
         rows.append({"design": d.name, **coverage(all_counts[d.name], threshold),
                      "candidates": candidates, "seconds": time.perf_counter() - t0})
     return pd.DataFrame(rows).set_index("design"), all_counts

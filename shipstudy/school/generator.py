@@ -30,7 +30,7 @@ from tqdm.auto import tqdm
 
 from shipstudy import artifacts, config
 from shipstudy.errors import InputError
-from shipstudy.school import students as S, teachers as T, traffic, writer
+from shipstudy.school import students, teachers, traffic, writer
 from shipstudy.school.route import Route, eurogeul
 from shipstudy.sim import dynamics, routes, world as W
 
@@ -90,7 +90,7 @@ def initial_world(plans: list[traffic.RunPlan], route: Route | None = None) -> W
                         route=waypoints)
 
 
-def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
+def simulate(plans: list[traffic.RunPlan], skills: students.SkillArrays, route: Route,
              rng: np.random.Generator, max_steps: int, progress: bool = True,
              navigation: str = routes.DEFAULT) -> Recording:
     """Sail all runs together until every one has crossed its destination line or ``max_steps``.
@@ -107,7 +107,7 @@ def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
     world = initial_world(plans, route if nav.routes else None)
     B = world.batch_size
     finish = np.array([p.finish_along for p in plans])
-    helm = S.Helm(skills, rng, route.lane(), world.own_rudder, route.polygon if nav.channel_edges else None)
+    helm = students.Helm(skills, rng, route.lane(), world.own_rudder, route.polygon if nav.channel_edges else None)
     rows = {k: [] for k in ("own_pos", "own_heading", "own_rudder", "others_pos", "others_heading")}
     last = np.full(B, max_steps)
     done = np.zeros(B, bool)
@@ -125,7 +125,7 @@ def simulate(plans: list[traffic.RunPlan], skills: S.SkillArrays, route: Route,
     return Recording(**{k: np.stack(v) for k, v in rows.items()}, last=last, finished=done)
 
 
-def plan_students(rng: np.random.Generator, n_runs: int) -> tuple[list[str], list[S.Skill]]:
+def plan_students(rng: np.random.Generator, n_runs: int) -> tuple[list[str], list[students.Skill]]:
     """Student id and skill of each run: most students sail once, some twice (a little better)."""
     n_repeat = int(round(REPEAT_SHARE * n_runs)) if n_runs > 2 else 0
     n_students = n_runs - n_repeat
@@ -138,7 +138,7 @@ def plan_students(rng: np.random.Generator, n_runs: int) -> tuple[list[str], lis
         q = quality[s] + (LEARNING if s in seen else 0.0)
         seen.add(s)
         ids.append(f"S{s + 1:03d}")
-        skills.append(S.sample_skill(rng, q))
+        skills.append(students.sample_skill(rng, q))
     return ids, skills
 
 
@@ -233,13 +233,13 @@ def generate(out_dir: Path | str, n_runs: int = 135, seed: int = 0, progress: bo
     student_ids, skills = plan_students(np.random.default_rng(ss_students), n_runs)
     longest = max(p.finish_along - route.coordinates(p.own_pos)[0] for p in plans)
     limit = max_steps or int(np.ceil(MAX_TIME_FACTOR * longest / dynamics.OWN_SPEED))
-    rec = simulate(plans, S.SkillArrays.of(skills), route, np.random.default_rng(ss_helm), limit,
+    rec = simulate(plans, students.SkillArrays.of(skills), route, np.random.default_rng(ss_helm), limit,
                    progress, navigation)
-    metrics = [T.run_metrics(rec.own_pos[: rec.last[b] + 1, b], rec.own_rudder[: rec.last[b] + 1, b],
+    metrics = [teachers.run_metrics(rec.own_pos[: rec.last[b] + 1, b], rec.own_rudder[: rec.last[b] + 1, b],
                              rec.others_pos[: rec.last[b] + 1, b, : len(p.kinds)], route.polygon)
                for b, p in enumerate(plans)]
     rng_t = np.random.default_rng(ss_teachers)
-    grades = T.grades(np.array([T.mark(m) for m in metrics]), T.sample_teachers(rng_t), rng_t)
+    grades = teachers.grades(np.array([teachers.mark(m) for m in metrics]), teachers.sample_teachers(rng_t), rng_t)
     run_ids = [f"run_{i + 1:03d}" for i in range(n_runs)]
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = _write_runs(out_dir, rec, plans, run_ids, student_ids, grades, progress)

@@ -60,7 +60,7 @@ import pandas as pd
 
 from shipstudy import config, geo
 from shipstudy.errors import InputError
-from shipstudy.sim import ais_csv, ais_formats as F
+from shipstudy.sim import ais_csv, ais_formats
 
 MAX_SOG_KN = 50.0
 """Largest plausible speed over ground [kn]; above it (or below 0) a report is dropped."""
@@ -146,7 +146,7 @@ def read(path, order: str | None = None, window: ais_csv.Window = ais_csv.Window
     a = {k: scan.arrays.pop(k)[order_] for k in list(scan.arrays)}  # each column sorted, its unsorted copy freed
     del order_
     code = np.full(len(a["mmsi"]), -1, np.int8)
-    speed = (a["sog"] < 0) | (a["sog"] > MAX_SOG_KN) & (a["sog"] != F.NOT_AVAILABLE["sog"])
+    speed = (a["sog"] < 0) | (a["sog"] > MAX_SOG_KN) & (a["sog"] != ais_formats.NOT_AVAILABLE["sog"])
     code[speed] = REASONS.index("speed")
     _duplicates(a, code)
     _jumps(a, code)
@@ -228,7 +228,7 @@ def _quick_m(lat0, lon0, lat1, lon1) -> np.ndarray:
 def _field_reasons(values: np.ndarray, name: str) -> tuple[np.ndarray, dict[str, int]]:
     """``values`` with the dropped ones set to NaN, and how many were dropped by reason."""
     missing = np.isnan(values)
-    na = values == F.NOT_AVAILABLE[name]
+    na = values == ais_formats.NOT_AVAILABLE[name]
     out_of_range = ~missing & ~na & ((values < 0) | (values >= 360.0)) if name == "cog" else np.zeros_like(na)
     counts = {"missing": int(missing.sum()), "not available": int(na.sum()), "out of range": int(out_of_range.sum())}
     return np.where(na | out_of_range, np.nan, values), counts
@@ -282,7 +282,8 @@ def describe(rec: Recording) -> str:
     fields = "; ".join(f"{name.upper()} " + ", ".join(f"{n} {r}" for r, n in c.items() if n)
                        for name, c in rec.fields.items() if any(c.values()))
     outside = ", ".join(f"{n} {r}" for r, n in rec.outside.items() if n)
-    return (f"{rec.path.name} ({F.ARCHIVES[rec.archive].name}, times {rec.times}): {len(rec.reports)} reports of "
+    archive = ais_formats.ARCHIVES[rec.archive].name
+    return (f"{rec.path.name} ({archive}, times {rec.times}): {len(rec.reports)} reports of "
             f"{len(rec.vessels)} vessels over {rec.duration_s / 60:.1f} min kept; dropped: {dropped}{first}"
             + (f"; fields dropped: {fields}" if fields else "") + (f"; {outside}" if outside else ""))
 

@@ -34,13 +34,13 @@ import pyarrow.compute as pc
 import pyarrow.csv as pv
 
 from shipstudy.errors import InputError
-from shipstudy.sim import ais_formats as F, ais_seek
+from shipstudy.sim import ais_formats, ais_seek
 
 BLOCK_BYTES = 1 << 20
 """Bytes of the file read per block [B]."""
 SNIFF_ROWS = 20_000
 """Rows of the first block whose times tell the time format."""
-READ_REASONS = ("malformed row", "MMSI missing") + F.STATION_KINDS + (
+READ_REASONS = ("malformed row", "MMSI missing") + ais_formats.STATION_KINDS + (
     "time missing", "position missing", "position not available", "position out of range")
 """Why a report is left out while reading (see :mod:`shipstudy.sim.ais`)."""
 OUTSIDE = ("outside the area", "outside the time window")
@@ -73,7 +73,7 @@ class Scan:
     """The archive the columns tell (:data:`shipstudy.sim.ais_formats.ARCHIVES`)."""
     columns: dict[str, str]
     """The file's column for each field."""
-    time: F.TimeFormat
+    time: ais_formats.TimeFormat
     order: str | None
     """How numeric dates were read (``dayfirst``, ``monthfirst``), None for other times."""
     settled_by: str
@@ -101,15 +101,15 @@ def _header(path: Path) -> tuple[str, list[str]]:
 
 
 def _columns(path: Path, names: list[str]) -> dict[str, str]:
-    cols = F.find_columns(names, F.FIELDS)
-    for key in F.FIELDS:
+    cols = ais_formats.find_columns(names, ais_formats.FIELDS)
+    for key in ais_formats.FIELDS:
         if key not in cols:
-            raise InputError(f"{path}: no {key} column (looked for {', '.join(F.FIELDS[key])}, in any case; the "
-                             f"file has {', '.join(map(str, names))})")
-    return cols | F.find_columns(names, F.OPTIONAL)
+            raise InputError(f"{path}: no {key} column (looked for {', '.join(ais_formats.FIELDS[key])}, in any "
+                             f"case; the file has {', '.join(map(str, names))})")
+    return cols | ais_formats.find_columns(names, ais_formats.OPTIONAL)
 
 
-def _sniff_times(path: Path, delimiter: str, column: str) -> F.TimeFormat:
+def _sniff_times(path: Path, delimiter: str, column: str) -> ais_formats.TimeFormat:
     """The time format of the first block's values (see :func:`shipstudy.sim.ais_formats.time_format`)."""
     reader = pv.open_csv(path, read_options=pv.ReadOptions(block_size=1 << 20),
                          parse_options=pv.ParseOptions(delimiter=delimiter, invalid_row_handler=lambda r: "skip"),
@@ -120,9 +120,9 @@ def _sniff_times(path: Path, delimiter: str, column: str) -> F.TimeFormat:
     except StopIteration:
         raise InputError(f"{path}: the AIS file holds a header but no reports") from None
     values = batch.column(0).to_pylist()[:SNIFF_ROWS]
-    fmt = F.time_format(values)
+    fmt = ais_formats.time_format(values)
     if fmt is None:
-        known = [F.time_format([v]) for v in values]
+        known = [ais_formats.time_format([v]) for v in values]
         i = next((k for k, (v, f) in enumerate(zip(values, known)) if v and v.strip() and f is None), None)
         where = f"row {i + 2}, column {column!r}: {values[i]!r} is not a time" if i is not None else (
             f"column {column!r}: its times mix formats")
@@ -130,20 +130,20 @@ def _sniff_times(path: Path, delimiter: str, column: str) -> F.TimeFormat:
     return fmt
 
 
-def _order(path: Path, archive: str, fmt: F.TimeFormat, option: str | None) -> tuple[str | None, str]:
+def _order(path: Path, archive: str, fmt: ais_formats.TimeFormat, option: str | None) -> tuple[str | None, str]:
     """The day/month order of numeric dates before reading (None: to be settled by the values)."""
     if fmt.kind != "numeric":
         return None, ""
     if option is not None:
-        if option not in F.ORDERS:
-            raise InputError(f"{path}: the day/month order must be one of {F.ORDERS}, got {option!r}")
+        if option not in ais_formats.ORDERS:
+            raise InputError(f"{path}: the day/month order must be one of {ais_formats.ORDERS}, got {option!r}")
         return option, "option"
-    if F.ARCHIVES[archive].order:
-        return F.ARCHIVES[archive].order, "archive"
+    if ais_formats.ARCHIVES[archive].order:
+        return ais_formats.ARCHIVES[archive].order, "archive"
     return None, ""
 
 
-def _types(cols: dict[str, str], fmt: F.TimeFormat, order: str | None) -> tuple[dict, list[str]]:
+def _types(cols: dict[str, str], fmt: ais_formats.TimeFormat, order: str | None) -> tuple[dict, list[str]]:
     """Arrow types of the needed columns, and the timestamp parsers."""
     types = {cols[k]: pa.float64() for k in ("lat", "lon", "cog", "sog")}
     types[cols["mmsi"]] = pa.int64()
@@ -161,7 +161,7 @@ def _types(cols: dict[str, str], fmt: F.TimeFormat, order: str | None) -> tuple[
     return types, parsers
 
 
-def _milliseconds(arr: pa.Array, fmt: F.TimeFormat) -> tuple[np.ndarray, np.ndarray]:
+def _milliseconds(arr: pa.Array, fmt: ais_formats.TimeFormat) -> tuple[np.ndarray, np.ndarray]:
     """``(ms since 1970 (n,) int64, missing (n,) bool)`` of a typed time column."""
     missing = arr.is_null().to_numpy(zero_copy_only=False)
     if fmt.kind == "unix":
@@ -173,19 +173,19 @@ def _milliseconds(arr: pa.Array, fmt: F.TimeFormat) -> tuple[np.ndarray, np.ndar
     return ms, missing
 
 
-def _both_readings(arr: pa.Array, fmt: F.TimeFormat, offset: int, path: Path, column: str):
+def _both_readings(arr: pa.Array, fmt: ais_formats.TimeFormat, offset: int, path: Path, column: str):
     """A numeric date column of unknown order read both ways: ``(ms dayfirst, ms monthfirst,
     missing, orders ruled out)``; a value neither way reads is an error."""
     missing = arr.is_null().to_numpy(zero_copy_only=False)
     out = []
-    for order in F.ORDERS:
+    for order in ais_formats.ORDERS:
         t = pc.strptime(arr, format=fmt.strptime(order), unit="s", error_is_null=True)
         out.append((t.is_null().to_numpy(zero_copy_only=False), t.cast(pa.int64()).fill_null(0).to_numpy() * 1000))
     neither = out[0][0] & out[1][0] & ~missing
     if neither.any():
         i = int(np.flatnonzero(neither)[0])
         raise InputError(f"{path}: row {offset + i + 2}, column {column!r}: {arr[i].as_py()!r} is not a time")
-    ruled = {order for order, (null, _) in zip(F.ORDERS, out) if (null & ~missing).any()}
+    ruled = {order for order, (null, _) in zip(ais_formats.ORDERS, out) if (null & ~missing).any()}
     return out[0][1], out[1][1], missing, ruled
 
 
@@ -199,14 +199,15 @@ def _reasons(mmsi, mmsi_missing, mobile, time_missing, lat, lon) -> np.ndarray:
         code[(code < 0) & mask] = READ_REASONS.index(reason)
 
     mark(mmsi_missing, "MMSI missing")
-    kind = F.station_kind(mmsi)
+    kind = ais_formats.station_kind(mmsi)
     if mobile is not None:
         kind = np.where((kind < 0) & (mobile >= 0), mobile, kind)
-    for k, name in enumerate(F.STATION_KINDS):
+    for k, name in enumerate(ais_formats.STATION_KINDS):
         mark(kind == k, name)
     mark(time_missing, "time missing")
     mark(np.isnan(lat) | np.isnan(lon), "position missing")
-    mark((lat == F.NOT_AVAILABLE["lat"]) | (lon == F.NOT_AVAILABLE["lon"]), "position not available")
+    missing = ais_formats.NOT_AVAILABLE
+    mark((lat == missing["lat"]) | (lon == missing["lon"]), "position not available")
     mark((np.abs(lat) > 90.0) | (np.abs(lon) > 180.0), "position out of range")
     return code
 
@@ -215,8 +216,8 @@ def _mobile_kinds(arr: pa.Array) -> np.ndarray:
     """The station kind (index into :data:`~shipstudy.sim.ais_formats.STATION_KINDS`, -1: a vessel or
     not said) of each ``Type of mobile`` value."""
     enc = arr if pa.types.is_dictionary(arr.type) else pc.dictionary_encode(arr)
-    lookup = np.array([F.MOBILE_KINDS.get(str(v).strip().lower(), -1) for v in enc.dictionary.to_pylist()] + [-1],
-                      np.int8)
+    kinds = ais_formats.MOBILE_KINDS
+    lookup = np.array([kinds.get(str(v).strip().lower(), -1) for v in enc.dictionary.to_pylist()] + [-1], np.int8)
     return lookup[enc.indices.fill_null(len(lookup) - 1).to_numpy()]
 
 
@@ -227,7 +228,7 @@ def _numbers(batch: pa.RecordBatch, name: str) -> np.ndarray:
 class _Reader:
     """The state of one :func:`scan`: the window, the counts, the kept blocks."""
 
-    def __init__(self, path: Path, cols: dict, fmt: F.TimeFormat, order: str | None, window: Window):
+    def __init__(self, path: Path, cols: dict, fmt: ais_formats.TimeFormat, order: str | None, window: Window):
         self.path, self.cols, self.fmt, self.order, self.window = path, cols, fmt, order, window
         self.counts = dict.fromkeys(READ_REASONS + OUTSIDE, 0)
         self.kept: list[dict] = []
@@ -319,7 +320,7 @@ class _Reader:
 
     def _settle(self, arrays: dict) -> tuple[str, str]:
         """The day/month order the values settle, or the error that names the options."""
-        left = [o for o in F.ORDERS if o not in self.ruled]
+        left = [o for o in ais_formats.ORDERS if o not in self.ruled]
         if len(left) == 1:
             return left[0], "values"
         if not left:
@@ -340,7 +341,7 @@ class _Reader:
             arrays[k] = arrays[k][within]
 
 
-def _example(arrays: dict, fmt: F.TimeFormat) -> str:
+def _example(arrays: dict, fmt: ais_formats.TimeFormat) -> str:
     differ = np.flatnonzero(arrays["time"] != arrays["time_monthfirst"])
     ms = int(arrays["time"][differ[0]]) if len(differ) else int(arrays["time"][0])
     return pd.Timestamp(ms, unit="ms").strftime(fmt.strptime("dayfirst"))
@@ -385,7 +386,7 @@ def scan(path, order: str | None = None, window: Window = Window()) -> Scan:
         raise InputError(f"{path}: no such AIS file")
     delimiter, names = _header(path)
     cols = _columns(path, names)
-    archive = F.archive(names)
+    archive = ais_formats.archive(names)
     fmt = _sniff_times(path, delimiter, cols["time"])
     order_used, settled_by = _order(path, archive, fmt, order)
     types, parsers = _types(cols, fmt, order_used)

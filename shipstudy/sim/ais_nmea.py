@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy.errors import InputError
-from shipstudy.sim import ais_csv, ais_formats as F
+from shipstudy.sim import ais_csv, ais_formats
 
 POSITION_TYPES = (1, 2, 3, 18, 19, 27)
 """AIS message types that report a position."""
@@ -91,8 +91,8 @@ def scan(path, window: ais_csv.Window = ais_csv.Window()) -> ais_csv.Scan:
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: no such AIS file")
-    cols = {k: k for k in F.FIELDS}
-    reader = ais_csv._Reader(path, cols, F.TimeFormat("nmea"), None, window)
+    cols = {k: k for k in ais_formats.FIELDS}
+    reader = ais_csv._Reader(path, cols, ais_formats.TimeFormat("nmea"), None, window)
     reader.counts["not a position report"] = 0
     rows, values = [], []
     with open(path, encoding="ascii", errors="replace") as f:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from shipstudy.sim import ais_formats as F
+from shipstudy.sim import ais_formats
 
 SEEK_BYTES = 1 << 16
 """The bisection stops within this many bytes [B]."""
@@ -23,7 +23,7 @@ SEEK_MARGIN_MS = 60_000
 """It looks for a line this long before the window's start [ms] (times of reception jitter)."""
 
 
-def seek(path: Path, delimiter: str, column: int, fmt: F.TimeFormat, order: str | None, start_ms: int):
+def seek(path: Path, delimiter: str, column: int, fmt: ais_formats.TimeFormat, order: str | None, start_ms: int):
     """In a time-ordered file, ``(byte offset, data rows before it)`` of a line a little before the
     first report at ``start_ms`` (bisection on the file's bytes; ``(0, 0)`` when a line on the way
     does not read)."""
