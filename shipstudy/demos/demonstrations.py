@@ -106,7 +106,7 @@ def run_features(run: logs.Run, navigation: str = routes.DEFAULT) -> np.ndarray:
         dest, run.others_pos, run.others_course, run.others_speed, run.valid, polygon if nav.channel_edges else None)
 
 
-def check_delta(delta) -> int:
+def delta_seconds(delta) -> int:
     """The decision interval Δ as an int >= 1 [s]; a clear error otherwise."""
     return whole_seconds(delta, "delta (the decision interval)")
 
@@ -122,7 +122,7 @@ def rudder_actions(rudder_deg: np.ndarray, delta: int = 1) -> np.ndarray:
         ``(max(T - Δ, 0),)`` int actions: 0 port (window down), 1 keep, 2 starboard (window up); a
         jump of several windows counts as one step. The last Δ samples have none.
     """
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     window = states.feature_windows(np.asarray(rudder_deg, float), 0.0, 0.0, 0.0)[..., 0]
     return (np.sign(window[delta:] - window[:max(len(window) - delta, 0)]) + 1).astype(np.int64)
 
@@ -178,7 +178,7 @@ def phase_trajectories(state_seq: np.ndarray, actions: np.ndarray, length: int,
         left at the ends of all phases.
     """
     out, starts, phases, rest = [], [], [], 0
-    for p in range(check_delta(delta)):
+    for p in range(delta_seconds(delta)):
         t, r = cut_trajectories(state_seq[p::delta], actions[p::delta], length)
         out.append(t)
         starts.append(p + np.arange(len(t)) * length * delta)
@@ -241,7 +241,7 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
         Meta: counts (``remainder_samples`` per run, and ``no_action_samples``, the samples
         without a Δ-ahead action, included).
     """
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     kept = grading.kept_run_ids(dataset, threshold)
     if not kept:
         raise InputError(f"{dataset.path}: no run has a mean grade >= {threshold:g}; lower the "
@@ -288,7 +288,7 @@ def describe(meta: dict, params: dict) -> str:
 
 def artifact_path(prof: config.Profile, threshold: float, mirror: bool, delta: int = 1) -> Path:
     """``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz``; ``...-{mirror,plain}-5s.npz`` at Δ = 5 s."""
-    every = f"-{check_delta(delta)}s" if delta != 1 else ""
+    every = f"-{delta_seconds(delta)}s" if delta != 1 else ""
     return config.interim_path(f"demos-thr{threshold:g}-{'mirror' if mirror else 'plain'}{every}.npz", prof)
 
 
@@ -314,7 +314,7 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
     """
     prof = prof or config.profile()
     threshold = prof.grade_threshold if threshold is None else float(threshold)
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     if dataset_dir is None:
         from shipstudy import school
 

@@ -93,7 +93,7 @@ def _hard_max(q: torch.Tensor, out: torch.Tensor | None = None) -> torch.Tensor:
     return torch.amax(q, dim=0, out=out)
 
 
-def _stop(tol: float, gamma: float, v: torch.Tensor) -> float:
+def _convergence_threshold(tol: float, gamma: float, v: torch.Tensor) -> float:
     """Largest sweep-to-sweep change that leaves the values within ``tol`` of the fixed point.
 
     A change below ``tol * (1 - gamma) / gamma`` bounds the error by ``tol``; ``tol`` is relative
@@ -105,8 +105,22 @@ def _stop(tol: float, gamma: float, v: torch.Tensor) -> float:
 
 @torch.no_grad()
 @solver_threads()
-def _backup(op, reward, gamma, horizon, soft, tol, max_iter, out=None) -> tuple[torch.Tensor, torch.Tensor]:
-    """Values and Q (actions first) by Bellman backups (:func:`value_iteration`); ``out``: ``(V, Q)`` to fill."""
+def _backup(op: TransitionOperator, reward: torch.Tensor, gamma: float, horizon: int | None, soft: bool, tol: float,
+            max_iter: int, out: tuple[torch.Tensor, torch.Tensor] | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+    """Values and Q (actions first) by Bellman backups (:func:`value_iteration`).
+
+    Args:
+        op: the MDP's transition operator.
+        reward: ``(n_states,)``, or ``(n_actions, n_states)`` actions first.
+        gamma: discount factor.
+        horizon: None for the infinite-horizon problem, else the number of steps ``T``.
+        soft: log-sum-exp backups (soft values) instead of the hard max.
+        tol, max_iter: infinite horizon only, as :func:`value_iteration`'s.
+        out: finite horizon only: ``(V (T, n_states), Q (T, n_actions, n_states))`` to fill, or None.
+
+    Returns:
+        ``(V, Q)``: ``(n_states,)`` and ``(n_actions, n_states)``, or with a leading time axis ``T``.
+    """
     combine = _soft_max if soft else _hard_max
     if horizon is not None:
         if horizon < 1:
@@ -128,7 +142,7 @@ def _backup(op, reward, gamma, horizon, soft, tol, max_iter, out=None) -> tuple[
         v_new = combine(q)
         step = float((v_new - v).abs().max())
         v = v_new
-        if step <= _stop(tol, gamma, v):
+        if step <= _convergence_threshold(tol, gamma, v):
             return v, reward + gamma * op.expect(v)
     raise RuntimeError(f"value iteration did not converge in {max_iter} sweeps (last step {step:.3g})")
 
@@ -273,8 +287,18 @@ def maxent_forward_backward(P, reward, gamma: float, start, horizon: int,
 
 def maxent_log_policy(op: TransitionOperator, reward: torch.Tensor, gamma: float, horizon: int,
                       out: tuple[torch.Tensor, torch.Tensor] | None = None) -> torch.Tensor:
-    """The log-policy ``(T, n_actions, n_states)`` of :func:`maxent_forward_backward`, on tensors (a fit's loop):
-    ``reward`` float64 actions first; ``out`` the ``(V, Q)`` buffers to fill, or None; the result is Q's memory."""
+    """The MaxEnt log-policy of :func:`maxent_forward_backward`, on tensors (for a fit's loop).
+
+    Args:
+        op: the MDP's transition operator.
+        reward: float64, ``(n_states,)`` or ``(n_actions, n_states)`` actions first.
+        gamma: discount factor.
+        horizon: the number of steps ``T``.
+        out: the ``(V (T, n_states), Q (T, n_actions, n_states))`` buffers to fill, or None.
+
+    Returns:
+        ``log policy_t(a | s)``, ``(T, n_actions, n_states)`` actions first, in Q's memory.
+    """
     v, q = _backup(op, reward, gamma, horizon, True, 0.0, 0, out)
     return q.sub_(v.unsqueeze(1))
 
@@ -304,7 +328,7 @@ def policy_value(P, policy, reward, gamma: float, *, tol: float = 1e-10, max_ite
         v_new = (pi * (r + gamma * op.expect(v))).sum(dim=0)
         step = float((v_new - v).abs().max())
         v = v_new
-        if step <= _stop(tol, gamma, v):
+        if step <= _convergence_threshold(tol, gamma, v):
             return v.numpy()
     raise RuntimeError(f"policy evaluation did not converge in {max_iter} sweeps")
 
