@@ -46,9 +46,9 @@ SINGLE_STEPS = 4_000
 RAW_STEPS = 20_000
 """Simulator steps of the stepping-only comparison (compiled; the NumPy reference takes a fifth)."""
 FLOOR_TRAINING, FLOOR_GYM = 15_000, 10_000
-"""The issue's floors: DQN training and gymnasium env steps per second on the study machine."""
+"""The floors the study holds itself to: DQN training and gymnasium env steps per second on its machine."""
 FLOOR_REPLICATES = 15_000
-"""Issue 26's floor: aggregate simulator steps per second of three replicates trained at once."""
+"""The floor of aggregate simulator steps per second of three replicates trained at once."""
 REPLICATE_SEEDS = (0, 1, 2)
 """The seeds of the three replicates of the ensemble comparison."""
 

@@ -260,7 +260,7 @@ def test_hand_built_run_read_every_three_seconds():
     np.testing.assert_array_equal(arrays["sample_time"], np.arange(11.0))
 
 
-def test_delta_one_gives_todays_arrays(dataset_dir):
+def test_delta_one_gives_the_arrays_of_their_definition(dataset_dir):
     """Δ = 1 against the arrays written out from their definition: states of all samples but the
     last, actions the window step to the next sample, the pairs cut from the start of each run."""
     ds = logs.load_dataset(dataset_dir, progress=False)

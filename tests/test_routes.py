@@ -1,4 +1,4 @@
-"""Routes and the channel-aware D_CPA trace (shipstudy.sim.routes, shipstudy.features): issue 14."""
+"""Routes and the channel-aware D_CPA trace (shipstudy.sim.routes, shipstudy.features)."""
 
 import numpy as np
 import pytest
@@ -141,7 +141,7 @@ def _scenario(tmp_path, agent_extra: dict, channel=True):
     return path
 
 
-def test_scenario_without_route_reads_as_before(tmp_path):
+def test_a_scenario_without_route_steers_for_its_destination(tmp_path):
     sc = scenario.load(_scenario(tmp_path, {"destination": [0.0, 9000.0]}))
     assert sc.route is None
     env = ShipNavigationEnv(scenario=sc)

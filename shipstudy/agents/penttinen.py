@@ -39,7 +39,7 @@ agent              rules            the network is in control while            i
   that the rules' ``state`` names.
 * **Actions**: 15 absolute rudder angles, ``-35 + 5 i`` degrees (:data:`RUDDER_ACTIONS`).
 * **Reward** (:func:`reward_components`): the thesis does not describe Penttinen's reward, so the
-  one of this study's earlier rebuild is kept, the same for both rules; it may use whatever the
+  study's own design is used, the same for both rules; it may use whatever the
   simulator knows (the closest ship's distance and bearing, the destination angle, the events),
   not only what the network sees. Per second in control:
 

@@ -313,7 +313,7 @@ def build(name: str, prof: config.Profile | None = None, steps: int | None = Non
 
 
 def is_fresh(name: str, prof: config.Profile, replicate: int = 0) -> bool:
-    """Whether agent ``name``'s artifact exists, made with today's parameters and code (``expert``: always)."""
+    """Whether agent ``name``'s artifact exists, made with the current parameters and code (``expert``: always)."""
     return name in NO_ARTIFACT or artifacts.is_fresh(artifact_path(name, prof, replicate),
                                                   _plan(name, prof, replicate=replicate)[0])
 

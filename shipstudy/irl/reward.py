@@ -37,8 +37,8 @@ FORMAT = 2
 """Version of the reward artifact's layout; bump it when the fit changes meaning."""
 EVAL_GAMMA = 0.9
 """Discount per decision of the EVD: the value a reward's optimal policy loses under the school's
-intent is measured in the MDP the reward was fitted in, with this discount (at Δ = 1 s the
-measure of the study's earlier tables; at Δ = 5 s a horizon of about 50 s)."""
+intent is measured in the MDP the reward was fitted in, with this discount (at Δ = 1 s a horizon
+of about 10 s; at Δ = 5 s of about 50 s)."""
 
 
 @dataclass(frozen=True)

@@ -57,8 +57,8 @@ SHORT_GAMMA, LONG_GAMMA = 0.9, 0.98
 
 
 LEARNING_RATES = (0.003, 0.01)
-"""Adam step sizes of the candidates (with the likelihood objective 0.01 no longer lets the reward's
-scale run away, :mod:`shipstudy.irl.maxent`)."""
+"""Adam step sizes of the candidates (with the likelihood objective the reward's scale stays bounded at
+0.01 too, :mod:`shipstudy.irl.maxent`)."""
 
 
 def candidates() -> dict[str, stage.FitSettings]:
