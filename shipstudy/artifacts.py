@@ -25,7 +25,8 @@ they do not shape any artifact's content:
 * ``shipstudy.artifacts`` (this module): how artifacts are stored and compared, not what they hold;
   including it would rebuild the whole study for an edit of the cache;
 * ``shipstudy.errors``: the exception type of bad input, never part of a result;
-* ``shipstudy.notebooks``: running the notebooks and printing versions.
+* ``shipstudy.notebooks``: running the notebooks and printing versions;
+* ``shipstudy.progress``: whether a progress bar shows.
 
 What the static reading cannot see: imports by name at run time (``importlib.import_module``,
 a gymnasium entry point string) and files read that are not declared in :data:`MODULE_DATA`. A
@@ -51,7 +52,7 @@ PACKAGE_NAME = "shipstudy"
 SOURCE_ROOT = Path(__file__).resolve().parent
 """The package folder whose source the fingerprints read (tests point it at a copy)."""
 EXCLUDED = frozenset({"shipstudy.config", "shipstudy.artifacts", "shipstudy.errors",
-                      "shipstudy.notebooks"})
+                      "shipstudy.notebooks", "shipstudy.progress"})
 """Modules never part of a fingerprint, nor followed (see the module docstring for why)."""
 MODULE_DATA = {"shipstudy.sim.maps": ("maps/*.yaml",)}
 """Data files shipped in the package (globs under its folder) that a module reads: part of the

@@ -166,6 +166,17 @@ def variant_paths(path: Path) -> list[Path]:
                   if f != folder and f.is_dir() and (f.name == base or f.name.startswith(base + NAVIGATION_TAG)))
 
 
+def shown_path(path: Path | str) -> str:
+    """``path`` as the study prints it: relative to the repository root (:data:`ROOT`) when inside it
+    (``data/raw/school-full``), so that a printed line, and a committed notebook's output, names no
+    folder of the machine that ran it; any other path as it is."""
+    path = Path(path)
+    try:
+        return path.resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return str(path)
+
+
 def raw_dir(prof: Profile | None = None) -> Path:
     """Folder of the school's CSV logs: ``$SHIPSTUDY_RAW`` if set, else ``data/raw/school-PROFILE``."""
     prof = prof or profile()

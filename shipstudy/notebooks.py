@@ -2,8 +2,9 @@
 
 The committed notebooks hold the outputs of the full run (``PROFILE=full``), which rewrites them in
 place; any other profile writes its executed copies to ``PROFILE/`` beside them
-(``notebooks/quick/``, ignored by git), as figures go to ``figures/PROFILE/``. Also small helpers
-the notebooks share (the versions cell).
+(``notebooks/quick/``, ignored by git), as figures go to ``figures/PROFILE/``. The kernels run with
+progress bars off (:data:`shipstudy.progress.QUIET_VARIABLE`): a committed output is for readers,
+not a log. Also small helpers the notebooks share (the versions cell).
 """
 
 from __future__ import annotations
@@ -12,9 +13,10 @@ import os
 import sys
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
-from shipstudy import config
+from shipstudy import config, progress
 
 
 def versions() -> dict[str, str]:
@@ -46,6 +48,20 @@ def _kernel_config(sockets: str):
     return settings
 
 
+@contextmanager
+def _quiet_kernels():
+    """Set :data:`shipstudy.progress.QUIET_VARIABLE` while kernels start (they inherit it), then put it back."""
+    before = os.environ.get(progress.QUIET_VARIABLE)
+    os.environ[progress.QUIET_VARIABLE] = "1"
+    try:
+        yield
+    finally:
+        if before is None:
+            del os.environ[progress.QUIET_VARIABLE]
+        else:
+            os.environ[progress.QUIET_VARIABLE] = before
+
+
 def executed_path(path: str | Path, profile_name: str | None = None) -> Path:
     """Where the executed copy of the notebook at ``path`` is written.
 
@@ -65,8 +81,9 @@ def executed_path(path: str | Path, profile_name: str | None = None) -> Path:
 def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> None:
     """Execute each notebook top to bottom under ``$PROFILE``, printing the time each took.
 
-    The kernel runs in the notebook's own folder and inherits ``$PROFILE``; the executed notebook
-    is written to :func:`executed_path` (in place only for the full profile). Each code cell that
+    The kernel runs in the notebook's own folder and inherits ``$PROFILE``, with every progress bar
+    off (:data:`shipstudy.progress.QUIET_VARIABLE` set for it and the workers it starts); the
+    executed notebook is written to :func:`executed_path` (in place only for the full profile). Each code cell that
     takes at least ``report_s`` seconds is reported as it finishes (its number, time and first
     line), so a long run shows where it is and where the time goes. A notebook whose cell fails
     is not written.
@@ -94,7 +111,7 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
                               if line.strip() and not line.startswith("#")), "")
                 print(f"  cell {number}/{n_code}: {seconds:5.0f} s  {first[:70]}", flush=True)
 
-        with tempfile.TemporaryDirectory() as sockets:
+        with tempfile.TemporaryDirectory() as sockets, _quiet_kernels():
             NotebookClient(nb, timeout=timeout, kernel_name="python3", config=_kernel_config(sockets),
                            resources={"metadata": {"path": str(Path(path).parent)}},
                            on_cell_start=started, on_cell_executed=executed).execute()

@@ -131,7 +131,7 @@ def map_tasks(fn: Callable[[Any], Any], items: Iterable, workers: int | None = N
             ``InputError`` prefixed with the task's label.
         InputError: ``$SHIPSTUDY_SCHEDULER`` names no reachable scheduler.
     """
-    from tqdm.auto import tqdm
+    from shipstudy.progress import progress_bar
 
     items = list(items)
     labels = [(label or _short_repr)(item) for item in items]
@@ -141,7 +141,7 @@ def map_tasks(fn: Callable[[Any], Any], items: Iterable, workers: int | None = N
     n_workers = 1 if in_process else min(int(workers or 1), len(items))
     where = "in this process" if in_process else (f"on {scheduler_address()}" if scheduler_address()
                                                    else f"{n_workers} workers")
-    with tqdm(total=len(items), desc=f"{desc} ({where})", disable=not progress) as bar:
+    with progress_bar(total=len(items), desc=f"{desc} ({where})", progress=progress) as bar:
         if in_process:
             return list(_run_here(fn, items, labels, desc, bar))
         with _client(n_workers) as client:

@@ -1,6 +1,10 @@
 """The study's notebook runner: reports slow cells, leaves a failed notebook alone, and writes in
-place only for the full profile (a quick run's notebooks go to ``PROFILE/`` beside them, ignored)."""
+place only for the full profile (a quick run's notebooks go to ``PROFILE/`` beside them, ignored);
+its kernels show no progress bar, and the committed notebooks hold none, nor a machine's folder."""
 
+import json
+import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -85,3 +89,87 @@ def test_every_non_full_profile_writes_where_git_ignores():
             assert ignored.returncode == 0, f"{target} is not ignored by .gitignore"
         # and the committed notebook itself is not
         assert subprocess.run(["git", "check-ignore", "-q", str(nb)], cwd=config.ROOT).returncode == 1
+
+
+# --- what the committed notebooks show --------------------------------------------------------------
+
+MACHINE_PATH = re.compile(r"(?<![\w.~-])/(?:tmp|root|home|work)/")
+"""A folder of the machine that ran a notebook (the repository's own files are named relative to it)."""
+PROGRESS_LINE = re.compile(r"\d+%\|[^|\n]*\|\s*[\d.]+[kMG]?/[\d.]+[kMG]?|\[\d+:\d+<[^\]]*\]|\?it/s\]|it/s\]")
+"""What tqdm writes: ``42%|####   | 3/7 [00:01<00:02, 1.5it/s]``."""
+WIDGET = "application/vnd.jupyter.widget-view+json"
+"""A Jupyter widget view (tqdm's bar in a notebook)."""
+
+
+def output_texts(nb) -> list[tuple[int, str]]:
+    """``(code cell number from 1, text)`` of every output of a notebook: streams, results, displays, errors."""
+    found, number = [], 0
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        number += 1
+        for out in cell.get("outputs", []):
+            if "text" in out:
+                found.append((number, out["text"]))
+            for kind, value in out.get("data", {}).items():
+                if kind == WIDGET:
+                    found.append((number, "[a widget: a progress bar]"))
+                elif kind.startswith("text/") or kind == "application/json":
+                    found.append((number, value if isinstance(value, str) else json.dumps(value)))
+            if "traceback" in out:
+                found.append((number, "\n".join(out["traceback"])))
+    return found
+
+
+def noise(nb) -> list[str]:
+    """The lines of a notebook's outputs that name a machine's folder or are a progress bar."""
+    bad = []
+    for number, text in output_texts(nb):
+        for line in text.splitlines():
+            if MACHINE_PATH.search(line) or PROGRESS_LINE.search(line) or line == "[a widget: a progress bar]":
+                bad.append(f"code cell {number}: {line[:100]}")
+    return bad
+
+
+def test_the_scan_finds_progress_bars_widgets_and_machine_paths():
+    nb = nbformat.v4.new_notebook()
+    clean = nbformat.v4.new_code_cell("x")
+    out = nbformat.v4.new_output
+    clean.outputs = [out("stream", name="stdout", text="dataset data/raw/school-full: 135 valid runs\n"),
+                     out("execute_result", {"text/plain": "42%  of 7 runs, 3.5 m/s"}, execution_count=1)]
+    nb.cells = [nbformat.v4.new_markdown_cell("/tmp/ in markdown is text, not an output"), clean]
+    assert noise(nb) == []
+    for output in (
+            out("stream", name="stderr", text="sailing:  12%|#2        | 61/7149 [00:00<00:11, 603.49s/s]\n"),
+            out("display_data", {"text/plain": "validating runs:   0%|          | 0/135 [00:00<?, ?it/s]"}),
+            out("display_data", {WIDGET: {"model_id": "abc"}, "text/plain": "HBox"}),
+            out("stream", name="stdout", text="wrote /tmp/f2/main/figures/results.md\n"),
+            out("stream", name="stdout", text="135 runs by 121 students in /home/me/data\n"),
+            out("error", ename="E", evalue="x", traceback=["File /work/main/shipstudy/a.py"])):
+        cell = nbformat.v4.new_code_cell("y")
+        cell.outputs = [output]
+        nb.cells = [clean, cell]
+        assert len(noise(nb)) == 1 and noise(nb)[0].startswith("code cell 2: ")
+
+
+def test_shown_paths_are_relative_to_the_repository():
+    assert config.shown_path(config.ROOT / "data" / "raw" / "school-full") == "data/raw/school-full"
+    assert config.shown_path("/somewhere/else/runs") == "/somewhere/else/runs"
+
+
+def test_the_runner_executes_with_progress_bars_off(tmp_path, monkeypatch):
+    monkeypatch.setenv("PROFILE", "full")
+    monkeypatch.delenv("SHIPSTUDY_QUIET", raising=False)
+    path = write(tmp_path / "d.ipynb", "import sys\nfrom shipstudy.progress import progress_bar\n"
+                 "for _ in progress_bar(range(3), desc='steps', file=sys.stdout, progress=True):\n    pass\n"
+                 "print('done')")
+    notebooks.execute([str(path)])
+    assert [o.get("text") for o in nbformat.read(path, as_version=4).cells[1].outputs] == ["done\n"]
+    assert "SHIPSTUDY_QUIET" not in os.environ  # put back for this process
+
+
+@pytest.mark.parametrize("nb", sorted((config.ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")), ids=lambda p: p.stem)
+def test_committed_notebooks_show_no_progress_bar_and_no_machine_path(nb):
+    """The committed outputs are for readers (HOUSE_STYLE): no tqdm line, no folder of the machine that ran them."""
+    bad = noise(nbformat.read(nb, as_version=4))
+    assert not bad, f"{nb.name}: {len(bad)} lines of progress bars or machine paths, first: {bad[:3]}"

@@ -68,7 +68,7 @@ def train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
         ``(classifier, losses)``: the network (``greedy`` gives the most likely action) and the
         mean training loss of every epoch ``(epochs,)``.
     """
-    from tqdm.auto import tqdm
+    from shipstudy.progress import progress_bar
 
     if len(phi) == 0 or len(phi) != len(actions):
         raise ValueError(f"bc needs as many actions as feature rows, at least one: got {len(phi)} and {len(actions)}")
@@ -81,7 +81,7 @@ def train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
     x = torch.as_tensor(phi)
     y = torch.as_tensor(np.asarray(actions, np.int64))
     losses = []
-    for _ in tqdm(range(cfg.epochs), desc="bc", disable=not progress):
+    for _ in progress_bar(range(cfg.epochs), desc="bc", progress=progress):
         order = torch.from_numpy(rng.permutation(len(y)))
         total = 0.0
         for start in range(0, len(y), cfg.batch_size):

@@ -43,9 +43,9 @@ import numpy as np
 import torch
 from torch import nn
 from torch.nn import functional as F
-from tqdm.auto import tqdm
 
 from shipstudy.agents.replay import NStepCollector, ReplayBuffer
+from shipstudy.progress import progress_bar
 
 
 @dataclass
@@ -262,7 +262,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     log, best = TrainingLog(), BestNetwork()
     n_iterations = math.ceil(config.total_steps / B)
     updates_due, n_updates, start = 0.0, 0, time.perf_counter()
-    bar = tqdm(total=n_iterations * B * k, desc=description, disable=not progress, unit="step",
+    bar = progress_bar(total=n_iterations * B * k, desc=description, progress=progress, unit="step",
                mininterval=0.5, smoothing=0.1)
     for it in range(n_iterations):
         step = it * B

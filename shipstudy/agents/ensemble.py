@@ -39,10 +39,10 @@ from dataclasses import asdict
 import numpy as np
 import torch
 from torch.nn import functional as F
-from tqdm.auto import tqdm
 
 from shipstudy.agents import dqn
 from shipstudy.agents.replay import NStepCollector, ReplayBuffer
+from shipstudy.progress import progress_bar
 
 # ---------------------------------------------------------------------------------------------
 # Stacked networks
@@ -362,7 +362,7 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
     n_iterations = math.ceil(cfg.total_steps / B)
     batch = _BatchBuffers(len(members), cfg.batch_size, envs[0].observation_size)
     start = time.perf_counter()
-    bar = tqdm(total=n_iterations * B * k * len(members), desc=description, disable=not progress, unit="step",
+    bar = progress_bar(total=n_iterations * B * k * len(members), desc=description, progress=progress, unit="step",
                mininterval=0.5, smoothing=0.1)
     for it in range(n_iterations):
         step = it * B

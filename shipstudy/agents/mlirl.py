@@ -175,7 +175,7 @@ def fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress
 
 
 def _fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress: bool) -> dict:
-    from tqdm.auto import tqdm
+    from shipstudy.progress import progress_bar
 
     s = settings
     rng = np.random.default_rng(np.random.SeedSequence([s.seed, 41]))
@@ -188,7 +188,7 @@ def _fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progres
     replay = _Replay(200_000)
     theta, m, v = np.zeros(basis.N_TERMS), np.zeros(basis.N_TERMS), np.zeros(basis.N_TERMS)
     history = {"gap_norm": [], "theta": [], "expert": [], "policy": []}
-    for it in tqdm(range(s.iterations), desc="ML-IRL", disable=not progress, leave=False):
+    for it in progress_bar(range(s.iterations), desc="ML-IRL", progress=progress, leave=False):
         drawn = situations.draw(rng, s.episodes)
         queue = iter([situations.scenario(r, i) for r, i in drawn])
         env = vecenv.ShipVecEnv(s.episodes, lambda _rng: next(queue), n_slots=situations.slots, navigation=navigation)

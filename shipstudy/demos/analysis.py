@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from tqdm.auto import tqdm
 
 from shipstudy import features, geo, states
 from shipstudy.demos import grading, logs
 from shipstudy.demos.demonstrations import run_features, select
+from shipstudy.progress import progress_bar
 from shipstudy.sim import routes
 from shipstudy.sim.dynamics import COLLISION_DISTANCE
 
@@ -138,7 +138,7 @@ def run_metrics(dataset: logs.Dataset, threshold: float = grading.DEFAULT_THRESH
     table = grading.grade_table(dataset, threshold).set_index("run_id")
     known = {} if demos is None else {str(r): i for i, r in enumerate(demos["run_ids"])}
     rows = []
-    for run in tqdm(dataset.runs, desc="run metrics", disable=not progress, leave=False):
+    for run in progress_bar(dataset.runs, desc="run metrics", progress=progress, leave=False):
         phi = demos["features"][demos["sample_run"] == known[run.run_id]] if run.run_id in known else None
         if phi is None or len(phi) != run.n_samples - 1:  # not held, or demonstrations at Δ > 1
             phi = run_features(run, navigation)[:-1]

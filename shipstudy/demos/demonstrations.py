@@ -51,11 +51,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from shipstudy import artifacts, config, features_compiled, geo, states
 from shipstudy.demos import grading, logs
 from shipstudy.errors import InputError, whole_seconds
+from shipstudy.progress import progress_bar
 from shipstudy.sim import maps, routes
 
 HELD_OUT_FRACTION = 0.2
@@ -247,7 +247,7 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
         raise InputError(f"{dataset.path}: no run has a mean grade >= {threshold:g}; lower the "
                          f"threshold or check the grades")
     per_sample, trajs, remainders = [], [], {}
-    for i, run_id in enumerate(tqdm(kept, desc="demonstrations", disable=not progress, leave=False)):
+    for i, run_id in enumerate(progress_bar(kept, desc="demonstrations", progress=progress, leave=False)):
         run = dataset[run_id]
         phi, s, a = run_samples(run, delta, navigation)
         per_sample.append((phi, s, a, np.full(len(s), i), run.time[:len(s)]))

@@ -34,10 +34,10 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from tqdm.auto import tqdm
 
 from shipstudy import geo
 from shipstudy.errors import InputError
+from shipstudy.progress import progress_bar
 from shipstudy.sim.dynamics import RUDDER_LIMIT
 
 DYNAMICS_FILE = "ShipDynamics.csv"
@@ -457,7 +457,7 @@ def load_dataset(path: Path, skip_bad: bool = False,
     """
     folders = run_folders(path)
     checked, skipped = [], []
-    for folder in tqdm(folders, desc="validating runs", disable=not progress, leave=False):
+    for folder in progress_bar(folders, desc="validating runs", progress=progress, leave=False):
         try:
             checked.append(_validate_run(folder, trajectory_length))
         except InputError as err:

@@ -45,7 +45,7 @@ def summary_text(dataset: Dataset, threshold: float = grading.DEFAULT_THRESHOLD)
     if dataset.skipped:
         lines.append(f"skipped {s['skipped']} of {s['runs'] + s['skipped']} runs")
     lines += [
-        f"dataset {dataset.path}: {s['runs']} valid runs",
+        f"dataset {config.shown_path(dataset.path)}: {s['runs']} valid runs",
         f"rows: {s['own_rows']} own-ship, {s['traffic_rows']} traffic",
         f"vessels per run: {s['vessels_min']}-{s['vessels_max']} ({s['vessels_total']} in all)",
         f"duration: {s['duration_min_s']:.0f}-{s['duration_max_s']:.0f} s",

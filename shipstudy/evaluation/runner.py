@@ -20,13 +20,13 @@ import zlib
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from shipstudy import config
 from shipstudy.errors import InputError
 from shipstudy.evaluation import families
 from shipstudy.evaluation.metrics import episode_record
 from shipstudy.evaluation.stats import aggregate
+from shipstudy.progress import progress_bar
 from shipstudy.sim.episode import Episode, run_episode
 
 
@@ -84,7 +84,7 @@ def sail_all(agent, family, n: int, seed: int, batched: bool = True, progress: b
     if batched and batch.can_sail(agent, scenarios):
         return batch.sail(agent, scenarios, [env_seed(seed, i, family.name) for i in range(n)])
     return [run_episode(agent, sc, env_seed(seed, i, family.name))
-            for i, sc in enumerate(tqdm(scenarios, desc=f"{agent.name} on {family.name}", disable=not progress,
+            for i, sc in enumerate(progress_bar(scenarios, desc=f"{agent.name} on {family.name}", progress=progress,
                                         leave=False))]
 
 

@@ -41,11 +41,11 @@ from __future__ import annotations
 import time
 
 import torch
-from tqdm.auto import tqdm
 
 from shipstudy.irl.problem import IRLResult, Problem, demo_log_likelihood, new_history, record
 from shipstudy.mdp.solvers import LOG_FLOOR, expected_svf, solver_threads
 from shipstudy.mdp.transition_operator import TransitionOperator
+from shipstudy.progress import progress_bar
 
 __all__ = ["fit", "network", "forward", "log_policy", "step"]
 
@@ -151,7 +151,7 @@ def fit(problem: Problem, params: dict, progress: bool) -> IRLResult:
     phi, mu_demo = pb.phi.double(), torch.from_numpy(pb.mu_demo)
     last = forward(phi, weights)[1].detach().numpy()
     history, began = new_history(), time.perf_counter()
-    for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
+    for epoch in progress_bar(range(params["epochs"]), desc=params["method"], progress=progress):
         h, reward = forward(phi, weights)
         logp = log_policy(pb.op, reward.detach().to(pb.op.dtype), gamma, params["vi_threshold"])
         policy = logp.exp().T.numpy()  # (n_states, n_actions); logp >= LOG_FLOOR - log(A)

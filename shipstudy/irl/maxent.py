@@ -72,12 +72,12 @@ import time
 import numpy as np
 import torch
 from torch import nn
-from tqdm.auto import tqdm
 
 from shipstudy.irl import alger, forms
 from shipstudy.irl.problem import IRLResult, Problem, new_history, prepare, record
 from shipstudy.mdp.solvers import LOG_FLOOR, maxent_log_policy, solver_threads
 from shipstudy.mdp.transition_operator import TransitionOperator
+from shipstudy.progress import progress_bar
 
 __all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl", "likelihood_gradient"]
 
@@ -225,7 +225,7 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
     policy = torch.empty_like(values[1])
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
     history, began = new_history(), time.perf_counter()
-    for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
+    for epoch in progress_bar(range(params["epochs"]), desc=params["method"], progress=progress):
         reward = model(pb.inputs)
         reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
         per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)

@@ -21,11 +21,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from shipstudy import artifacts, config
 from shipstudy.demos import demonstrations, logs
 from shipstudy.manoeuvres import decisions as dec, library as lib, rollout
+from shipstudy.progress import progress_bar
 
 FORMAT = 1
 """Version of the artifact's layout."""
@@ -38,7 +38,7 @@ def build(dataset: logs.Dataset, demos: dict, library: lib.Library, navigation: 
     parts = []
     held = np.asarray(demos["held_out"], bool)
     chosen = {"all": np.ones_like(held), "train": ~held, "held_out": held}[runs]
-    for i, run_id in enumerate(tqdm(demos["run_ids"], desc="manoeuvres", disable=not progress, leave=False)):
+    for i, run_id in enumerate(progress_bar(demos["run_ids"], desc="manoeuvres", progress=progress, leave=False)):
         if not chosen[i]:
             continue
         d = dec.run_decisions(dataset[str(run_id)], library.horizon_s, library.delta, navigation, stride_s)

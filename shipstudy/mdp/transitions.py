@@ -201,17 +201,16 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
            n_workers: int | None = None, progress: bool = True, stream: int = SEED_STREAM,
            accept: np.ndarray | None = None) -> tuple[np.ndarray, int]:
     """Counts of the first ``n_samples`` kept samples, and how many candidates were drawn."""
-    from tqdm.auto import tqdm
-
     from shipstudy.mdp import transition_sampler
+    from shipstudy.progress import progress_bar
 
     flat = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
     per_chunk = max(1, chunk_size // BLOCK_SIZE)
     rate = 1.0 if accept is None else design.keep_rate
     kept, block = 0, 0
     with ThreadPoolExecutor(max_workers=n_workers or os.cpu_count()) as pool, \
-            tqdm(total=n_samples, unit="sample", unit_scale=True, disable=not progress,
-                 desc=f"transitions ({design.name})") as bar:
+            progress_bar(total=n_samples, unit="sample", unit_scale=True, progress=progress,
+                         desc=f"transitions ({design.name})") as bar:
         while kept < n_samples:
             need = -(-int((n_samples - kept) / rate * 1.05) // BLOCK_SIZE)  # a little spare
             blocks = range(block, block + min(per_chunk, max(need, 1)))

@@ -26,10 +26,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from shipstudy import artifacts, config
 from shipstudy.errors import InputError
+from shipstudy.progress import progress_bar
 from shipstudy.school import students, teachers, traffic, writer
 from shipstudy.school.route import Route, eurogeul
 from shipstudy.sim import dynamics, routes, world as W
@@ -111,7 +111,7 @@ def simulate(plans: list[traffic.RunPlan], skills: students.SkillArrays, route: 
     rows = {k: [] for k in ("own_pos", "own_heading", "own_rudder", "others_pos", "others_heading")}
     last = np.full(B, max_steps)
     done = np.zeros(B, bool)
-    bar = tqdm(total=max_steps, desc="sailing", unit="s", disable=not progress, leave=False)
+    bar = progress_bar(total=max_steps, desc="sailing", unit="s", progress=progress, leave=False)
     for t in range(max_steps + 1):
         for k in rows:
             rows[k].append(getattr(world, k))
@@ -180,7 +180,7 @@ def _write_runs(out_dir: Path, rec: Recording, plans, run_ids, student_ids, grad
                 progress: bool) -> dict:
     """Write every run's three files; the row counts."""
     rows = {"dynamics": 0, "traffic": 0}
-    for b, run_id in enumerate(tqdm(run_ids, desc="writing runs", disable=not progress, leave=False)):
+    for b, run_id in enumerate(progress_bar(run_ids, desc="writing runs", progress=progress, leave=False)):
         folder = out_dir / run_id
         folder.mkdir(parents=True, exist_ok=True)
         end = int(rec.last[b]) + 1
@@ -270,7 +270,8 @@ def _summary(rec: Recording, rows: dict, student_ids, grades, metrics) -> dict:
 def summary_text(summary: dict) -> str:
     """A few lines describing a generated school."""
     s = summary
-    return (f"{s['n_runs']} runs by {s['n_students']} students in {s.get('out_dir', '')}\n"
+    folder = config.shown_path(s["out_dir"]) if s.get("out_dir") else ""
+    return (f"{s['n_runs']} runs by {s['n_students']} students in {folder}\n"
             f"rows: {s['rows_dynamics']} ShipDynamics, {s['rows_traffic']} Traffic; run length "
             f"{s['length_s']['mean']:.0f} s (min {s['length_s']['min']}, max {s['length_s']['max']})\n"
             f"mean grade {s['grade_mean']:.2f}; {100 * s['share_mean_grade_ge_7']:.0f} % of runs at "
@@ -307,7 +308,7 @@ def load_or_build(prof: config.Profile | None = None, out_dir: Path | str | None
     want = _params(prof.n_runs, prof.seed, None, None, prof.navigation)
     if not (manifest.exists() and json.loads(manifest.read_text()).get("params") == want):
         why = "stale (made with other parameters or code)" if manifest.exists() else "missing"
-        print(f"generating the navigation school in {out_dir}: dataset {why}")
+        print(f"generating the navigation school in {config.shown_path(out_dir)}: dataset {why}")
         print(summary_text(generate(out_dir, prof.n_runs, prof.seed, progress, navigation=prof.navigation)))
     written = json.loads(manifest.read_text())
     return {}, {"params": written["params"],
