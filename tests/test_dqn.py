@@ -1,5 +1,7 @@
 """The DQN: it learns a tiny task whose optimal Q is known, its parts against slow references, seeding."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -316,3 +318,31 @@ def test_an_ensemble_refuses_members_that_differ_in_more_than_the_seed():
     with pytest.raises(ValueError, match="environments differ"):
         ensemble.train([corridor.Corridor(n_envs=4), corridor.Corridor(n_envs=8)],
                        [corridor_config(n_envs=4, seed=0), corridor_config(n_envs=4, seed=1)], progress=False)
+
+
+def test_trainings_give_back_the_callers_thread_count():
+    """The DQN, its ensemble and behavioural cloning train on one torch thread and leave the caller's
+    count as it was (:func:`shipstudy.threads.torch_threads`), also when a training fails."""
+    from shipstudy import threads
+    from shipstudy.agents import bc, ensemble
+
+    before = torch.get_num_threads()
+    try:
+        torch.set_num_threads(3)
+        seen = []
+        cfg = corridor_config(total_steps=80, n_envs=4, learning_starts=8, batch_size=8)
+        dqn.train(corridor.Corridor(n_envs=4), cfg, progress=False,
+                  validate=lambda net: seen.append(torch.get_num_threads()) or 0.0)
+        assert seen == [1] and torch.get_num_threads() == 3
+        ensemble.train([corridor.Corridor(n_envs=4), corridor.Corridor(n_envs=4)], [cfg, replace(cfg, seed=1)],
+                       progress=False)
+        assert torch.get_num_threads() == 3
+        bc.train_bc(np.random.default_rng(0).normal(size=(20, 4)), np.arange(20) % 3, bc.BCConfig(epochs=1), 0)
+        assert torch.get_num_threads() == 3
+        with pytest.raises(RuntimeError, match="inside"):
+            with threads.torch_threads(1):
+                assert torch.get_num_threads() == 1
+                raise RuntimeError("inside")
+        assert torch.get_num_threads() == 3
+    finally:
+        torch.set_num_threads(before)

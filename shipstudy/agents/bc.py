@@ -28,6 +28,7 @@ from shipstudy import config, states
 from shipstudy.agents import dqn
 from shipstudy.agents.task import ShipTask
 from shipstudy.errors import whole_seconds
+from shipstudy.threads import torch_threads
 
 
 @dataclass(frozen=True)
@@ -68,11 +69,16 @@ def train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
         ``(classifier, losses)``: the network (``greedy`` gives the most likely action) and the
         mean training loss of every epoch ``(epochs,)``.
     """
-    from shipstudy.progress import progress_bar
-
     if len(phi) == 0 or len(phi) != len(actions):
         raise ValueError(f"bc needs as many actions as feature rows, at least one: got {len(phi)} and {len(actions)}")
-    torch.set_num_threads(1)  # small networks: one thread is fastest, and it leaves the other core free
+    with torch_threads(1):  # small networks: one thread is fastest, and it leaves the other core free
+        return _train_bc(phi, actions, cfg, seed, progress)
+
+
+def _train_bc(phi: np.ndarray, actions: np.ndarray, cfg: BCConfig, seed: int,
+              progress: bool) -> tuple[dqn.QNetwork, np.ndarray]:
+    from shipstudy.progress import progress_bar
+
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     phi = np.asarray(phi, np.float32)

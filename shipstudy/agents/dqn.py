@@ -46,6 +46,7 @@ from torch.nn import functional as F
 
 from shipstudy.agents.replay import NStepCollector, ReplayBuffer
 from shipstudy.progress import progress_bar
+from shipstudy.threads import torch_threads
 
 
 @dataclass
@@ -245,8 +246,12 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     Returns:
         The :class:`TrainResult`.
     """
+    with torch_threads(config.torch_threads):  # the caller's count given back after the training
+        return _train(env, config, progress, description, validate)
+
+
+def _train(env, config: DQNConfig, progress: bool, description: str, validate) -> TrainResult:
     # --- seeding: everything random below draws from these ----------------------------------
-    torch.set_num_threads(config.torch_threads)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
     obs = env.reset(seed=config.seed)
@@ -263,7 +268,7 @@ def train(env, config: DQNConfig, progress: bool = True, description: str = "DQN
     n_iterations = math.ceil(config.total_steps / B)
     updates_due, n_updates, start = 0.0, 0, time.perf_counter()
     bar = progress_bar(total=n_iterations * B * k, desc=description, progress=progress, unit="step",
-               mininterval=0.5, smoothing=0.1)
+                       mininterval=0.5, smoothing=0.1)
     for it in range(n_iterations):
         step = it * B
         # --- act and store -------------------------------------------------------------------

@@ -43,6 +43,7 @@ from torch.nn import functional as F
 from shipstudy.agents import dqn
 from shipstudy.agents.replay import NStepCollector, ReplayBuffer
 from shipstudy.progress import progress_bar
+from shipstudy.threads import torch_threads
 
 # ---------------------------------------------------------------------------------------------
 # Stacked networks
@@ -353,8 +354,13 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
     """
     check_members(envs, configs)
     validates = list(validates) if validates is not None else [None] * len(envs)
+    with torch_threads(configs[0].torch_threads):  # the caller's count given back after the training
+        return _train(envs, configs, progress, description, validates)
+
+
+def _train(envs, configs: list[dqn.DQNConfig], progress: bool, description: str,
+           validates: list) -> list[dqn.TrainResult]:
     cfg = configs[0]
-    torch.set_num_threads(cfg.torch_threads)
     members = [_Member(env, c, v) for env, c, v in zip(envs, configs, validates)]
     q = Ensemble([m.initial for m in members])
     optimizer = StackedAdam(q.flat, cfg.learning_rate)
@@ -362,8 +368,8 @@ def train(envs, configs: list[dqn.DQNConfig], progress: bool = True, description
     n_iterations = math.ceil(cfg.total_steps / B)
     batch = _BatchBuffers(len(members), cfg.batch_size, envs[0].observation_size)
     start = time.perf_counter()
-    bar = progress_bar(total=n_iterations * B * k * len(members), desc=description, progress=progress, unit="step",
-               mininterval=0.5, smoothing=0.1)
+    bar = progress_bar(total=n_iterations * B * k * len(members), desc=description, progress=progress,
+                       unit="step", mininterval=0.5, smoothing=0.1)
     for it in range(n_iterations):
         step = it * B
         value = dqn.exploration_value(cfg, step)

@@ -41,6 +41,7 @@ from shipstudy.demos import demonstrations, logs
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import basis, decisions as dec
 from shipstudy.manoeuvres.situations import ExpertSituations
+from shipstudy.threads import torch_threads
 
 FORMAT = 1
 """Version of the reward artifact's layout."""
@@ -166,12 +167,8 @@ def fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress
     Returns:
         ``{"theta": (N_TERMS,), "history": {"gap_norm", "theta", "expert", "policy"}}``.
     """
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # a small network: one thread is fastest; restored at the end
-    try:
+    with torch_threads(1):  # a small network: one thread is fastest; the caller's count given back
         return _fit(runs, navigation, settings, progress)
-    finally:
-        torch.set_num_threads(threads)
 
 
 def _fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress: bool) -> dict:

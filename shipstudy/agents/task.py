@@ -29,6 +29,7 @@ from shipstudy import config, states
 from shipstudy.agents import dqn, ensemble, penttinen, vecenv
 from shipstudy.irl import forms
 from shipstudy.irl.feature_reward import FeatureReward
+from shipstudy.threads import torch_threads
 
 SEED_STREAM = 6
 """Stream number mixed with the profile seed for the agents' training."""
@@ -315,12 +316,14 @@ def _config(params: dict) -> dqn.DQNConfig:
     return dqn.DQNConfig(**{**params["dqn"], "hidden": tuple(params["dqn"]["hidden"])})
 
 
-def _meta(result: dqn.TrainResult, simulator_steps: int, make_env, prof: config.Profile) -> dict:
-    """Timing and held-out scores of a training (and of its last network, when validation kept an earlier one)."""
-    meta = {"seconds": result.seconds, "steps_per_second": simulator_steps / result.seconds,
-            "evaluation": held_out_scores(result.q_network.greedy, make_env, prof)}
-    if result.last_network is not None:
-        meta["evaluation_last_network"] = held_out_scores(result.last_network.greedy, make_env, prof)
+def _meta(result: dqn.TrainResult, simulator_steps: int, make_env, prof: config.Profile, threads: int) -> dict:
+    """Timing and held-out scores of a training (and of its last network, when validation kept an earlier one),
+    scored on the training's torch ``threads``."""
+    with torch_threads(threads):
+        meta = {"seconds": result.seconds, "steps_per_second": simulator_steps / result.seconds,
+                "evaluation": held_out_scores(result.q_network.greedy, make_env, prof)}
+        if result.last_network is not None:
+            meta["evaluation_last_network"] = held_out_scores(result.last_network.greedy, make_env, prof)
     return meta
 
 
@@ -340,7 +343,7 @@ def train_ship_dqn(name: str, table, params: dict, prof: config.Profile,
     make = ship_env_maker(table, task)
     result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=name,
                        validate=validator(make, sampler, n_slots, prof))
-    return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, make, prof)
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps * task.decision_interval, make, prof, cfg.torch_threads)
 
 
 def train_ship_dqns(names: list[str], tables: list[np.ndarray], params: list[dict], prof: config.Profile,
@@ -367,7 +370,7 @@ def train_ship_dqns(names: list[str], tables: list[np.ndarray], params: list[dic
                              description=" + ".join(names),
                              validates=[validator(make, sampler, n_slots, prof) for make in makes])
     steps = configs[0].total_steps * task.decision_interval
-    return [(dqn.to_arrays(r), {**_meta(r, steps, make, prof), "ensemble": list(names)})
+    return [(dqn.to_arrays(r), {**_meta(r, steps, make, prof, configs[0].torch_threads), "ensemble": list(names)})
             for r, make in zip(results, makes)]
 
 
@@ -385,4 +388,4 @@ def train_penttinen(params: dict, prof: config.Profile, progress: bool) -> tuple
     make = penttinen_env_maker(penttinen.PenttinenRules.from_dict(params["rules"]), task.navigation)
     result = dqn.train(make(task.n_envs, sampler, n_slots), cfg, progress=progress, description=params["agent"],
                        validate=validator(make, sampler, n_slots, prof))
-    return dqn.to_arrays(result), _meta(result, cfg.total_steps, make, prof)
+    return dqn.to_arrays(result), _meta(result, cfg.total_steps, make, prof, cfg.torch_threads)

@@ -45,6 +45,7 @@ from shipstudy.mdp.transition_operator import (
     start_tensor,
     states_first,
 )
+from shipstudy.threads import torch_threads
 
 LOG_FLOOR = -100.0
 """Exponents below this are raised to it before ``exp``: a log-probability of -100 is already
@@ -61,16 +62,10 @@ thread, and on a busy 2-core machine a second OpenMP thread stalls every step
 
 @contextmanager
 def solver_threads():
-    """Run the enclosed torch code with :data:`SOLVER_THREADS` threads, then restore the caller's."""
-    before, wanted = torch.get_num_threads(), SOLVER_THREADS
-    if wanted is None or wanted == before:
+    """Run the enclosed torch code with :data:`SOLVER_THREADS` threads (read when it starts), then restore
+    the caller's (:func:`shipstudy.threads.torch_threads`)."""
+    with torch_threads(SOLVER_THREADS):
         yield
-        return
-    torch.set_num_threads(wanted)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(before)
 
 
 # ---------------------------------------------------------------------------------------------

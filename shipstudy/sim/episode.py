@@ -18,8 +18,6 @@ This module knows nothing of the agents or of the evaluation that use it.
 
 from __future__ import annotations
 
-import sys
-from contextlib import contextmanager
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -27,6 +25,7 @@ import numpy as np
 from shipstudy.geo import bearing
 from shipstudy.sim import dynamics, routes, world as W
 from shipstudy.sim.env import ShipNavigationEnv
+from shipstudy.threads import torch_threads
 
 
 @dataclass
@@ -159,23 +158,14 @@ def step(env, agent, observation: np.ndarray):
     return env.unwrapped.step_rudder(float(action))
 
 
-@contextmanager
 def one_torch_thread():
-    """Run with torch on one thread (if torch is in use), restoring its setting afterwards.
+    """Run with torch on one thread (if torch is in use), restoring its setting afterwards
+    (:func:`shipstudy.threads.torch_threads`).
 
     Agents act on one observation at a time; for such tiny networks torch's thread pool only
     costs time (a hundredfold on a busy two-core machine).
     """
-    torch = sys.modules.get("torch")
-    if torch is None:
-        yield
-        return
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(before)
+    return torch_threads(1)
 
 
 def _snapshot(world) -> tuple:
