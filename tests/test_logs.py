@@ -3,6 +3,7 @@ the ``validate`` command that summarises them (:mod:`shipstudy.demos.validate`).
 
 from __future__ import annotations
 
+import hashlib
 import re
 from pathlib import Path
 
@@ -13,7 +14,7 @@ from conftest import KNOT, simulate_run, write_run
 
 from shipstudy import geo
 from shipstudy.__main__ import main
-from shipstudy.demos import logs, validate
+from shipstudy.demos import dataset_fingerprint, logs, validate
 from shipstudy.errors import InputError
 
 
@@ -218,11 +219,16 @@ def test_heading_of_360_is_read_as_0(dataset_dir):
     assert run.own["heading_deg"].iloc[0] == 0.0
 
 
-def test_fingerprint_changes_with_data(dataset_dir):
-    first = logs.fingerprint(dataset_dir)
-    assert logs.fingerprint(dataset_dir) == first
+def test_fingerprint_is_the_hash_of_the_run_files_and_changes_with_data(dataset_dir):
+    first = dataset_fingerprint.fingerprint(dataset_dir)
+    h = hashlib.sha256()  # the reference: every run file's name and bytes, runs and files in order
+    for run in sorted(p for p in dataset_dir.iterdir() if p.is_dir()):
+        for name in ("ShipDynamics.csv", "Traffic.csv", "Log.csv"):
+            h.update(f"{run.name}/{name}\n".encode() + (run / name).read_bytes())
+    assert first == h.hexdigest()
+    assert dataset_fingerprint.fingerprint(dataset_dir) == first
     edit_cell(dataset_dir / "run_003" / "Log.csv", 0, "grade_teacher_1", "5.5")
-    assert logs.fingerprint(dataset_dir) != first
+    assert dataset_fingerprint.fingerprint(dataset_dir) != first
 
 
 def test_cli_subprocess_exit_status(tmp_path):

@@ -53,7 +53,7 @@ from pathlib import Path
 import numpy as np
 
 from shipstudy import artifacts, config, features_compiled, geo, states
-from shipstudy.demos import grading, logs
+from shipstudy.demos import dataset_fingerprint, grading, logs
 from shipstudy.errors import InputError, whole_seconds
 from shipstudy.progress import progress_bar
 from shipstudy.sim import maps, routes
@@ -319,7 +319,7 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
         from shipstudy import school
 
         dataset_dir = school.ensure_dataset(prof)
-    params = {"stage": "demonstrations", "format": FORMAT, "dataset": logs.fingerprint(dataset_dir),
+    params = {"stage": "demonstrations", "format": FORMAT, "dataset": dataset_fingerprint.fingerprint(dataset_dir),
               "seed": prof.seed, "threshold": threshold, "mirror": bool(mirror),
               "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION,
               "delta": delta, "navigation": prof.navigation}

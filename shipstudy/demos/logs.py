@@ -27,8 +27,6 @@ The counts of a dataset and the ``python -m shipstudy validate`` command are in
 
 from __future__ import annotations
 
-import hashlib
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -469,31 +467,3 @@ def load_dataset(path: Path, skip_bad: bool = False,
                          f"{skipped[0].reason})")
     runs = [_build_run(*c) for c in checked]
     return Dataset(path=Path(path), runs=runs, skipped=skipped)
-
-
-_HASHED: dict[str, tuple[tuple, str]] = {}
-""":func:`fingerprint`'s memo: dataset folder -> (its files' stamps, their hash)."""
-
-
-def fingerprint(path: Path) -> str:
-    """SHA-256 of the dataset's run files (names and bytes): changes whenever the data change.
-
-    Hashed once per process while no file's inode, size or times change (the full school is 266 MB,
-    a quarter second, checked by every load of the demonstrations); files changed within 2 s
-    before the hashing are hashed again next time (their times may not tell a later edit).
-    """
-    files = [(f"{folder.name}/{name}", folder / name) for folder in run_folders(path)
-             for name in (DYNAMICS_FILE, TRAFFIC_FILE, LOG_FILE)]
-    stats = [f.stat() if f.is_file() else None for _, f in files]
-    stamp = tuple(s and (s.st_ino, s.st_size, s.st_mtime_ns, s.st_ctime_ns) for s in stats)
-    key, started = str(Path(path).resolve()), time.time_ns()
-    if key in _HASHED and _HASHED[key][0] == stamp:
-        return _HASHED[key][1]
-    h = hashlib.sha256()
-    for (label, f), s in zip(files, stats):
-        h.update(f"{label}\n".encode())
-        if s is not None:
-            h.update(f.read_bytes())
-    if max((max(s.st_mtime_ns, s.st_ctime_ns) for s in stats if s), default=0) < started - 2_000_000_000:
-        _HASHED[key] = (stamp, h.hexdigest())
-    return h.hexdigest()

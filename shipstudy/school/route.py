@@ -11,11 +11,10 @@ the local frame into route coordinates:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from shipstudy import geo
+from shipstudy import filecache, geo
 from shipstudy.sim import charts, maps
 
 
@@ -92,9 +91,10 @@ def edge_distance(points, polygon) -> np.ndarray:
     return np.where(geo.points_in_polygon(pts, a), dist, -dist)
 
 
-@lru_cache(maxsize=None)
+@filecache.cached_on_files(lambda: [maps.map_file("eurogeul")])
 def eurogeul() -> Route:
-    """The school's route: the Eurogeul section of ``shipstudy/maps/eurogeul.yaml``."""
+    """The school's route: the Eurogeul section of ``shipstudy/maps/eurogeul.yaml`` (read again when the
+    file changes)."""
     record = maps.load_map("eurogeul")
     ends = np.asarray([record["route"]["west"], record["route"]["east"]], float)
     x, y = geo.to_local(ends[:, 0], ends[:, 1])

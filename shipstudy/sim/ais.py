@@ -52,13 +52,12 @@ none at all gets them from her positions (the bearing and length of each leg bet
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from shipstudy import config, geo
+from shipstudy import config, filecache, geo
 from shipstudy.errors import InputError
 from shipstudy.sim import ais_csv, ais_formats
 
@@ -372,7 +371,8 @@ def resolve(name: str, source: str = "<dict>") -> Path:
     return config.REAL_DATA / path
 
 
-@lru_cache(maxsize=8)
+@filecache.cached_on_files(lambda path, frame: [path], maxsize=8)
 def load_tracks(path: Path, frame: geo.Frame) -> dict[int, VesselTrack]:
-    """:func:`tracks` of :func:`read` ``(path)`` in ``frame``, read once per process."""
+    """:func:`tracks` of :func:`read` ``(path)`` in ``frame``, read once per process while the file stays
+    as it is (:func:`shipstudy.filecache.cached_on_files`)."""
     return tracks(read(path), frame)

@@ -17,21 +17,27 @@ A map file ``shipstudy/maps/NAME.yaml`` holds::
 
 from __future__ import annotations
 
-from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 import yaml
 
-from shipstudy import config, geo
+from shipstudy import config, filecache, geo
 
 MAPS = config.MAPS
 """Folder of the map files shipped with the package."""
 
 
-@lru_cache(maxsize=None)
+def map_file(name: str) -> Path:
+    """The file of the map ``name``: ``shipstudy/maps/NAME.yaml`` (under :data:`MAPS`)."""
+    return MAPS / f"{name}.yaml"
+
+
+@filecache.cached_on_files(lambda name: [map_file(name)])
 def load_map(name: str) -> dict:
-    """The map file ``NAME.yaml`` as a dict (``name``, ``source``, ``polygon`` in [lat, lon])."""
-    path = MAPS / f"{name}.yaml"
+    """The map file ``NAME.yaml`` as a dict (``name``, ``source``, ``polygon`` in [lat, lon]), read again
+    when the file changes (:func:`shipstudy.filecache.cached_on_files`)."""
+    path = map_file(name)
     if not path.exists():
         known = sorted(p.stem for p in MAPS.glob("*.yaml"))
         raise FileNotFoundError(f"no map named {name!r} (known maps: {', '.join(known) or 'none'})")
