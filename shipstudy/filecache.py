@@ -12,6 +12,7 @@ section: the study's bookkeeping, HOUSE_STYLE's "caches keyed on the file, not i
 from __future__ import annotations
 
 import functools
+import hashlib
 import os
 import time
 from collections import OrderedDict
@@ -36,6 +37,11 @@ def settled(stamps: Iterable[tuple | None], since_ns: int) -> bool:
     epoch] (a missing file counts as settled)."""
     newest = max((max(s[2], s[3]) for s in stamps if s is not None), default=0)
     return newest < since_ns - int(SETTLE_S * 1e9)
+
+
+def sha256(path: Path | str) -> str:
+    """SHA-256 of a file's bytes, hashed once while the file stays as it is."""
+    return _sha256(str(path))
 
 
 def cached_on_files(files: Callable[..., Iterable[Path | str]], maxsize: int = 16):
@@ -69,3 +75,8 @@ def cached_on_files(files: Callable[..., Iterable[Path | str]], maxsize: int = 1
         return wrapper
 
     return decorate
+
+
+@cached_on_files(lambda path: [path], maxsize=64)
+def _sha256(path: str) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()

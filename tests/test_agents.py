@@ -10,7 +10,7 @@ import torch
 
 import shipstudy
 from shipstudy import artifacts, config, states
-from shipstudy.agents import bc, dqn, penttinen, policies, registry, task, vecenv
+from shipstudy.agents import agent_rewards, bc, dqn, penttinen, policies, registry, task, vecenv
 from shipstudy.errors import InputError
 from shipstudy.school import groundtruth
 from shipstudy.sim import episode, scenario, world as W
@@ -342,7 +342,7 @@ def tiny(monkeypatch, tmp_path):
 
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
     monkeypatch.setattr(task, "channel_source", lambda prof: None)
-    monkeypatch.setattr(registry, "learned_reward", stand_in)
+    monkeypatch.setattr(agent_rewards, "learned_reward", stand_in)
     return config.Profile(name="test", dqn_steps=3200, dqn_eval_episodes=2, dqn_validation_episodes=2,
                           dqn_validations=2)
 
@@ -363,7 +363,7 @@ def actions_of(agent, n: int = 40) -> list:
 def test_smoke_train_save_and_reload(tiny, name):
     arrays, record = registry.build(name, tiny, progress=False)
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
-    stored, stored_record = registry.load_or_build(tiny, name)  # the stage contract: read, not retrained
+    stored, stored_record = registry.load_or_build(tiny, name=name)  # the stage contract: read, not retrained
     assert stored_record["meta"] == record["meta"] and stored.keys() == arrays.keys()
     agent = registry.load(name, tiny, train_if_missing=False)
     again = registry.load(name, tiny, train_if_missing=False)
@@ -378,7 +378,7 @@ def test_smoke_train_save_and_reload(tiny, name):
 def test_the_two_irl_dqns_differ_by_their_reward_only(tiny):
     params = {name: registry._plan(name, tiny)[0] for name in ("irl-dqn", "irl-dqn-thesis")}
     for name, key in (("irl-dqn", None), ("irl-dqn-thesis", "thesis")):
-        assert params[name]["reward"]["fingerprint"] == registry.reward_fingerprint(STAND_IN_REWARDS[key])
+        assert params[name]["reward"]["fingerprint"] == agent_rewards.reward_fingerprint(STAND_IN_REWARDS[key])
         assert params[name]["reward"]["record"] == {"stand-in": str(key)}
     same = lambda p: {k: v for k, v in p.items() if k not in ("agent", "reward")}  # noqa: E731
     assert same(params["irl-dqn"]) == same(params["irl-dqn-thesis"])  # task, DQN settings and seed too
@@ -600,7 +600,7 @@ def test_the_replay_ratio_comparison_trains_the_irl_dqn_and_its_default_is_the_s
     runs, curves = replay_ratio.compare(tiny, replicates=1, candidates=candidates, episodes=4, progress=False)
     assert runs["candidate"].tolist() == list(candidates) and runs["train_frequency"].tolist() == [2, 4]
     np.testing.assert_allclose(runs["gradient steps per simulator step"], [0.1, 0.05])
-    arrays, _ = registry.load_or_build(tiny, "irl-dqn", progress=False)  # the study's training at this budget
+    arrays, _ = registry.load_or_build(tiny, name="irl-dqn", progress=False)  # the study's training at this budget
     default = curves[curves["candidate"] == "default"]
     np.testing.assert_array_equal(default["step"], arrays["validation/step"])
     np.testing.assert_array_equal(default["validation success"], arrays["validation/score"])

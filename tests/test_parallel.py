@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from shipstudy import config, parallel
+from shipstudy.agents import registry
 from shipstudy.errors import InputError
 from shipstudy.evaluation import report, runner
 
@@ -128,10 +129,12 @@ class _Counting:
         return 0.0
 
 
-def test_evaluate_all_loads_each_named_agent_once_and_sails_a_copy_per_family(monkeypatch):
+def test_evaluate_all_loads_each_named_agent_once_and_sails_a_copy_per_family(monkeypatch, tmp_path):
     """A load re-plans the agent's artifact (for irl-dqn the whole reward selection, tens of seconds):
     once per name, however many families, and each family gets its own copy of the agent."""
     monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
+    monkeypatch.setattr(registry, "description", lambda name, prof=None, agent=None: {"agent": name})
     made = []
 
     def load(name, prof=None, train_if_missing=True):
@@ -154,9 +157,11 @@ def test_evaluate_all_loads_each_named_agent_once_and_sails_a_copy_per_family(mo
     assert all(len(a.sailed) == 1 for a in sailed)  # every copy sailed one family only
 
 
-def test_an_evaluation_made_once_in_a_process_is_taken_again_not_sailed_again(monkeypatch):
+def test_a_stored_evaluation_is_read_not_sailed_again(monkeypatch, tmp_path):
+    """Each (named agent, family file) evaluation is an artifact: sailed once, then read while what made it
+    is unchanged; another seed is another evaluation; ``reuse=False`` sails it again."""
     monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
-    runner._DONE.clear()
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
     sailed = []
     real = runner.evaluate
 
@@ -170,6 +175,9 @@ def test_an_evaluation_made_once_in_a_process_is_taken_again_not_sailed_again(mo
     again = runner.evaluate_all(["expert"], ["crossing-port", "overtaking"], 1, 5, QUICK, progress=False)
     assert len(sailed) == 2  # crossing-port once, overtaking once
     assert json.dumps(report.json_safe(again[0])) == json.dumps(report.json_safe(first[0]))
+    direct = real(registry.load("expert", QUICK), "crossing-port", 1, 5, QUICK, progress=False)  # the reference
+    assert json.dumps(report.json_safe(again[0])) == json.dumps(report.json_safe(direct))
+    assert len(list((tmp_path / "processed" / QUICK.name / "evaluations").glob("expert--*.npz"))) == 2
     other_seed = runner.evaluate_all(["expert"], ["crossing-port"], 1, 6, QUICK, progress=False)
     assert len(sailed) == 3 and other_seed[0]["seed"] == 6
     runner.evaluate_all(*args, progress=False, reuse=False)

@@ -270,3 +270,44 @@ def test_an_artifact_made_for_another_navigation_with_the_same_inputs_is_copied_
     stranger = replace(base, name="tinier")  # another profile's folder is not of the family
     transitions.load_or_build(stranger, verbose=True)
     assert "building" in capsys.readouterr().out
+
+
+# --- an evaluation follows the files its family names -----------------------------------------------
+
+def test_an_edited_map_makes_the_next_evaluation_sail_again_with_the_new_polygon(tmp_path, monkeypatch):
+    """A family's channel is a map file; edit it mid-process and the next evaluation is sailed again in
+    the new channel (not read from the artifact made in the old one, nor from a memo of the old file)."""
+    import yaml
+
+    from shipstudy import filecache
+    from shipstudy.evaluation import runner
+    from shipstudy.sim import maps
+
+    monkeypatch.setattr(config, "PROCESSED", tmp_path / "processed")
+    monkeypatch.setattr(maps, "MAPS", tmp_path / "maps")
+    monkeypatch.setattr(filecache, "SETTLE_S", -1.0)  # memos are kept at once: the stamps must tell the edit
+    (tmp_path / "maps").mkdir()
+
+    def write_map(north: float) -> None:  # a box about the study's origin, from 52.0 - 0.01 to `north` [deg]
+        box = [[51.99, 3.49], [51.99, 3.51], [north, 3.51], [north, 3.49]]
+        (tmp_path / "maps" / "box.yaml").write_text(yaml.safe_dump({"name": "box", "source": "a test",
+                                                                    "polygon": box}))
+
+    family = tmp_path / "north.yaml"
+    family.write_text(yaml.safe_dump({"family": "north", "base": {
+        "agent": {"position": [0, 0], "heading": 0, "speed": 9.26, "destination": [0, 3000]},
+        "vessels": [], "max_steps": 60, "channel": {"map": "box"}}}))
+    sailed = []
+    real = runner.evaluate
+    monkeypatch.setattr(runner, "evaluate", lambda *a, **k: sailed.append(a[1]) or real(*a, **k))
+    quick = config.profile("quick")
+
+    def evaluate():
+        return runner.evaluate_all(["expert"], [str(family)], 1, 0, quick, progress=False)[0]["episodes"][0]
+
+    write_map(52.05)  # 5.5 km of channel ahead: a minute's sailing stays in it
+    assert not evaluate()["left_channel"] and len(sailed) == 1
+    assert not evaluate()["left_channel"] and len(sailed) == 1  # read from the artifact, not sailed again
+    write_map(52.0015)  # 167 m ahead: the ship leaves it within the minute
+    assert evaluate()["left_channel"] and len(sailed) == 2
+    assert maps.load_map("box")["polygon"][2][0] == 52.0015

@@ -64,7 +64,7 @@ def training_summary(names, prof: config.Profile | None = None) -> pd.DataFrame:
         if name == "expert":
             rows.append({"agent": name, "trained on": "nothing (the school's model)"})
             continue
-        rows.append(_summary_row(name, *registry.load_or_build(prof, name)))
+        rows.append(_summary_row(name, *registry.load_or_build(prof, name=name)))
     return pd.DataFrame(rows).set_index("agent")
 
 
@@ -97,7 +97,7 @@ def learning_curves(names, prof: config.Profile | None = None, n_bins: int = 20)
     out = {}
     for name in names:
         if name in DQN_AGENTS:
-            arrays, _ = registry.load_or_build(prof, name)
+            arrays, _ = registry.load_or_build(prof, name=name)
             out[name] = learning_curve(dqn.curves_from_arrays(arrays, "episode"), n_bins)
     return out
 

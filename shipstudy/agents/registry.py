@@ -43,13 +43,13 @@ measured by training again with ``seed=``.
 ``gt-dqn`` is the DQN trained on the ground-truth reward: it tells the DQN's own shortcomings
 apart from the learned reward's; ``oracle`` and it are the only agents that read the intent.
 
-**Replicates.** ``load_or_build(prof, name, replicate=r)`` trains a ship DQN again with the
+**Replicates.** ``load_or_build(prof, name=name, replicate=r)`` trains a ship DQN again with the
 training seed moved by :data:`REPLICATE_SEED_STEP` times ``r`` (artifact ``agent-NAME-rR.npz``);
 :data:`REPLICATED` agents are trained ``Profile.dqn_replicates`` times (3 in the full profile), so that the spread of a
 training shows beside the difference between agents.
 
 **The stage** (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build`
-``(prof, name, **settings) -> (arrays, record)`` gives the arrays and record of an agent's artifact
+``(prof, name=..., **settings) -> (arrays, record)`` gives the arrays and record of an agent's artifact
 (``data/processed/PROFILE/agent-NAME.npz``, parameters in the ``.json`` beside it), built when it
 is missing or stale; :func:`load` returns the agent itself (:mod:`shipstudy.agents.policies`),
 built from that artifact. The DQNs train on :mod:`shipstudy.agents.task`, the tabular policies
@@ -59,16 +59,14 @@ processes if asked. Command line: :mod:`shipstudy.agents.cli`.
 
 from __future__ import annotations
 
-import hashlib
 import time
 
 import numpy as np
 
 from shipstudy import artifacts, config
-from shipstudy.agents import bc, dqn, penttinen, tabular, task
+from shipstudy.agents import agent_rewards, bc, dqn, penttinen, tabular, task
 from shipstudy.agents.policies import Agent, BCAgent, ExpertAgent, PenttinenAgent, QAgent, TabularAgent
 from shipstudy.errors import InputError
-from shipstudy.irl.feature_reward import FeatureReward
 
 AGENT_NAMES = ("irl-dqn", "irl-mpc", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "irl-tabular", "gt-dqn",
                "penttinen", "penttinen-cpa", "bc", "expert", "oracle")
@@ -92,83 +90,9 @@ ENSEMBLE_SIZE = 4
 """Most ship DQN trainings :func:`build_all` runs as one ensemble (:mod:`shipstudy.agents.ensemble`): beyond a
 few members the ensemble gains little per member, and two ensembles keep two workers busy."""
 PENTTINEN_RULES = {"penttinen": penttinen.THESIS, "penttinen-cpa": penttinen.CPA}
+"""The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
 NO_ARTIFACT = ("expert", "irl-mpc")
 """Agents made without training: the school's student model, the planner of the selected reward."""
-"""The earlier agents and their rules (:class:`shipstudy.agents.penttinen.PenttinenRules`)."""
-
-
-# --- rewards ---------------------------------------------------------------------------------
-
-def learned_reward(prof: config.Profile, settings=None) -> tuple[np.ndarray, dict]:
-    """The reward ``irl-dqn`` steers by, as a table ``(N_STATES, N_ACTIONS)`` over the 1715 states at
-    the windows' values (fig. 5.4 and the recovery measures read it), and its record.
-
-    ``settings``: a :class:`shipstudy.irl.reward.FitSettings` gives that tabular fit's reward instead
-    (``(N_STATES,)`` or ``(N_STATES, N_ACTIONS)``).
-    """
-    if settings is not None:
-        from shipstudy.irl import reward as stage
-
-        arrays, record = stage.load_or_build(prof, settings=settings)
-        return np.asarray(arrays["reward"], float), record
-    reward, record = feature_reward(prof)
-    return reward.action_table(), record
-
-
-def feature_reward(prof: config.Profile):
-    """The selected reward learned under the simulator's dynamics
-    (:class:`shipstudy.irl.feature_reward.FeatureReward`, :func:`shipstudy.agents.selection.selected`)
-    and its record (its ``params["selection"]`` names the candidate)."""
-    from shipstudy.agents import selection
-
-    name, reward, record = selection.selected(prof)
-    return reward, {**record, "params": {**record["params"], "selection": name}}
-
-
-def mdp_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
-    """The tabular Deep-IRL reward selected in ``P`` (:func:`shipstudy.irl.sweep.selected_settings`), as
-    :func:`learned_reward`."""
-    from shipstudy.irl import sweep
-
-    return learned_reward(prof, settings=sweep.selected_settings(prof))
-
-
-def paper_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
-    """The paper method's reward in the thesis's 1-s MDP (:data:`shipstudy.irl.reward.PAPER`),
-    as :func:`learned_reward`."""
-    from shipstudy.irl import reward as stage
-
-    return learned_reward(prof, settings=stage.PAPER)
-
-
-def thesis_reward(prof: config.Profile) -> tuple[np.ndarray, dict]:
-    """The Deep-IRL reward fitted in the thesis's conditions (:data:`shipstudy.irl.reward.THESIS`),
-    as :func:`learned_reward`."""
-    from shipstudy.irl import reward as stage
-
-    return learned_reward(prof, settings=stage.THESIS)
-
-
-def ground_truth_reward(prof: config.Profile | None = None) -> tuple[np.ndarray, dict]:
-    """The school's hidden reward per state (:func:`shipstudy.school.groundtruth.reward_vector`), for references."""
-    from shipstudy.school import groundtruth
-
-    return groundtruth.reward_vector(), {"params": {"source": "shipstudy.school.groundtruth.reward_vector"}}
-
-
-def reward_fingerprint(reward) -> str:
-    """A short hash of a reward's float64 bytes (a table, or a feature reward's arrays), recorded in the
-    agents' parameters."""
-    if isinstance(reward, FeatureReward):
-        h = hashlib.sha256()
-        for k, v in sorted(reward.to_arrays().items()):
-            h.update(k.encode() + np.ascontiguousarray(v, float).tobytes())
-        return h.hexdigest()[:16]
-    return hashlib.sha256(np.ascontiguousarray(reward, float).tobytes()).hexdigest()[:16]
-
-
-def _reward_params(table: np.ndarray, record: dict) -> dict:
-    return {"fingerprint": reward_fingerprint(table), "record": (record or {}).get("params")}
 
 
 # --- parameters: everything that determines an agent's artifact ------------------------------------
@@ -181,7 +105,8 @@ def _reward_delta(record: dict) -> int:
 def _dqn_params(name: str, prof: config.Profile, steps, seed, reward_fn) -> tuple[dict, np.ndarray]:
     ship = task.ship_task(prof)
     table, record = reward_fn(prof)
-    return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "task": ship.to_dict(),
+    return ({"agent": name, "format": FORMAT, "reward": agent_rewards.reward_params(table, record),
+             "task": ship.to_dict(),
              "dqn": task.dqn_config(prof, ship, steps, seed).to_dict(),
              "selection": task.selection_parameters(prof),
              "situations": task.situations_parameters(prof, ship)}, table)
@@ -213,7 +138,8 @@ def _tabular_params(name: str, prof: config.Profile, reward_fn) -> tuple[dict, n
     table, record = reward_fn(prof)
     delta = _reward_delta(record)
     design = sampling.at_interval("plain", delta)
-    return ({"agent": name, "format": FORMAT, "reward": _reward_params(table, record), "gamma": tabular.GAMMA,
+    return ({"agent": name, "format": FORMAT, "reward": agent_rewards.reward_params(table, record),
+             "gamma": tabular.GAMMA,
              "decision_interval": delta,
              "transitions": transitions.artifact_params(prof.n_transition_samples, prof.seed, design)}, table)
 
@@ -229,8 +155,9 @@ def _replicate_seed(name: str, prof: config.Profile, seed, replicate: int):
 
 def _ship_reward(name: str, prof: config.Profile) -> tuple:
     """The reward a ship DQN (:data:`SHIP_DQNS`) is trained on (a table, or a feature reward), and its record."""
-    return {"irl-dqn": feature_reward, "irl-dqn-mdp": mdp_reward, "irl-dqn-paper": paper_reward,
-            "irl-dqn-thesis": thesis_reward, "gt-dqn": ground_truth_reward}[name](prof)
+    source = {"irl-dqn": "feature_reward", "irl-dqn-mdp": "mdp_reward", "irl-dqn-paper": "paper_reward",
+              "irl-dqn-thesis": "thesis_reward", "gt-dqn": "ground_truth_reward"}[name]
+    return getattr(agent_rewards, source)(prof)
 
 
 def _ship_plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0,
@@ -254,7 +181,7 @@ def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int
     if name == "bc":
         params = _bc_params(prof, seed)
         return params, lambda progress: bc.build(params, prof, progress), bc.__name__
-    reward_fn = mdp_reward if name == "irl-tabular" else ground_truth_reward
+    reward_fn = agent_rewards.mdp_reward if name == "irl-tabular" else agent_rewards.ground_truth_reward
     params, table = _tabular_params(name, prof, reward_fn)
     return params, lambda progress: tabular.build(table, prof, params["decision_interval"]), tabular.__name__
 
@@ -273,7 +200,7 @@ def check_name(name: str) -> None:
         raise InputError(f"unknown agent {name!r}: choose one of {', '.join(AGENT_NAMES + EXTRA_AGENTS)}")
 
 
-def load_or_build(prof: config.Profile | None, name: str, steps: int | None = None, seed: int | None = None,
+def load_or_build(prof: config.Profile | None = None, *, name: str, steps: int | None = None, seed: int | None = None,
                   progress: bool = True, replicate: int = 0) -> tuple[dict, dict]:
     """The arrays and record of agent ``name``'s artifact, trained (built) first if missing or stale.
 
@@ -295,8 +222,9 @@ def load_or_build(prof: config.Profile | None, name: str, steps: int | None = No
     if name == "expert":
         return {}, {}
     if name == "irl-mpc":
-        reward, record = feature_reward(prof)
-        return reward.to_arrays(), {"params": {"agent": name, "reward": _reward_params(reward, record)}, "meta": {}}
+        reward, record = agent_rewards.feature_reward(prof)
+        params = {"agent": name, "reward": agent_rewards.reward_params(reward, record)}
+        return reward.to_arrays(), {"params": params, "meta": {}}
     params, make, module = _plan(name, prof, steps, seed, replicate)
     return artifacts.load_or_build(artifact_path(name, prof, replicate), params, lambda: make(progress), code=module)
 
@@ -309,13 +237,45 @@ def build(name: str, prof: config.Profile | None = None, steps: int | None = Non
     path = artifact_path(name, prof)
     if force and name not in NO_ARTIFACT and path.exists():
         path.unlink()
-    return load_or_build(prof, name, steps, seed, progress)
+    return load_or_build(prof, name=name, steps=steps, seed=seed, progress=progress)
 
 
 def is_fresh(name: str, prof: config.Profile, replicate: int = 0) -> bool:
     """Whether agent ``name``'s artifact exists, made with the current parameters and code (``expert``: always)."""
     return name in NO_ARTIFACT or artifacts.is_fresh(artifact_path(name, prof, replicate),
                                                   _plan(name, prof, replicate=replicate)[0])
+
+
+def _expert_seed(prof: config.Profile) -> int:
+    """The seed of the school's student model at the helm (``expert``) before its first episode."""
+    return task.training_seed(prof) + 3
+
+
+def description(name: str, prof: config.Profile | None = None, agent: Agent | None = None) -> dict:
+    """What determines agent ``name`` as :func:`load` gives it, for the parameters of what is made with it
+    (an evaluation, :mod:`shipstudy.evaluation.runner`): its artifact's parameters and code fingerprint
+    (as recorded beside it), the expert's seed, or the planner's reward; and the navigation it sails under.
+
+    Args:
+        agent: the planner (``irl-mpc``) already loaded, whose reward is described (None: loaded here).
+
+    Raises:
+        InputError: an unknown name, or an agent whose artifact has not been made.
+    """
+    check_name(name)
+    prof = prof or config.profile()
+    if name == "expert":
+        made = {"agent": name, "seed": _expert_seed(prof)}
+    elif name == "irl-mpc":
+        reward = agent.reward if agent is not None else agent_rewards.feature_reward(prof)[0]
+        made = {"agent": name, "reward": agent_rewards.reward_fingerprint(reward)}
+    else:
+        record = artifacts.read_params(artifact_path(name, prof))
+        if record is None:
+            raise InputError(f"{artifact_path(name, prof)}: the {name!r} agent's artifact is missing; "
+                             f"train it with `python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
+        made = record["params"]
+    return {**made, "navigation": prof.navigation}
 
 
 def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
@@ -340,18 +300,18 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
     check_name(name)
     prof = prof or config.profile()
     if name == "expert":
-        agent = ExpertAgent(task.training_seed(prof) + 3)
+        agent = ExpertAgent(_expert_seed(prof))
     elif name == "irl-mpc":
         from shipstudy.agents.planner import PlannerAgent
 
-        agent = PlannerAgent(feature_reward(prof)[0], name)
+        agent = PlannerAgent(agent_rewards.feature_reward(prof)[0], name)
     else:
         path = artifact_path(name, prof)
         if not train_if_missing and not is_fresh(name, prof):
             why = "missing" if artifacts.read_params(path) is None else "stale (made with other parameters or code)"
             raise InputError(f"{path}: the {name!r} agent's artifact is {why}; train it with "
                              f"`python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
-        arrays, record = load_or_build(prof, name)
+        arrays, record = load_or_build(prof, name=name)
         agent = _from_arrays(name, arrays, record)
     agent.navigation = prof.navigation
     return agent
@@ -368,7 +328,7 @@ def _timed_build(group: list[tuple[str, int]], prof: config.Profile, progress: b
     made by the caller); returns the seconds it took."""
     t0 = time.perf_counter()
     if len(group) == 1:
-        load_or_build(prof, group[0][0], progress=progress, replicate=group[0][1])
+        load_or_build(prof, name=group[0][0], progress=progress, replicate=group[0][1])
     else:
         build_ensemble(group, prof, progress, {job: plans[job] for job in group})
     return time.perf_counter() - t0
@@ -467,7 +427,7 @@ def replicate_scores(prof: config.Profile | None = None, names=REPLICATED):
     prof = prof or config.profile()
     rows = []
     for name, replicate in replicate_jobs(names, prof):
-        _, record = load_or_build(prof, name, progress=False, replicate=replicate)
+        _, record = load_or_build(prof, name=name, progress=False, replicate=replicate)
         scores = record["meta"]["evaluation"]
         rows.append({"agent": name, "replicate": replicate, "seed": record["params"]["dqn"]["seed"],
                      **{f"{k} {m}": scores[k][m] for k in ("0-ships", "1-ships") for m in ("success", "collision")}})

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import config, states
-from shipstudy.agents import dqn, registry, task, vecenv
+from shipstudy.agents import agent_rewards, dqn, registry, task, vecenv
 
 CANDIDATES = {
     "default": {},
@@ -122,7 +122,7 @@ def compare(prof: config.Profile | None = None, steps: int | None = None, replic
     from shipstudy import parallel
 
     prof = prof or config.profile()
-    table, _ = registry.learned_reward(prof)
+    table, _ = agent_rewards.learned_reward(prof)
     task.channel_source(prof)  # made here, before any worker reads it
     episodes = int(episodes or prof.dqn_validation_episodes)
     jobs = [(name, overrides, r, table, prof, steps, episodes)

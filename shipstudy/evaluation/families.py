@@ -379,6 +379,29 @@ def split(family_names) -> dict[str, list[str]]:
     return {g: v for g, v in out.items() if v}
 
 
+def path_of(name_or_path) -> Path:
+    """The YAML file of a family given by shipped name (``head-on``) or by path.
+
+    Raises:
+        ScenarioError: no such file or family.
+    """
+    path = Path(name_or_path)
+    if not path.exists() and path.suffix == "" and (config.SCENARIOS / f"{path}.yaml").exists():
+        path = config.SCENARIOS / f"{path}.yaml"
+    if not path.exists():
+        raise ScenarioError(f"{name_or_path}: no such scenario file or family (shipped families: "
+                            f"{', '.join(names())})")
+    return path
+
+
+def _read(path: Path):
+    try:
+        return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml when built
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        reason = str(err).replace("\n", " ")
+        raise ScenarioError(f"{path}: not valid YAML: {reason}") from None
+
+
 def load(name_or_path) -> Family:
     """A family by shipped name (``head-on``), or from a family or scenario YAML file.
 
@@ -389,18 +412,26 @@ def load(name_or_path) -> Family:
         return name_or_path
     if isinstance(name_or_path, dict):
         return parse(name_or_path)
-    path = Path(name_or_path)
-    if not path.exists() and path.suffix == "" and (config.SCENARIOS / f"{path}.yaml").exists():
-        path = config.SCENARIOS / f"{path}.yaml"
-    if not path.exists():
-        raise ScenarioError(f"{name_or_path}: no such scenario file or family (shipped families: "
-                            f"{', '.join(names())})")
-    try:
-        obj = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml when built
-    except (yaml.YAMLError, UnicodeDecodeError) as err:
-        reason = str(err).replace("\n", " ")
-        raise ScenarioError(f"{path}: not valid YAML: {reason}") from None
-    return parse(obj, str(path))
+    path = path_of(name_or_path)
+    return parse(_read(path), str(path))
+
+
+def files(name_or_path) -> list[Path]:
+    """Every file the family given by name or path is made from: its YAML file first, then the maps and
+    AIS recordings it names (:func:`shipstudy.sim.scenario.named_files`), so that an evaluation can
+    record what it sailed (:mod:`shipstudy.evaluation.runner`)."""
+    path = path_of(name_or_path)
+    return [path] + sc.named_files(_read(path), str(path))
+
+
+def names_land(name_or_path) -> bool:
+    """Whether the family's scenarios put the OpenStreetMap coastline around them (``land: coastline``)."""
+    def walk(x) -> bool:
+        if isinstance(x, dict):
+            return x.get("land") == "coastline" or any(walk(v) for v in x.values())
+        return isinstance(x, list) and any(walk(v) for v in x)
+
+    return walk(_read(path_of(name_or_path)))
 
 
 def summary(family_names: list[str] | None = None):

@@ -13,8 +13,8 @@ Nothing is computed twice: what does not change with the mode is made once, the 
 deciding (an artifact made for another mode with the same parameters and code is copied, not built
 again: :func:`shipstudy.artifacts.load_or_build`, :func:`shipstudy.config.variant_paths`; so the
 transition counts ``P``, sampled in open water, serve every mode), the reward selection is the base
-profile's, made once, and the base mode's evaluations are the ones the table of all agents reuses
-(:func:`shipstudy.evaluation.runner.evaluate_all`'s ``reuse``).
+profile's, made once, and the base mode's evaluations are the ones the table of all agents reads
+(each an artifact of :func:`shipstudy.evaluation.runner.load_or_build`).
 
 One DQN training per mode (replicate 0; the base profile's replicates are in notebook 05). The
 results are those of :func:`shipstudy.evaluation.runner.evaluate_all`, each agent renamed
@@ -100,4 +100,4 @@ def _build(prof: config.Profile, agents) -> None:
     from shipstudy.agents import registry
 
     for name in agents:
-        registry.load_or_build(prof, name, progress=False)
+        registry.load_or_build(prof, name=name, progress=False)

@@ -8,6 +8,14 @@ batch, :mod:`shipstudy.evaluation.batched`, with the same records), and keeps ev
 (:func:`shipstudy.evaluation.stats.aggregate`). :func:`evaluate_all` does it for every agent and
 family, in worker processes if asked; the results do not depend on how many.
 
+**The stage.** The evaluation of an agent given by name on a family file is an artifact, as every
+stage's (:mod:`shipstudy.artifacts`): :func:`load_or_build` ``(prof, agent=, family=, ...) -> (arrays,
+record)`` stores the episodes' records (``data/processed/PROFILE/evaluations/``, :func:`artifact_path`)
+with what determines them (:func:`artifact_params`: the agent's own artifact and code, the family's
+file and every map and AIS recording it names, by their hashes, the episodes and the seed) and the
+fingerprint of the code that sails and measures, and reads them back while all of it is unchanged;
+an edited map, recording, agent or simulator makes the next evaluation sail again.
+
 Agents given by name come from :mod:`shipstudy.agents.registry` (imported only when needed, by
 :func:`load_agent`, so that an evaluation of agent objects never loads torch); any object with
 ``name``, ``discrete``, ``reset(env)`` and ``act(observation, env)`` will do.
@@ -16,12 +24,13 @@ Agents given by name come from :mod:`shipstudy.agents.registry` (imported only w
 from __future__ import annotations
 
 import copy
+import json
 import zlib
 from pathlib import Path
 
 import numpy as np
 
-from shipstudy import config
+from shipstudy import artifacts, config
 from shipstudy.errors import InputError
 from shipstudy.evaluation import families
 from shipstudy.evaluation.metrics import episode_record
@@ -110,14 +119,96 @@ def evaluate(agent, scenario, episodes: int | None = None, seed: int | None = No
     """
     prof = prof or config.profile()
     family = families.load(scenario)
-    n = family.n_episodes(prof.eval_episodes) if episodes is None else int(episodes)
-    if n < 1:
-        raise InputError(f"--episodes must be at least 1, got {n}")
+    n = _episodes(family, episodes, prof)
     seed = prof.seed if seed is None else int(seed)
     records = [episode_record(run, i) for i, run in enumerate(sail_all(agent, family, n, seed, batched, progress))]
     return {"agent": agent.name, "family": family.name, "source": family.source, "seed": seed,
             "vessels": len(family.base.vessels), "episodes": records,
             "aggregates": aggregate(records, seed)}
+
+
+# --- the stage: an (agent, family) evaluation as an artifact -------------------------------------------
+
+FORMAT = 1
+"""Version of the evaluation artifacts' layout; bumped when it changes, so old files are rebuilt."""
+
+
+def artifact_path(agent: str, family: str, episodes: int, seed: int, prof: config.Profile | None = None) -> Path:
+    """``data/processed/PROFILE/evaluations/AGENT--FAMILY--Nx-seedS.npz``: one (agent, family) evaluation."""
+    return config.processed_path(f"evaluations/{agent}--{family}--{episodes}x-seed{seed}.npz", prof or config.profile())
+
+
+def artifact_params(agent: str, family, episodes: int | None = None, seed: int | None = None,
+                    prof: config.Profile | None = None, loaded=None) -> dict:
+    """What determines the evaluation of agent ``agent`` (a name) on a family file: the agent as it was made
+    (:func:`shipstudy.agents.registry.description`: its artifact's parameters and code), every file the
+    family is made from with its hash (:func:`shipstudy.evaluation.families.files`: the family's YAML, the
+    maps and AIS recordings it names), the coastline's source where it has one, the episodes and the seed.
+    The code that sails and measures is the artifact's code (:func:`shipstudy.artifacts.load_or_build`).
+
+    Args:
+        family: a family name or YAML path.
+        episodes, seed: as :func:`evaluate`'s (None: the profile's).
+        loaded: the agent already loaded (:func:`load_agent`), when the caller has it.
+    """
+    from shipstudy.agents import registry
+
+    prof = prof or config.profile()
+    return {"stage": "evaluation", "format": FORMAT, "agent": registry.description(agent, prof, loaded),
+            **_family_params(families.load(family), family, episodes, prof),
+            "seed": prof.seed if seed is None else int(seed)}
+
+
+def _family_params(fam: families.Family, family, episodes: int | None, prof: config.Profile) -> dict:
+    """The family's part of :func:`artifact_params`: name, episodes, files and their hashes, the coastline's source."""
+    from shipstudy import filecache
+
+    params = {"family": fam.name, "episodes": _episodes(fam, episodes, prof),
+              "files": {config.shown_path(p): filecache.sha256(p) for p in families.files(family)}}
+    if families.names_land(family):
+        from shipstudy.sim import land
+
+        params["land"] = land.library_version()
+    return params
+
+
+def load_or_build(prof: config.Profile | None = None, *, agent: str, family, episodes: int | None = None,
+                  seed: int | None = None, progress: bool = True, loaded=None,
+                  reuse: bool = True) -> tuple[dict, dict]:
+    """The stored evaluation of agent ``agent`` (a name) on ``family`` (a name or YAML path), sailed first
+    when missing or stale (:func:`evaluate` by a fresh copy of the agent, :func:`store`).
+
+    Args:
+        loaded: the agent already loaded by name (:func:`load_agent`), to sail a copy of; None loads it.
+        reuse: take a fresh stored evaluation (False: sail it again and store it).
+
+    Returns:
+        ``(arrays, record)``: ``arrays["records"]`` one JSON text per episode
+        (:func:`~shipstudy.evaluation.metrics.episode_record`), ``record["params"]``
+        (:func:`artifact_params` and the code), ``record["meta"]``; :func:`result_of` makes the result of them.
+    """
+    prof = prof or config.profile()
+    loaded = loaded if loaded is not None else load_agent(agent, prof)
+    params = artifact_params(agent, family, episodes, seed, prof, loaded)
+    path = artifact_path(agent, params["family"], params["episodes"], params["seed"], prof)
+    if not reuse or not artifacts.is_fresh(path, params):
+        store(path, params, _evaluate_job(loaded, family, params["episodes"], params["seed"], prof, True, progress))
+    return artifacts.load(path)
+
+
+def store(path: Path, params: dict, result: dict) -> None:
+    """Write an evaluation's result (:func:`evaluate`'s) as the artifact of :func:`load_or_build`."""
+    arrays = {"records": np.array([json.dumps(r) for r in result["episodes"]])}  # keys in their order
+    meta = {k: result[k] for k in ("agent", "family", "source", "seed", "vessels")}
+    artifacts.save_built(path, params, arrays, meta, code=__name__)
+
+
+def result_of(arrays: dict, record: dict) -> dict:
+    """The result :func:`evaluate` gave, from a stored evaluation (the aggregates made again from its records)."""
+    meta = record["meta"]
+    records = [json.loads(str(text)) for text in arrays["records"]]
+    return {"agent": meta["agent"], "family": meta["family"], "source": meta["source"], "seed": meta["seed"],
+            "vessels": meta["vessels"], "episodes": records, "aggregates": aggregate(records, meta["seed"])}
 
 
 def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
@@ -130,20 +221,18 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     depend on which families came before (the shipped agents that draw, bc and expert, take their
     stream from each episode's environment seed, but an agent object passed in may carry state
     from episode to episode). Loading once matters: a load re-plans the agent's artifact, and for
-    the agents on the selected reward (``irl-dqn``, ``irl-tabular``) that re-runs the reward
-    selection (:func:`shipstudy.irl.sweep.selected_settings`: every candidate fit read again and
-    scored, tens of seconds), which a load per family repeated 16 times in the full comparison.
+    the agents on the selected reward that re-reads the reward selection. Each evaluation of a named
+    agent on a family file is an artifact (:func:`load_or_build`): one stored with the same parameters
+    and code is read, not sailed again.
 
     Args:
         agent_names: agent names (see :func:`load_agent`) or agent objects.
-        workers: the (agent, family) evaluations are the tasks of
+        workers: the (agent, family) evaluations to sail are the tasks of
             :func:`shipstudy.parallel.map_tasks` on that many Dask worker processes (or on the
             cluster at ``$SHIPSTUDY_SCHEDULER``), each sent its agent (tens of kB); the results
-            are the same as with one. With an agent object among the agents, every evaluation
-            runs in this process, in order, with that object itself.
-        reuse: take an evaluation already made in this process with the same arguments (a named
-            agent with the same artifact record, the same family file, episodes, seed and profile)
-            instead of sailing it again (False: always sail).
+            are the same as with one, and stored here. With an agent object among the agents,
+            every evaluation runs in this process, in order, with that object itself.
+        reuse: take the stored evaluations that are fresh (False: sail every one again).
 
     Returns:
         One result per (agent, family), agents outer, in the order given.
@@ -162,61 +251,51 @@ def evaluate_all(agent_names, family_names=None, episodes: int | None = None,
     # of recorded tracks), and is read again where the job runs.
     specs = [f.source if Path(f.source).is_file() else f for f in family_list]
     pairs = [(a, spec) for a in agent_names for spec in specs]
-    keys = _done_keys(pairs, episodes, seed, prof) if reuse else [None] * len(pairs)
-    todo = [i for i, key in enumerate(keys) if key is None or key not in _DONE]
+    per_family = {str(spec): _family_params(fam, spec, episodes, prof)
+                  for fam, spec in zip(family_list, specs) if not isinstance(spec, families.Family)}
+    code = artifacts.code_params(__name__)
+    stored = [_stored(a, spec, seed, prof, loaded.get(a), per_family, code) for a, spec in pairs]
+    todo = [i for i, (path, params) in enumerate(stored) if path is None or not reuse
+            or not artifacts.is_fresh(path, params)]
     jobs = [(loaded[a], spec, episodes, seed, prof, True) if isinstance(a, str)
             else (a, spec, episodes, seed, prof, False) for a, spec in (pairs[i] for i in todo)]
     fresh = dict(zip(todo, parallel.map_tasks(
         lambda job: _evaluate_job(*job), jobs, workers if len(named) == len(agent_names) else 0,
         desc="evaluations", progress=progress,
         label=lambda job: f"{getattr(job[0], 'name', job[0])} on {_family_name(job[1])}")))
-    for i, result in fresh.items():
-        if keys[i] is not None:
-            _DONE[keys[i]] = copy.deepcopy(result)  # the caller may change what it is given
-    return [fresh[i] if i in fresh else copy.deepcopy(_DONE[keys[i]]) for i in range(len(pairs))]
+    for i, res in fresh.items():
+        if stored[i][0] is not None:
+            store(*stored[i], res)
+    return [fresh[i] if stored[i][0] is None else result_of(*artifacts.load(stored[i][0])) for i in range(len(pairs))]
 
 
-_DONE: dict[tuple, dict] = {}
-"""The evaluations of agents given by name already made in this process, by :func:`_done_keys`
-(notebook 06 sails ``irl-dqn`` and ``expert`` on every family twice with the same arguments: in
-the comparison of navigation modes, and in the table of all agents)."""
-
-
-def _done_keys(pairs, episodes, seed, prof: config.Profile) -> list[tuple | None]:
-    """What determines the evaluation of each ``(agent, family)``: a named agent's artifact record
-    (its parameters and code fingerprint), the family file's bytes, the episodes, the seed and the
-    profile; None (not memoised) for an agent object, an agent with no artifact yet, or a family
-    made in memory. Each record and family file is read once."""
-    import hashlib
-
+def _stored(agent, spec, seed, prof: config.Profile, loaded, per_family: dict,
+            code: dict) -> tuple[Path | None, dict | None]:
+    """``(artifact path, parameters)`` of the evaluation of ``agent`` on ``spec`` (as :func:`artifact_params`,
+    the family's part from ``per_family`` and the ``code`` given); ``(None, None)`` for an agent object or a
+    family made in memory (sailed, not stored)."""
     from shipstudy.agents import registry
 
-    def made(agent):  # what the agent was made from
-        if not isinstance(agent, str):
-            return None
-        if agent == "expert":
-            return agent.encode()
-        record = registry.artifact_path(agent, prof).with_suffix(".json")
-        return record.read_bytes() if record.exists() else None
+    if not isinstance(agent, str) or isinstance(spec, families.Family):
+        return None, None
+    params = {"stage": "evaluation", "format": FORMAT, "agent": registry.description(agent, prof, loaded),
+              **per_family[str(spec)], "seed": prof.seed if seed is None else int(seed), "code": code}
+    return artifact_path(agent, params["family"], params["episodes"], params["seed"], prof), params
 
-    agents = {a: made(a) for a, _ in pairs if isinstance(a, str)}
-    files = {str(s): Path(s).read_bytes() for _, s in pairs if not isinstance(s, families.Family)}
-    keys = []
-    for agent, spec in pairs:
-        basis = agents.get(agent) if isinstance(agent, str) else None
-        if basis is None or isinstance(spec, families.Family):
-            keys.append(None)
-            continue
-        digest = hashlib.sha256(basis + b"\0" + files[str(spec)]).hexdigest()
-        keys.append((agent, str(spec), episodes, seed, repr(prof), digest))
-    return keys
+
+def _episodes(family: families.Family, episodes: int | None, prof: config.Profile) -> int:
+    """How many episodes :func:`evaluate` sails of ``family``: ``episodes``, or the profile's share of it."""
+    n = family.n_episodes(prof.eval_episodes) if episodes is None else int(episodes)
+    if n < 1:
+        raise InputError(f"--episodes must be at least 1, got {n}")
+    return n
 
 
 def _family_name(spec) -> str:
     return spec.name if isinstance(spec, families.Family) else Path(spec).stem
 
 
-def _evaluate_job(agent, family, episodes, seed, prof, fresh: bool) -> dict:
+def _evaluate_job(agent, family, episodes, seed, prof, fresh: bool, progress: bool = False) -> dict:
     """One (agent, family) evaluation; with ``fresh`` (an agent loaded by name), by a copy of the
     agent, as if loaded for it alone (in a worker the agent is already a copy, unpickled)."""
-    return evaluate(copy.deepcopy(agent) if fresh else agent, family, episodes, seed, prof, progress=False)
+    return evaluate(copy.deepcopy(agent) if fresh else agent, family, episodes, seed, prof, progress=progress)

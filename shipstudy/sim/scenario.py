@@ -336,6 +336,31 @@ def parse(obj: Any, source: str = "<dict>") -> Scenario:
                     source, extra, frame.grid, land)
 
 
+def named_files(obj: Any, source: str = "<dict>") -> list[Path]:
+    """The files a scenario (or any mapping in the scenario format, a family's included) names: the map
+    of every ``{map: NAME}`` (:func:`shipstudy.sim.maps.map_file`) and the recording of every
+    ``track: {ais: FILE}`` (:func:`shipstudy.sim.ais.resolve`), sorted; the files themselves are not read."""
+    from shipstudy.sim import maps
+
+    found: set[Path] = set()
+
+    def walk(x) -> None:
+        if isinstance(x, dict):
+            if set(x) == {"map"} and isinstance(x["map"], str):
+                found.add(maps.map_file(x["map"]))
+            track = x.get("track")
+            if isinstance(track, dict) and isinstance(track.get("ais"), str):
+                found.add(ais.resolve(track["ais"], source))
+            for v in x.values():
+                walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+
+    walk(obj)
+    return sorted(found)
+
+
 def load(path_or_dict) -> Scenario:
     """Load a scenario from a YAML file path, a :class:`Scenario` or a mapping."""
     if isinstance(path_or_dict, Scenario):
