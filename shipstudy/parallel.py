@@ -9,8 +9,10 @@ computes the same list as the loop it stands for, on several processes. The agen
 pool of our own, and the same code runs on a laptop and on a cluster. With ``workers > 1`` the
 tasks run on a :class:`distributed.LocalCluster` of that many processes (one thread each, no
 dashboard, quiet logs), made by the first call that needs it and kept for the later calls of the
-same process (a notebook maps tasks several times), closed when the process exits or when a call
-needs more workers than it has. When the environment
+same process (a notebook maps tasks several times), closed when the process exits, when a call
+needs more workers than it has, or when the package's source has changed since its workers started
+(:func:`package_fingerprint`: a worker keeps the code it first imported, and an edited module would
+otherwise run old in the workers and new here). When the environment
 variable ``SHIPSTUDY_SCHEDULER`` holds a scheduler's address (``tcp://host:8786``), they run on
 that cluster instead; its workers must import the same ``shipstudy`` and see the same data folder
 (a shared file system). With ``workers <= 1`` (the default) and no scheduler address the tasks run
@@ -48,9 +50,11 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import hashlib
 import logging
 import os
 from collections.abc import Callable, Iterable, Iterator
+from pathlib import Path
 from typing import Any
 
 from shipstudy.errors import InputError
@@ -232,7 +236,8 @@ def _in_dask_worker() -> bool:
 # --- the cluster ----------------------------------------------------------------------------------
 
 _LOCAL: dict = {}
-"""The local cluster kept for this process's calls: ``{"cluster", "client", "workers"}`` (empty: none yet)."""
+"""The local cluster kept for this process's calls: ``{"cluster", "client", "workers", "code"}`` (empty: none yet;
+``code``: the :func:`package_fingerprint` its workers started with)."""
 
 
 @contextlib.contextmanager
@@ -253,17 +258,30 @@ def _client(n_workers: int):
     yield _local_client(n_workers)
 
 
+def package_fingerprint(root: Path | None = None) -> str:
+    """SHA-256 over the names and bytes of the package's source files (every ``*.py`` under ``root``, default
+    ``shipstudy/``): what the workers of a kept cluster imported (each file hashed once while it stays as
+    it is, :func:`shipstudy.filecache.sha256`)."""
+    from shipstudy import filecache
+
+    root = Path(root) if root is not None else Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        h.update(f"{path.relative_to(root).as_posix()}\0{filecache.sha256(path)}\n".encode())
+    return h.hexdigest()
+
+
 def _local_client(n_workers: int):
     """The client of the kept local cluster, started (again) when there is none, it has fewer than
-    ``n_workers`` workers, or it no longer runs."""
+    ``n_workers`` workers, it is not running, or the package's source changed since it started."""
     from distributed import Client
 
-    kept = _LOCAL
-    if kept and (kept["workers"] < n_workers or kept["client"].status != "running"):
+    kept, code = _LOCAL, package_fingerprint()
+    if kept and (kept["workers"] < n_workers or kept["client"].status != "running" or kept["code"] != code):
         close_local_cluster()
     if not kept:
         cluster = _local_cluster(n_workers)
-        kept.update(cluster=cluster, client=Client(cluster, set_as_default=False), workers=n_workers)
+        kept.update(cluster=cluster, client=Client(cluster, set_as_default=False), workers=n_workers, code=code)
     return kept["client"]
 
 

@@ -74,6 +74,29 @@ def test_in_process_one_and_two_workers_give_the_same_results_in_order(monkeypat
     assert len({r["pid"] for r in one}) == 1
 
 
+def test_the_package_fingerprint_follows_every_source_file(tmp_path):
+    import shutil
+
+    root = tmp_path / "shipstudy"
+    shutil.copytree(config.PACKAGE, root, ignore=shutil.ignore_patterns("__pycache__"))
+    assert parallel.package_fingerprint(root) == parallel.package_fingerprint()
+    (root / "sim" / "dynamics.py").write_text((root / "sim" / "dynamics.py").read_text() + "\n# an edit\n")
+    assert parallel.package_fingerprint(root) != parallel.package_fingerprint()
+
+
+def test_the_kept_cluster_is_started_again_when_the_package_changes(monkeypatch):
+    """Workers keep the code they first imported: a changed package gets new workers."""
+    monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
+
+    def pids() -> set:
+        return set(parallel.map_tasks(lambda _: os.getpid(), range(4), workers=2, progress=False))
+
+    first = pids()
+    assert pids() <= first  # the same workers, kept
+    monkeypatch.setattr(parallel, "package_fingerprint", lambda root=None: "an edited package")
+    assert pids().isdisjoint(first)
+
+
 def test_which_runs_in_process(monkeypatch):
     monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
     assert parallel.runs_in_process() and parallel.runs_in_process(1) and parallel.runs_in_process(0)
