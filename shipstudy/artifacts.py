@@ -258,7 +258,7 @@ def load_or_build(
     path: Path,
     params: dict,
     build: Callable[[], tuple[dict[str, np.ndarray], dict]],
-    verbose: bool = True,
+    progress: bool = True,
     code: str | None = None,
     data: Iterable[str] = (),
 ) -> tuple[dict[str, np.ndarray], dict]:
@@ -268,7 +268,7 @@ def load_or_build(
         path: the ``.npz`` file.
         params: everything that determines the artifact's content (seed included), but the code.
         build: called with no arguments; returns ``(arrays, meta)``.
-        verbose: say when and why it builds.
+        progress: say when and why it builds (and the build's own bars are the caller's).
         code: the module whose source (and imports) makes the artifact (default
             ``build.__module__``).
         data: data files the build reads besides :data:`MODULE_DATA`'s (globs under the package).
@@ -284,11 +284,11 @@ def load_or_build(
         return load(path)
     twin = next((t for t in config.variant_paths(path) if _stale_reason(t, params) is None), None)
     if twin is not None:  # made already, with these parameters and this code, for another navigation
-        if verbose:
+        if progress:
             print(f"reusing {twin.parent.name}/{twin.name} for {path.parent.name}: the same parameters and code")
         copy(twin, path)
         return load(path)
-    if verbose:
+    if progress:
         print(f"building {path.name}: artifact {why}")
     arrays, meta = build()
     save(path, arrays, params, meta)

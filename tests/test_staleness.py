@@ -253,22 +253,23 @@ def test_an_artifact_made_for_another_navigation_with_the_same_inputs_is_copied_
     monkeypatch.setattr(config, "INTERIM", tmp_path / "interim")
     base = config.Profile(name="tiny", n_transition_samples=20_000)
     modes = navigation.profiles(base)
-    built = transitions.load_or_build(base, verbose=True)
+    built = transitions.load_or_build(base, progress=True)
     assert "building" in capsys.readouterr().out
     for mode, prof in modes.items():  # the counts do not depend on the navigation: made once
         if prof is base:
             continue
-        arrays, record = transitions.load_or_build(prof, verbose=True)
+        arrays, record = transitions.load_or_build(prof, progress=True)
         out = capsys.readouterr().out
         assert "reusing tiny/transitions-plain.npz" in out and "building" not in out, mode
         assert transitions.artifact_path(prof).is_relative_to(tmp_path / "interim" / f"tiny-nav-{mode}")
         assert record["params"] == built[1]["params"]
-        np.testing.assert_array_equal(arrays["P"], built[0]["P"])
+        np.testing.assert_array_equal(arrays["count_value"], built[0]["count_value"])
+        np.testing.assert_array_equal(arrays["count_index"], built[0]["count_index"])
     other = replace(modes["thesis"], n_transition_samples=30_000)  # other inputs: built, never copied
-    transitions.load_or_build(other, verbose=True)
+    transitions.load_or_build(other, progress=True)
     assert "building" in capsys.readouterr().out
     stranger = replace(base, name="tinier")  # another profile's folder is not of the family
-    transitions.load_or_build(stranger, verbose=True)
+    transitions.load_or_build(stranger, progress=True)
     assert "building" in capsys.readouterr().out
 
 

@@ -401,33 +401,34 @@ def test_homogeneity_test_tells_same_from_different_rows():
 def test_load_or_build_stores_and_reuses_the_counts(tmp_path, monkeypatch):
     monkeypatch.setattr(config, "INTERIM", tmp_path)
     prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
-    arrays, record = transitions.load_or_build(prof, verbose=False)
-    P, counts = arrays["P"], arrays["counts"]
+    arrays, record = transitions.load_or_build(prof, progress=False)
+    assert sorted(arrays) == ["count_index", "count_value"]  # the stage returns what it stored
+    counts = transitions.counts_of(arrays)
+    P = transitions.load_P(prof, progress=False)
+    np.testing.assert_array_equal(P, transitions.transition_matrix(counts))
     assert transitions.artifact_path(prof).exists() and record["params"]["n_samples"] == 5000
     assert record["params"]["code"]["module"] == "shipstudy.mdp.transitions"
     assert record["meta"]["n_unsampled_pairs"] == len(transitions.unsampled_pairs(counts))
     np.testing.assert_array_equal(counts, transitions.count_transitions(5000, 3, progress=False))
     np.testing.assert_allclose(P.sum(axis=2), 1.0)
     stamp = transitions.artifact_path(prof).stat().st_mtime_ns
-    again, _ = transitions.load_or_build(prof, verbose=False)
+    again, _ = transitions.load_or_build(prof, progress=False)
     assert transitions.artifact_path(prof).stat().st_mtime_ns == stamp  # loaded, not rebuilt
-    np.testing.assert_array_equal(again["counts"], counts)
-    np.testing.assert_array_equal(again["P"], P)
-    np.testing.assert_array_equal(transitions.load_P(prof, verbose=False), P)
+    np.testing.assert_array_equal(transitions.counts_of(again), counts)
+    np.testing.assert_array_equal(arrays["count_value"], counts[counts > 0])  # the nonzero counts, in order
 
 
 def test_load_or_build_at_an_interval_stores_its_own_artifact(tmp_path, monkeypatch):
     monkeypatch.setattr(config, "INTERIM", tmp_path)
     prof = replace(config.profile("quick"), name="test", n_transition_samples=5000, seed=3)
-    arrays, record = transitions.load_or_build(prof, "plain-5s", verbose=False)
+    arrays, record = transitions.load_or_build(prof, "plain-5s", progress=False)
     assert transitions.artifact_path(prof, "plain-5s").exists() and not transitions.artifact_path(prof).exists()
     assert record["params"]["design"]["step_seconds"] == 5 and record["params"]["design"]["name"] == "plain-5s"
-    np.testing.assert_array_equal(arrays["counts"], transitions.count_transitions(5000, 3, "plain-5s", progress=False))
-    np.testing.assert_array_equal(transitions.load_P(prof, sampling.at_interval("plain", 5), verbose=False),
-                                  arrays["P"])
+    stored = transitions.counts_of(arrays)
+    np.testing.assert_array_equal(stored, transitions.count_transitions(5000, 3, "plain-5s", progress=False))
     P, counts = transitions.estimate(5000, 3, "plain-5s", progress=False)
-    np.testing.assert_array_equal(counts, arrays["counts"])
-    np.testing.assert_array_equal(P, arrays["P"])
+    np.testing.assert_array_equal(counts, stored)
+    np.testing.assert_array_equal(transitions.load_P(prof, sampling.at_interval("plain", 5), progress=False), P)
 
 
 def test_bad_budget_is_refused():

@@ -237,4 +237,4 @@ def load_or_build(prof: config.Profile | None = None, settings: MLIRLSettings = 
         return ({"theta": out["theta"], "table": reward.action_table(),
                  **{f"history/{k}": v for k, v in out["history"].items()}}, {})
 
-    return artifacts.load_or_build(artifact_path(prof, settings), params, make, verbose=progress)
+    return artifacts.load_or_build(artifact_path(prof, settings), params, make, progress=progress)

@@ -106,7 +106,7 @@ def load_or_build(prof: config.Profile | None = None, workers: int | None = None
 
     digest = hashlib.sha256(json.dumps(sorted(params["candidates"]), default=str).encode()).hexdigest()[:8]
     return artifacts.load_or_build(config.processed_path(f"reward-selection-{digest}.npz", prof), params, make,
-                                   verbose=progress)
+                                   progress=progress)
 
 
 def _record(job) -> dict:

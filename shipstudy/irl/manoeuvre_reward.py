@@ -121,7 +121,7 @@ def load_or_build(prof: config.Profile | None = None, settings: TrajectorySettin
         return {**reward.to_arrays(), "table": reward.action_table()}, {"move": reward.move}
 
     return artifacts.load_or_build(config.processed_path(artifact_name(settings), prof), params, make,
-                                   verbose=progress)
+                                   progress=progress)
 
 
 def reward_of(arrays: dict[str, np.ndarray]) -> FeatureReward:

@@ -120,7 +120,7 @@ def design(settings: FitSettings) -> sampling.SamplingDesign:
 
 def operator(prof: config.Profile, delta: int = 1) -> transition_operator.TransitionOperator:
     """``P`` at decision interval ``delta`` [s], prepared for repeated products (built first if needed)."""
-    P = transitions.load_P(prof, sampling.at_interval("plain", delta), verbose=False)
+    P = transitions.load_P(prof, sampling.at_interval("plain", delta), progress=False)
     return transition_operator.as_operator(P)
 
 
@@ -179,7 +179,7 @@ def load_or_build(prof: config.Profile | None = None, settings: FitSettings = Fi
         stage's code, so a change anywhere upstream refits; ``meta`` holds the training curves.
     """
     prof = prof or config.profile()
-    _, p_record = transitions.load_or_build(prof, design(settings), verbose=False)
+    _, p_record = transitions.load_or_build(prof, design(settings), progress=False)
     _, d_record = demonstrations.load_or_build(prof, mirror=settings.mirror, threshold=settings.threshold,
                                                delta=settings.delta)
     params = {"stage": "reward", "format": FORMAT, "settings": asdict(settings), "epochs": prof.irl_epochs,

@@ -83,7 +83,7 @@ def load_or_build(prof: config.Profile | None = None, library: lib.Library | Non
                                     progress=progress)
         return build(dataset, demos, library, prof.navigation, runs, prof.manoeuvre_stride_s, progress)
 
-    return artifacts.load_or_build(artifact_path(prof, library, runs), params, make, verbose=progress)
+    return artifacts.load_or_build(artifact_path(prof, library, runs), params, make, progress=progress)
 
 
 def split(arrays: dict[str, np.ndarray], which: str) -> np.ndarray:

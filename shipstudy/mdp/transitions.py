@@ -367,12 +367,12 @@ def artifact_path(prof: config.Profile | None = None, design: str | SamplingDesi
     return config.interim_path(f"transitions-{as_design(design).name}.npz", prof)
 
 
-def _build(n_samples: int, seed: int, design: SamplingDesign, verbose: bool) -> tuple[dict, dict]:
+def _build(n_samples: int, seed: int, design: SamplingDesign, progress: bool) -> tuple[dict, dict]:
     """The stored arrays (the nonzero counts, sparse) and the build's meta."""
     import numba
 
     t0 = time.perf_counter()
-    counts, candidates = count_with_candidates(n_samples, seed, design, progress=verbose)
+    counts, candidates = count_with_candidates(n_samples, seed, design, progress=progress)
     seconds = time.perf_counter() - t0
     flat = counts.reshape(-1)
     index = np.flatnonzero(flat).astype(np.int32)
@@ -384,8 +384,7 @@ def _build(n_samples: int, seed: int, design: SamplingDesign, verbose: bool) -> 
 
 
 def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
-                  n_samples: int | None = None,
-                  verbose: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+                  n_samples: int | None = None, progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
     """The profile's transition matrix, estimated once and stored with its counts and parameters.
 
     Args:
@@ -394,26 +393,31 @@ def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesi
         design: sampling design (default the thesis's plain one, at 1 s); at another decision
             interval, ``sampling.at_interval(design, seconds)`` or its name (``"plain-5s"``).
         n_samples: overrides the profile's budget.
-        verbose: say when it builds, with a progress bar.
+        progress: say when it builds, with a progress bar.
 
     Returns:
-        ``(arrays, record)``: ``arrays["P"]`` float64 and ``arrays["counts"]`` int32, both
-        ``(n_states, n_actions, n_states)``; ``record`` has ``params`` (:func:`artifact_params`
-        and the code, :mod:`shipstudy.artifacts`) and ``meta`` (seconds, samples per second,
-        candidates, never-sampled pairs).
+        ``(arrays, record)``: the stored arrays, the nonzero counts ``arrays["count_index"]`` (int32
+        flat indices into ``(n_states, n_actions, n_states)``) and ``arrays["count_value"]``
+        (:func:`counts_of` makes the counts of them, :func:`load_P` the matrix); ``record`` has
+        ``params`` (:func:`artifact_params` and the code, :mod:`shipstudy.artifacts`) and ``meta``
+        (seconds, samples per second, candidates, never-sampled pairs).
     """
     prof = prof or config.profile()
     n = prof.n_transition_samples if n_samples is None else int(n_samples)
     d = as_design(design)
-    stored, record = artifacts.load_or_build(artifact_path(prof, d), artifact_params(n, prof.seed, d),
-                                             lambda: _build(n, prof.seed, d, verbose), verbose)
+    return artifacts.load_or_build(artifact_path(prof, d), artifact_params(n, prof.seed, d),
+                                   lambda: _build(n, prof.seed, d, progress), progress)
+
+
+def counts_of(arrays: dict[str, np.ndarray]) -> np.ndarray:
+    """The transition counts ``(n_states, n_actions, n_states)`` int32 of :func:`load_or_build`'s stored arrays."""
     counts = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
-    counts[stored["count_index"]] = stored["count_value"]
-    counts = counts.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES)
-    return {"P": transition_matrix(counts), "counts": counts}, record
+    counts[arrays["count_index"]] = arrays["count_value"]
+    return counts.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES)
 
 
 def load_P(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
-           n_samples: int | None = None, verbose: bool = True) -> np.ndarray:
-    """``P[s, a, s']`` ``(n_states, n_actions, n_states)`` of :func:`load_or_build`, alone."""
-    return load_or_build(prof, design, n_samples, verbose)[0]["P"]
+           n_samples: int | None = None, progress: bool = True) -> np.ndarray:
+    """``P[s, a, s']`` ``(n_states, n_actions, n_states)`` of :func:`load_or_build`'s counts
+    (:func:`transition_matrix`)."""
+    return transition_matrix(counts_of(load_or_build(prof, design, n_samples, progress)[0]))
