@@ -34,7 +34,7 @@ from torch.nn import functional as F
 
 import shipstudy
 from shipstudy import config
-from shipstudy.agents import corridor, dqn, ensemble, task, vecenv
+from shipstudy.agents import corridor, dqn, ensemble, task, training_situations, vecenv
 from shipstudy.agents.plots import learning_curve
 from shipstudy.school import groundtruth
 
@@ -57,8 +57,8 @@ def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> 
     """Simulator steps per second of one short DQN training run with ``n_envs`` environments."""
     ship = task.ShipTask(n_envs=n_envs)
     table = groundtruth.reward_vector()
-    env = task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels,
-                        compiled=compiled)
+    sampler = training_situations.encounter_sampler(None, ship.max_vessels)
+    env = task.ship_env(table, sampler, ship, n_slots=ship.max_vessels, compiled=compiled)
     prof = config.Profile(name="bench", dqn_steps=steps)
     cfg = task.dqn_config(prof, ship, seed=seed, learning_starts=0)
     start = time.perf_counter()
@@ -71,8 +71,8 @@ def replicate_runs(steps: int, together: bool, **overrides) -> tuple[float, list
     ensemble (``together``) or one after the other, and their results (``overrides``: of the DQN settings)."""
     ship = task.ShipTask()
     table = groundtruth.reward_vector()
-    envs = [task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
-            for _ in REPLICATE_SEEDS]
+    sampler = training_situations.encounter_sampler(None, ship.max_vessels)
+    envs = [task.ship_env(table, sampler, ship, n_slots=ship.max_vessels) for _ in REPLICATE_SEEDS]
     prof = config.Profile(name="bench", dqn_steps=steps)
     configs = [task.dqn_config(prof, ship, seed=s, learning_starts=0, **overrides) for s in REPLICATE_SEEDS]
     start = time.perf_counter()
@@ -155,7 +155,7 @@ def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dic
 def batched_rate(compiled: bool, steps: int, n_envs: int = 32) -> float:
     """Raw simulator steps per second of the batched environment (random actions, no learning)."""
     rng = np.random.default_rng(0)
-    venv = vecenv.ShipVecEnv(n_envs, vecenv.encounter_sampler(None, 3), n_slots=3, compiled=compiled)
+    venv = vecenv.ShipVecEnv(n_envs, training_situations.encounter_sampler(None, 3), n_slots=3, compiled=compiled)
     venv.reset(seed=0)
     n = steps // n_envs
     start = time.perf_counter()

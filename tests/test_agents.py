@@ -10,7 +10,7 @@ import torch
 
 import shipstudy
 from shipstudy import artifacts, config, states
-from shipstudy.agents import agent_rewards, bc, dqn, penttinen, policies, registry, task, vecenv
+from shipstudy.agents import agent_rewards, bc, dqn, penttinen, policies, registry, task, training_situations, vecenv
 from shipstudy.errors import InputError
 from shipstudy.school import groundtruth
 from shipstudy.sim import episode, scenario, world as W
@@ -31,7 +31,7 @@ def gym_env(reward=None):
 @pytest.mark.parametrize("k", range(4))
 def test_batched_env_equals_gym_env_on_a_seeded_rollout(k):
     table = np.random.default_rng(k).normal(size=states.N_STATES)
-    sc = vecenv.encounter(np.random.default_rng(10 + k), n_vessels=k)
+    sc = training_situations.encounter(np.random.default_rng(10 + k), n_vessels=k)
     sc.max_steps = 700  # random actions rarely arrive: the step limit ends the episode
     if k == 3:  # a channel: leaving it ends the episode with the penalty
         sc.channel, sc.agent.position = np.array(LANE, float), np.array([0.0, 0.0])
@@ -60,7 +60,8 @@ def test_batched_env_equals_gym_env_on_a_seeded_rollout(k):
 
 
 def test_batched_env_auto_resets_and_reports_episodes():
-    venv = vecenv.ShipVecEnv(3, vecenv.encounter_sampler(1), vecenv.BatchStateReward(np.zeros(states.N_STATES)))
+    venv = vecenv.ShipVecEnv(3, training_situations.encounter_sampler(1),
+                             vecenv.BatchStateReward(np.zeros(states.N_STATES)))
     venv.reset(seed=5)
     first = [s.agent.destination.copy() for s in venv.scenarios]
     ended = np.zeros(3, bool)
@@ -76,7 +77,7 @@ def test_batched_env_auto_resets_and_reports_episodes():
 
 def test_same_seed_same_scenarios():
     def starts(seed):
-        v = vecenv.ShipVecEnv(4, vecenv.encounter_sampler(), n_slots=3)
+        v = vecenv.ShipVecEnv(4, training_situations.encounter_sampler(), n_slots=3)
         v.reset(seed=seed)
         return np.concatenate([v.world.destination.ravel(), v.world.others_pos.ravel()])
 
@@ -89,7 +90,7 @@ def test_decision_interval_equals_stepping_by_hand():
     k, gamma, B = 5, 0.99, 4
 
     def sampler(rng):  # short episodes, so that some end inside a decision interval
-        sc = vecenv.encounter(rng, 2)
+        sc = training_situations.encounter(rng, 2)
         sc.max_steps = int(rng.integers(100, 300))
         return sc
 
@@ -125,11 +126,11 @@ def test_encounters_converge_on_the_own_route():
     rng = np.random.default_rng(0)
     miss = []
     for _ in range(300):
-        sc = vecenv.encounter(rng, n_vessels=1)
+        sc = training_situations.encounter(rng, n_vessels=1)
         d = np.hypot(*sc.agent.destination)
-        assert vecenv.DESTINATION_RANGE[0] <= d <= vecenv.DESTINATION_RANGE[1]
+        assert training_situations.DESTINATION_RANGE[0] <= d <= training_situations.DESTINATION_RANGE[1]
         v = sc.vessels[0]
-        assert np.hypot(*v.position) >= vecenv.MIN_START_DISTANCE
+        assert np.hypot(*v.position) >= training_situations.MIN_START_DISTANCE
         # distance from the own ship's direct route (a segment) to the other ship's track (a line):
         # 0 if the segment's ends lie on both sides of the line, else the nearer end's distance
         u = shipstudy.geo.heading_vector(v.heading, 1.0)
@@ -138,7 +139,7 @@ def test_encounters_converge_on_the_own_route():
         miss.append(0.0 if side[0] * side[1] <= 0 else np.abs(side).min())
     miss = np.array(miss)
     assert (miss == 0).mean() > 0.6  # most tracks cross the route itself
-    assert np.median(miss) < vecenv.MEETING_SPREAD
+    assert np.median(miss) < training_situations.MEETING_SPREAD
 
 
 # ---------------------------------------------------------------------------------------------
@@ -151,7 +152,7 @@ def test_q_agent_in_the_gym_env_repeats_the_batched_decisions():
     table = groundtruth.reward_vector()
     ship = task.ShipTask(decision_interval=5)
     torch_seed_net = dqn.QNetwork(4, 3, (16,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
-    sc = vecenv.encounter(np.random.default_rng(4), n_vessels=1)
+    sc = training_situations.encounter(np.random.default_rng(4), n_vessels=1)
     batched = task.ship_env(table, lambda rng: sc, ship, n_envs=1, n_slots=1)
     out = dqn.evaluate(torch_seed_net.greedy, batched, seed=0)
     env = gym_env()
@@ -230,7 +231,7 @@ def test_penttinen_reward_terms_by_hand():
 
 @pytest.mark.parametrize("rules", [penttinen.THESIS, penttinen.CPA], ids=["thesis", "cpa"])
 def test_penttinen_env_learns_only_in_control(rules):
-    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(8, vecenv.encounter_sampler(1), n_slots=1), rules)
+    env = penttinen.PenttinenVecEnv(vecenv.ShipVecEnv(8, training_situations.encounter_sampler(1), n_slots=1), rules)
     obs = env.reset(seed=0)
     assert obs.shape == (8, rules.observation_size) == (8, len(rules.state))
     seen_control = seen_auto = 0
@@ -301,7 +302,7 @@ def test_cpa_rules_take_over_at_once_on_the_same_ship_and_see_its_course():
 def test_penttinen_agent_in_the_gym_env_sails_as_the_batched_env(rules):
     torch.manual_seed(0)
     net = dqn.QNetwork(rules.observation_size, len(penttinen.RUDDER_ACTIONS), (16,), rules.obs_low, rules.obs_high)
-    sc = vecenv.encounter(np.random.default_rng(4), n_vessels=1)
+    sc = training_situations.encounter(np.random.default_rng(4), n_vessels=1)
     out = dqn.evaluate(net.greedy, task.penttinen_env_maker(rules)(1, lambda rng: sc, 1), seed=0)
     env = gym_env()
     ep = episode.run_episode(policies.PenttinenAgent(net, rules), sc, env=env)
@@ -449,7 +450,7 @@ def test_channel_situations_come_from_the_runs(tmp_path):
 
     runs = logs.load_dataset(write_dataset(tmp_path / "school", n_samples=700)).runs
     lane = np.array([[-3000, -3000], [3000, -3000], [3000, 9000], [-3000, 9000]], float)
-    situations = vecenv.ChannelSituations(runs, lane)
+    situations = training_situations.ChannelSituations(runs, lane)
     rng = np.random.default_rng(0)
     for _ in range(20):
         sc = situations(rng)
@@ -457,7 +458,8 @@ def test_channel_situations_come_from_the_runs(tmp_path):
         t0 = int(np.flatnonzero((run.own_pos == sc.agent.position).all(axis=1))[0])
         t1 = int(np.flatnonzero((run.own_pos == sc.agent.destination).all(axis=1))[0])
         along = np.sum(np.hypot(*np.diff(run.own_pos[t0:t1 + 1], axis=0).T))
-        assert vecenv.DESTINATION_RANGE[0] <= along <= vecenv.DESTINATION_RANGE[1] + 20 or t1 == len(run.own_pos) - 1
+        low, high = training_situations.DESTINATION_RANGE
+        assert low <= along <= high + 20 or t1 == len(run.own_pos) - 1
         assert sc.agent.heading == pytest.approx(run.own["heading_deg"].iloc[t0])
         np.testing.assert_array_equal([v.position for v in sc.vessels], run.others_pos[t0])
         assert sc.channel is lane
@@ -474,7 +476,7 @@ def _uniform_bc_agent(seed):
 
 
 def test_bc_plays_an_episode_by_the_environment_seed_alone():
-    sc = vecenv.encounter(np.random.default_rng(3), n_vessels=1)
+    sc = training_situations.encounter(np.random.default_rng(3), n_vessels=1)
     sc.max_steps = 150
 
     def track(agent, seed):
@@ -498,7 +500,7 @@ def test_bc_plays_an_episode_by_the_environment_seed_alone():
 
 
 def test_an_agents_episode_stream_is_fixed_by_the_seed_and_leaves_the_environments_alone():
-    sc = vecenv.encounter(np.random.default_rng(3), n_vessels=1)
+    sc = training_situations.encounter(np.random.default_rng(3), n_vessels=1)
 
     def draws(agent, seed, played=0):
         env = gym.make(shipstudy.ENV_ID)

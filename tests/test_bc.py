@@ -8,7 +8,7 @@ from conftest import write_dataset
 
 import shipstudy
 from shipstudy import config, states
-from shipstudy.agents import bc, dqn, policies, task, vecenv
+from shipstudy.agents import bc, dqn, policies, task, training_situations, vecenv
 from shipstudy.demos import demonstrations
 from shipstudy.errors import InputError
 from shipstudy.sim import episode
@@ -78,7 +78,7 @@ def test_drawn_decisions_follow_the_cloned_probabilities_and_keep_between():
 
 
 def test_the_agent_holds_the_rudder_window_between_decisions_at_sea():
-    sc = vecenv.encounter(np.random.default_rng(3), n_vessels=1)
+    sc = training_situations.encounter(np.random.default_rng(3), n_vessels=1)
     sc.max_steps = 120
     env = gym.make(shipstudy.ENV_ID)
     obs, _ = env.reset(seed=4, options={"scenario": sc})

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from shipstudy import config, school, states
-from shipstudy.agents import planner, vecenv
+from shipstudy.agents import planner, training_situations
 from shipstudy.demos import grading, logs
 from shipstudy.irl import epic, trajectory
 from shipstudy.irl.feature_reward import FeatureReward
@@ -135,7 +135,7 @@ TEST_THETA[-1] = -0.4
 
 def _sail(reward: FeatureReward, rng: np.random.Generator, n_vessels: int) -> dict[str, np.ndarray]:
     """One random encounter sailed by the Boltzmann planner on ``reward``; its log as arrays."""
-    sc = vecenv.encounter(rng, n_vessels)
+    sc = training_situations.encounter(rng, n_vessels)
     world = W.make_world(sc.agent.position, sc.agent.heading, sc.agent.speed, sc.agent.destination,
                          others_pos=np.array([v.position for v in sc.vessels]),
                          others_heading=[v.heading for v in sc.vessels], others_speed=[v.speed for v in sc.vessels])

@@ -13,7 +13,7 @@ import pytest
 
 import shipstudy
 from shipstudy import features
-from shipstudy.agents import vecenv
+from shipstudy.agents import training_situations, vecenv
 from shipstudy.evaluation import families
 from shipstudy.geo import points_in_polygon
 from shipstudy.sim import maps, scenario, world as W, world_compiled
@@ -151,7 +151,8 @@ def test_grounding_rollouts_are_the_reference():
 
 def test_batched_env_rollouts_are_the_reference():
     rotterdam = scenario.load(families.load("rotterdam").variant(0, 0))
-    sampler = vecenv.mixture_sampler([(1.0, vecenv.encounter_sampler(None, 3)), (1.0, lambda rng: rotterdam)])
+    sampler = training_situations.mixture_sampler([(1.0, training_situations.encounter_sampler(None, 3)),
+                                                   (1.0, lambda rng: rotterdam)])
     reward = vecenv.BatchStateReward(np.random.default_rng(9).normal(size=1715))
     slots = max(3, len(rotterdam.vessels))
     envs = [vecenv.ShipVecEnv(16, sampler, reward, n_slots=slots, compiled=c) for c in (True, False)]

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import config
-from shipstudy.agents import dqn, registry, vecenv
+from shipstudy.agents import dqn, registry, training_situations
 from shipstudy.agents.task import EVAL_SEED
 from shipstudy.sim.env import ShipNavigationEnv
 from shipstudy.sim.episode import Episode, outcome, run_episode
@@ -194,7 +194,7 @@ def encounter_table(names, prof: config.Profile | None = None, episodes: int | N
     for name in names:
         agent = registry.load(name, prof)
         for n in (0, 1):
-            played = [play(agent, vecenv.encounter(np.random.default_rng([seed, n, i]), n))[1]
+            played = [play(agent, training_situations.encounter(np.random.default_rng([seed, n, i]), n))[1]
                       for i in range(episodes)]
             rows.append({"agent": name, "ships": n, "episodes": episodes,
                          "success": np.mean([e.reached and not e.collided for e in played]),

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import config, states
-from shipstudy.agents import agent_rewards, dqn, registry, task, vecenv
+from shipstudy.agents import agent_rewards, dqn, registry, task, training_situations
 
 CANDIDATES = {
     "default": {},
@@ -69,7 +69,7 @@ def _warm_up() -> None:
     """A few steps of a ship DQN's training, once per process, so that the first timed run does not
     pay for loading the compiled world and torch's first calls."""
     ship = task.ShipTask(n_envs=4)
-    env = task.ship_env(np.arange(states.N_STATES, dtype=float), vecenv.encounter_sampler(1), ship)
+    env = task.ship_env(np.arange(states.N_STATES, dtype=float), training_situations.encounter_sampler(1), ship)
     dqn.train(env, task.dqn_config(config.Profile(name="warm-up", dqn_steps=400), ship, learning_starts=0,
                                    batch_size=8), progress=False, validate=lambda net: 0.0)
 

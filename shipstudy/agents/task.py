@@ -1,8 +1,8 @@
 """The ship DQNs' task: training situations, reward, decisions, validation and held-out scores (thesis §4.2.2-§4.2.3).
 
-Episodes are random open-water encounters (:func:`shipstudy.agents.vecenv.encounter`: destination
+Episodes are random open-water encounters (:func:`shipstudy.agents.training_situations.encounter`: destination
 2-5 km away, 0-3 converging ships) and channel situations from the school's training runs
-(:class:`shipstudy.agents.vecenv.ChannelSituations`, in the Eurogeul). The reward is the learned
+(:class:`shipstudy.agents.training_situations.ChannelSituations`, in the Eurogeul). The reward is the learned
 reward of the discrete state the continuous observation falls in, plus the out-of-channel penalty
 (§4.2.2), nothing else. MaxEnt IRL learns a reward only up to an additive constant and a positive
 scale; the DQN sees it scaled to ``[-1, 0]`` over the 1715 states (:func:`dqn_reward`). Collision
@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 from shipstudy import config, states
-from shipstudy.agents import dqn, ensemble, penttinen, vecenv
+from shipstudy.agents import dqn, ensemble, penttinen, training_situations, vecenv
 from shipstudy.irl import forms
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.threads import torch_threads
@@ -180,7 +180,8 @@ def channel_source(prof: config.Profile) -> dict | None:
     return {"dataset": record["params"]["dataset"], "runs": runs, "map": "eurogeul"} if runs else None
 
 
-def channel_situations(prof: config.Profile, source: dict, progress: bool = True) -> vecenv.ChannelSituations:
+def channel_situations(prof: config.Profile, source: dict,
+                       progress: bool = True) -> training_situations.ChannelSituations:
     """The channel situations of :func:`channel_source`'s runs (reads the school's logs)."""
     from shipstudy import school
     from shipstudy.demos import logs
@@ -189,15 +190,16 @@ def channel_situations(prof: config.Profile, source: dict, progress: bool = True
     dataset = logs.load_dataset(school.ensure_dataset(prof, progress=progress),
                                 trajectory_length=prof.trajectory_length, progress=progress)
     runs = [r for r in dataset.runs if r.run_id in set(source["runs"])]
-    return vecenv.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source,
+    return training_situations.ChannelSituations(runs, maps.channel_polygon(source["map"]), description=source,
                                     centreline=maps.centreline(source["map"]))
 
 
 def situations_parameters(prof: config.Profile, task: ShipTask) -> dict:
     """What the training episodes are drawn from, for an artifact's parameters."""
     source = channel_source(prof) if task.channel_share > 0 else None
-    channel = None if source is None else vecenv.ChannelSituations([], None, description=source).parameters()
-    return {"encounters": vecenv.encounter_parameters(), "max_vessels": task.max_vessels,
+    channel = (None if source is None
+               else training_situations.ChannelSituations([], None, description=source).parameters())
+    return {"encounters": training_situations.encounter_parameters(), "max_vessels": task.max_vessels,
             "channel_share": task.channel_share if source else 0.0, "channel": channel}
 
 
@@ -207,12 +209,12 @@ def training_sampler(prof: config.Profile, task: ShipTask, situations: dict, pro
     Returns:
         ``(sampler, n_slots)``: the scenario sampler and the most other ships it gives.
     """
-    encounters = vecenv.encounter_sampler(None, task.max_vessels)
+    encounters = training_situations.encounter_sampler(None, task.max_vessels)
     if situations["channel"] is None:
         return encounters, task.max_vessels
     channel = channel_situations(prof, situations["channel"], progress)
     share = situations["channel_share"]
-    return (vecenv.mixture_sampler([(1.0 - share, encounters), (share, channel)]),
+    return (training_situations.mixture_sampler([(1.0 - share, encounters), (share, channel)]),
             max(task.max_vessels, channel.max_vessels))
 
 
@@ -298,7 +300,8 @@ def evaluate_encounters(agent_policy, make_env, n_vessels: int, episodes: int = 
         ``{"success", "collision", "truncated", "mean_length_s"}``.
     """
     slots = max(n_vessels, 1)
-    out = dqn.evaluate(agent_policy, make_env(episodes, vecenv.encounter_sampler(n_vessels, slots), slots), seed)
+    sampler = training_situations.encounter_sampler(n_vessels, slots)
+    out = dqn.evaluate(agent_policy, make_env(episodes, sampler, slots), seed)
     return {"success": float(out["success"].mean()), "collision": float(out["collided"].mean()),
             "truncated": float(out["truncated"].mean()), "mean_length_s": float(out["length"].mean())}
 
