@@ -37,6 +37,7 @@ from shipstudy import config
 from shipstudy.agents import corridor, dqn, ensemble, task, training_situations, vecenv
 from shipstudy.agents.plots import learning_curve
 from shipstudy.school import groundtruth
+from shipstudy.sim import world
 
 REPEATS = 3
 BATCHED_STEPS = 40_000
@@ -131,7 +132,7 @@ def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dic
     stacked = (torch.rand(M, m, 4, generator=g), torch.randint(0, 3, (M, m), generator=g),
                torch.rand(M, m, generator=g), torch.rand(M, m, 4, generator=g), torch.zeros(M, m),
                torch.full((M, m), cfg.gamma))
-    nets = [dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH) for _ in range(M)]
+    nets = [dqn.QNetwork(4, 3, cfg.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH) for _ in range(M)]
     q = ensemble.Ensemble(nets)
     adam = ensemble.StackedAdam(q.flat, cfg.learning_rate)
     singles = [(net, copy.deepcopy(net), torch.optim.Adam(net.parameters(), lr=cfg.learning_rate, foreach=True))
@@ -181,7 +182,7 @@ def update_seconds(ship: task.ShipTask, n: int = 300) -> float:
     """Seconds of one gradient step of the ship DQN (its batch size and network, one torch thread)."""
     cfg = task.dqn_config(config.profile("full"), ship)
     torch.set_num_threads(cfg.torch_threads)
-    q = dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    q = dqn.QNetwork(4, 3, cfg.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     target = copy.deepcopy(q)
     opt = torch.optim.Adam(q.parameters(), lr=cfg.learning_rate, foreach=True)
     g = torch.Generator().manual_seed(0)

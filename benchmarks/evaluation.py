@@ -22,8 +22,9 @@ import numpy as np
 import torch
 
 from shipstudy import states
-from shipstudy.agents import dqn, penttinen, policies, vecenv
+from shipstudy.agents import dqn, penttinen, policies
 from shipstudy.evaluation import metrics, report, runner
+from shipstudy.sim import world
 
 REPEATS = 3
 EPISODES = 20
@@ -38,9 +39,10 @@ def agents() -> list:
     windows = states.decode_many(np.arange(states.N_STATES))
     steer = np.where(windows[:, 1] > windows[:, 0] + 5, states.STARBOARD,
                      np.where(windows[:, 1] < windows[:, 0] - 5, states.PORT, states.KEEP))
-    out = [policies.QAgent(dqn.QNetwork(4, 3, (128, 128), vecenv.OBS_LOW, vecenv.OBS_HIGH), 5, "q-network"),
+    box = (world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
+    out = [policies.QAgent(dqn.QNetwork(4, 3, (128, 128), *box), 5, "q-network"),
            policies.TabularAgent(steer, "tabular", 5),
-           policies.BCAgent(dqn.QNetwork(4, 3, (64, 64), vecenv.OBS_LOW, vecenv.OBS_HIGH), decision_interval=5)]
+           policies.BCAgent(dqn.QNetwork(4, 3, (64, 64), *box), decision_interval=5)]
     for rules in (penttinen.THESIS, penttinen.CPA):
         net = dqn.QNetwork(rules.observation_size, len(penttinen.RUDDER_ACTIONS), (128, 128))
         out.append(policies.PenttinenAgent(net, rules, f"penttinen ({rules.trigger})"))

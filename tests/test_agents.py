@@ -151,7 +151,7 @@ def test_q_agent_in_the_gym_env_repeats_the_batched_decisions():
     """The same network plays one scenario in both: the gym-side agent keeps between decisions."""
     table = groundtruth.reward_vector()
     ship = task.ShipTask(decision_interval=5)
-    torch_seed_net = dqn.QNetwork(4, 3, (16,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    torch_seed_net = dqn.QNetwork(4, 3, (16,), W.OBSERVATION_LOW, W.OBSERVATION_HIGH)
     sc = training_situations.encounter(np.random.default_rng(4), n_vessels=1)
     batched = task.ship_env(table, lambda rng: sc, ship, n_envs=1, n_slots=1)
     out = dqn.evaluate(torch_seed_net.greedy, batched, seed=0)
@@ -420,11 +420,11 @@ def test_cli_rejects_bad_input(capsys):
 
 def test_bc_learns_a_rule_and_round_trips():
     rng = np.random.default_rng(0)
-    phi = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (6000, 4)).astype(np.float32)
+    phi = rng.uniform(W.OBSERVATION_LOW, W.OBSERVATION_HIGH, (6000, 4)).astype(np.float32)
     actions = np.where(phi[:, 1] < -20, 0, np.where(phi[:, 1] > 20, 2, 1))  # steer towards the destination
     net, losses = bc.train_bc(phi, actions, bc.BCConfig(epochs=20, batch_size=256), seed=0)
     assert losses[-1] < 0.5 * losses[0]
-    test = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (2000, 4)).astype(np.float32)
+    test = rng.uniform(W.OBSERVATION_LOW, W.OBSERVATION_HIGH, (2000, 4)).astype(np.float32)
     truth = np.where(test[:, 1] < -20, 0, np.where(test[:, 1] > 20, 2, 1))
     assert (net.greedy(test) == truth).mean() > 0.95
     again = policies.BCAgent(dqn.q_network_from_arrays(dqn.network_arrays(net)), greedy=True, decision_interval=1)

@@ -8,15 +8,15 @@ from conftest import write_dataset
 
 import shipstudy
 from shipstudy import config, states
-from shipstudy.agents import bc, dqn, policies, task, training_situations, vecenv
+from shipstudy.agents import bc, dqn, policies, task, training_situations
 from shipstudy.demos import demonstrations
 from shipstudy.errors import InputError
-from shipstudy.sim import episode
+from shipstudy.sim import episode, world
 
 
 def constant_net(p) -> dqn.QNetwork:
     """A classifier whose probabilities are ``p`` ``(3,)`` everywhere (zero weights, log-p biases)."""
-    net = dqn.QNetwork(4, 3, (4,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    net = dqn.QNetwork(4, 3, (4,), world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     with torch.no_grad():
         for w in net.parameters():
             w.zero_()
@@ -55,8 +55,8 @@ def test_the_classifier_scales_by_the_experts_box_and_clips_into_it():
 
 def test_greedy_agent_decides_every_interval_as_the_q_agent_does():
     rng = np.random.default_rng(1)
-    net = dqn.QNetwork(4, 3, (8,), vecenv.OBS_LOW, vecenv.OBS_HIGH)  # random weights: varied decisions
-    obs = rng.uniform(vecenv.OBS_LOW, vecenv.OBS_HIGH, (37, 4)).astype(np.float32)
+    net = dqn.QNetwork(4, 3, (8,), world.OBSERVATION_LOW, world.OBSERVATION_HIGH)  # random weights: varied decisions
+    obs = rng.uniform(world.OBSERVATION_LOW, world.OBSERVATION_HIGH, (37, 4)).astype(np.float32)
     clone = policies.BCAgent(net, greedy=True, decision_interval=5)
     reference = policies.QAgent(net, decision_interval=5)
     acts = [clone.act(x) for x in obs]

@@ -142,3 +142,22 @@ def test_scenario_errors_name_file_and_key(tmp_path, text, message):
     with pytest.raises(scenario.ScenarioError, match=message) as err:
         scenario.load(path)
     assert str(path) in str(err.value)
+
+
+def test_the_observation_box_is_the_features_range_in_every_environment():
+    """One home (shipstudy.sim.world): the rudder limit, relative angles, D_CPA up to its cap, the trace's angles."""
+    from shipstudy import features
+    from shipstudy.agents import vecenv
+    from shipstudy.sim import dynamics, world
+    from shipstudy.sim.env import ShipNavigationEnv
+
+    env = ShipNavigationEnv()
+    low = [-dynamics.RUDDER_LIMIT, -180.0, 0.0, features.TRACE_ANGLES.min()]
+    high = [dynamics.RUDDER_LIMIT, 180.0, features.DCPA_CAP, features.TRACE_ANGLES.max()]
+    assert env.observation_space.low.tolist() == low and env.observation_space.high.tolist() == high
+    boxes = ((vecenv.ShipVecEnv.obs_low, vecenv.ShipVecEnv.obs_high), (world.OBSERVATION_LOW, world.OBSERVATION_HIGH))
+    for box in boxes:
+        np.testing.assert_array_equal(box[0], env.observation_space.low)
+        np.testing.assert_array_equal(box[1], env.observation_space.high)
+    far = world.clip_observation(np.array([[40.0, -200.0, 5000.0, 25.0]]))
+    assert far.dtype == np.float32 and far.tolist() == [[35.0, -180.0, 4200.0, 20.0]]

@@ -15,7 +15,7 @@ import yaml
 from shipstudy import __main__ as cli, config, features, geo
 from shipstudy.errors import InputError
 from shipstudy.evaluation import colregs, families, metrics, plots, report, runner, stats
-from shipstudy.sim import episode, scenario as sim_scenario
+from shipstudy.sim import episode, scenario as sim_scenario, world
 from shipstudy.sim.scenario import ScenarioError
 
 QUICK = config.profile("quick")
@@ -591,14 +591,14 @@ def untrained_agents() -> list:
     import torch
 
     from shipstudy import states
-    from shipstudy.agents import dqn, penttinen, policies, vecenv
+    from shipstudy.agents import dqn, penttinen, policies
 
     torch.manual_seed(0)
-    q = dqn.QNetwork(4, 3, (32, 32), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    q = dqn.QNetwork(4, 3, (32, 32), world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     windows = states.decode_many(np.arange(states.N_STATES))
     steer = np.where(windows[:, 1] > windows[:, 0] + 5, states.STARBOARD,
                      np.where(windows[:, 1] < windows[:, 0] - 5, states.PORT, states.KEEP))
-    bc = dqn.QNetwork(4, 3, (8,), vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    bc = dqn.QNetwork(4, 3, (8,), world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     out = [policies.QAgent(q, 5, "q"), policies.TabularAgent(steer, "steer", 3),
            policies.BCAgent(bc, decision_interval=2)]
     for rules in (penttinen.THESIS, penttinen.CPA):

@@ -41,6 +41,7 @@ from shipstudy.demos import demonstrations, logs
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import basis, decisions as dec
 from shipstudy.manoeuvres.situations import ExpertSituations
+from shipstudy.sim import world
 from shipstudy.threads import torch_threads
 
 FORMAT = 1
@@ -178,8 +179,8 @@ def _fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progres
     rng = np.random.default_rng(np.random.SeedSequence([s.seed, 41]))
     torch.manual_seed(s.seed)
     situations = ExpertSituations(runs, navigation, s.horizon_s, s.delta)
-    q_net = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
-    target = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    q_net = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
+    target = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     target.load_state_dict(q_net.state_dict())
     optimizer = torch.optim.Adam(q_net.parameters(), lr=5e-4)
     replay = _Replay(200_000)

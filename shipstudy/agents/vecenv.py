@@ -40,11 +40,6 @@ from shipstudy.geo import points_in_polygon
 from shipstudy.sim import dynamics, routes, world as W, world_compiled
 from shipstudy.sim.scenario import Scenario
 
-OBS_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32)
-"""Lower bounds of the four features (rudder [deg], destination angle [deg], D_CPA [m], max-D_CPA angle [deg]);
-the gym environment's observation ``Box``."""
-OBS_HIGH = np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32)
-"""Upper bounds of the four features, as :data:`OBS_LOW`."""
 ABSORBING_EVENTS = ("collided", "left_channel")
 """Events after which a learner sees no more reward (absorbing ends)."""
 
@@ -115,8 +110,8 @@ class ShipVecEnv:
 
     n_actions = states.N_ACTIONS
     observation_size = 4
-    obs_low = OBS_LOW
-    obs_high = OBS_HIGH
+    obs_low = W.OBSERVATION_LOW
+    obs_high = W.OBSERVATION_HIGH
 
     def __init__(self, n_envs: int, sampler: Sampler, reward=None, n_slots: int = 3,
                  absorbing: tuple[str, ...] = ABSORBING_EVENTS,
@@ -231,7 +226,7 @@ class ShipVecEnv:
             self.world = world_compiled.step(self.world, rudder)
             features, events, _ = world_compiled.observe_events(self.world, self.channel_rows,
                                                                 self.navigation.channel_edges)
-            obs = np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
+            obs = W.clip_observation(features)
         else:
             self.world = W.step(self.world, rudder)
             obs, events = self.observe(), self.events()
@@ -262,9 +257,9 @@ class ShipVecEnv:
         w = self.world.take(index)
         if self.compiled:
             features = world_compiled.observe_events(w, self.channel_rows, self.navigation.channel_edges, index)[0]
-            return np.clip(features, OBS_LOW, OBS_HIGH).astype(np.float32)
+            return W.clip_observation(features)
         if not self.navigation.channel_edges:
-            return np.clip(W.observe(w), OBS_LOW, OBS_HIGH).astype(np.float32)
+            return W.clip_observation(W.observe(w))
         obs = np.empty((len(index), self.observation_size))
         groups = _group_by_channel([self.channels[i] for i in index])
         in_channel = np.concatenate(list(groups.values())) if groups else np.zeros(0, int)
@@ -273,7 +268,7 @@ class ShipVecEnv:
             obs[open_water] = W.observe(w.take(open_water))
         for members in groups.values():  # the channel's edge in the trace, channel by channel
             obs[members] = W.observe(w.take(members), self.channels[index[members[0]]])
-        return np.clip(obs, OBS_LOW, OBS_HIGH).astype(np.float32)
+        return W.clip_observation(obs)
 
     def events(self) -> dict[str, np.ndarray]:
         """Arrival, collision and channel exit of every environment, ``(B,)`` bool each."""

@@ -29,9 +29,11 @@ import numpy as np
 import torch
 from torch import nn
 
-FEATURE_SCALE = np.array([35.0, 180.0, 4200.0, 20.0])
+from shipstudy.sim.world import OBSERVATION_HIGH
+
+FEATURE_SCALE = OBSERVATION_HIGH.astype(float)
 """Each feature's range, that the deep reward's inputs are divided by (rudder, destination
-angle, D_CPA, max-D_CPA angle)."""
+angle, D_CPA, max-D_CPA angle): the observation box's upper bounds."""
 MIRROR = np.array([-1.0, -1.0, 1.0, -1.0])
 """The features of the mirrored situation: the three angles negated."""
 

@@ -77,11 +77,7 @@ class ShipNavigationEnv(gym.Env):
     def __init__(self, scenario=None, reward: Callable[[np.ndarray, dict], dict] | None = None,
                  render_mode: str | None = None, n_vessels: int | None = None,
                  navigation: str | routes.Navigation = routes.DEFAULT, compiled: bool = True):
-        self.observation_space = spaces.Box(
-            low=np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, -20.0], np.float32),
-            high=np.array([dynamics.RUDDER_LIMIT, 180.0, 4200.0, 20.0], np.float32),
-            dtype=np.float32,
-        )
+        self.observation_space = spaces.Box(low=W.OBSERVATION_LOW, high=W.OBSERVATION_HIGH, dtype=np.float32)
         self.action_space = spaces.Discrete(states.N_ACTIONS)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}")
@@ -187,7 +183,7 @@ class ShipNavigationEnv(gym.Env):
         return self._clip(W.observe(self.world, edges)[0])
 
     def _clip(self, features: np.ndarray) -> np.ndarray:
-        return np.clip(features, self.observation_space.low, self.observation_space.high).astype(np.float32)
+        return W.clip_observation(features)
 
     def draw(self, ax=None, scale: float = 3.0):
         """Draw the episode so far on ``ax`` (a new figure when None); returns the figure."""

@@ -18,6 +18,19 @@ from shipstudy import features
 from shipstudy.geo import bearing, heading_vector, wrap_heading
 from shipstudy.sim import dynamics, routes
 
+OBSERVATION_LOW = np.array([-dynamics.RUDDER_LIMIT, -180.0, 0.0, float(features.TRACE_ANGLES.min())], np.float32)
+"""Lower bounds of the four features :func:`observe` gives, the environments' observation ``Box``: rudder
+[deg, the rudder limit], destination angle [deg, a relative angle in (-180, 180]], D_CPA [m], max-D_CPA
+angle [deg, the trace's first angle]."""
+OBSERVATION_HIGH = np.array([dynamics.RUDDER_LIMIT, 180.0, features.DCPA_CAP, float(features.TRACE_ANGLES.max())],
+                            np.float32)
+"""Upper bounds of the four features, as :data:`OBSERVATION_LOW` (the D_CPA's: its cap)."""
+
+
+def clip_observation(features_: np.ndarray) -> np.ndarray:
+    """Features ``(..., 4)`` clipped into the observation box, as float32: what an environment observes."""
+    return np.clip(features_, OBSERVATION_LOW, OBSERVATION_HIGH).astype(np.float32)
+
 
 @dataclass
 class World:
