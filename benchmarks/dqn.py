@@ -4,7 +4,7 @@ Prints, medians of a few repeats, each against its reference in the same run:
 
 * stepping only (random actions, no learning): the batched environment (:class:`shipstudy.agents.vecenv.ShipVecEnv`,
   32 environments) and the gymnasium environment (``gym.make``, one environment), each compiled
-  (:mod:`shipstudy.sim.compiled`, the default) and on the NumPy reference (``compiled=False``);
+  (:mod:`shipstudy.sim.world_compiled`, the default) and on the NumPy reference (``compiled=False``);
 * DQN training (:func:`shipstudy.agents.dqn.train` on the ship task, ground-truth reward, random
   encounters): simulator steps per second with the compiled and the NumPy world, and with one environment;
 * the learner alone: the time of one gradient step (:func:`shipstudy.agents.dqn.td_update` at the task's
@@ -34,9 +34,10 @@ from torch.nn import functional as F
 
 import shipstudy
 from shipstudy import config
-from shipstudy.agents import corridor, dqn, ensemble, task, vecenv
+from shipstudy.agents import corridor, dqn, ensemble, task, training_situations, vecenv
 from shipstudy.agents.plots import learning_curve
 from shipstudy.school import groundtruth
+from shipstudy.sim import world
 
 REPEATS = 3
 BATCHED_STEPS = 40_000
@@ -46,9 +47,9 @@ SINGLE_STEPS = 4_000
 RAW_STEPS = 20_000
 """Simulator steps of the stepping-only comparison (compiled; the NumPy reference takes a fifth)."""
 FLOOR_TRAINING, FLOOR_GYM = 15_000, 10_000
-"""The issue's floors: DQN training and gymnasium env steps per second on the study machine."""
+"""The floors the study holds itself to: DQN training and gymnasium env steps per second on its machine."""
 FLOOR_REPLICATES = 15_000
-"""Issue 26's floor: aggregate simulator steps per second of three replicates trained at once."""
+"""The floor of aggregate simulator steps per second of three replicates trained at once."""
 REPLICATE_SEEDS = (0, 1, 2)
 """The seeds of the three replicates of the ensemble comparison."""
 
@@ -57,8 +58,8 @@ def training_rate(n_envs: int, steps: int, seed: int, compiled: bool = True) -> 
     """Simulator steps per second of one short DQN training run with ``n_envs`` environments."""
     ship = task.ShipTask(n_envs=n_envs)
     table = groundtruth.reward_vector()
-    env = task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels,
-                        compiled=compiled)
+    sampler = training_situations.encounter_sampler(None, ship.max_vessels)
+    env = task.ship_env(table, sampler, ship, n_slots=ship.max_vessels, compiled=compiled)
     prof = config.Profile(name="bench", dqn_steps=steps)
     cfg = task.dqn_config(prof, ship, seed=seed, learning_starts=0)
     start = time.perf_counter()
@@ -71,8 +72,8 @@ def replicate_runs(steps: int, together: bool, **overrides) -> tuple[float, list
     ensemble (``together``) or one after the other, and their results (``overrides``: of the DQN settings)."""
     ship = task.ShipTask()
     table = groundtruth.reward_vector()
-    envs = [task.ship_env(table, vecenv.encounter_sampler(None, ship.max_vessels), ship, n_slots=ship.max_vessels)
-            for _ in REPLICATE_SEEDS]
+    sampler = training_situations.encounter_sampler(None, ship.max_vessels)
+    envs = [task.ship_env(table, sampler, ship, n_slots=ship.max_vessels) for _ in REPLICATE_SEEDS]
     prof = config.Profile(name="bench", dqn_steps=steps)
     configs = [task.dqn_config(prof, ship, seed=s, learning_starts=0, **overrides) for s in REPLICATE_SEEDS]
     start = time.perf_counter()
@@ -131,7 +132,7 @@ def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dic
     stacked = (torch.rand(M, m, 4, generator=g), torch.randint(0, 3, (M, m), generator=g),
                torch.rand(M, m, generator=g), torch.rand(M, m, 4, generator=g), torch.zeros(M, m),
                torch.full((M, m), cfg.gamma))
-    nets = [dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH) for _ in range(M)]
+    nets = [dqn.QNetwork(4, 3, cfg.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH) for _ in range(M)]
     q = ensemble.Ensemble(nets)
     adam = ensemble.StackedAdam(q.flat, cfg.learning_rate)
     singles = [(net, copy.deepcopy(net), torch.optim.Adam(net.parameters(), lr=cfg.learning_rate, foreach=True))
@@ -155,7 +156,7 @@ def update_comparison(ship: task.ShipTask, n: int = 100, rounds: int = 5) -> dic
 def batched_rate(compiled: bool, steps: int, n_envs: int = 32) -> float:
     """Raw simulator steps per second of the batched environment (random actions, no learning)."""
     rng = np.random.default_rng(0)
-    venv = vecenv.ShipVecEnv(n_envs, vecenv.encounter_sampler(None, 3), n_slots=3, compiled=compiled)
+    venv = vecenv.ShipVecEnv(n_envs, training_situations.encounter_sampler(None, 3), n_slots=3, compiled=compiled)
     venv.reset(seed=0)
     n = steps // n_envs
     start = time.perf_counter()
@@ -181,7 +182,7 @@ def update_seconds(ship: task.ShipTask, n: int = 300) -> float:
     """Seconds of one gradient step of the ship DQN (its batch size and network, one torch thread)."""
     cfg = task.dqn_config(config.profile("full"), ship)
     torch.set_num_threads(cfg.torch_threads)
-    q = dqn.QNetwork(4, 3, cfg.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    q = dqn.QNetwork(4, 3, cfg.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     target = copy.deepcopy(q)
     opt = torch.optim.Adam(q.parameters(), lr=cfg.learning_rate, foreach=True)
     g = torch.Generator().manual_seed(0)

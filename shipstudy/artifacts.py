@@ -25,7 +25,8 @@ they do not shape any artifact's content:
 * ``shipstudy.artifacts`` (this module): how artifacts are stored and compared, not what they hold;
   including it would rebuild the whole study for an edit of the cache;
 * ``shipstudy.errors``: the exception type of bad input, never part of a result;
-* ``shipstudy.notebooks``: running the notebooks and printing versions.
+* ``shipstudy.notebooks``: running the notebooks and printing versions;
+* ``shipstudy.progress``: whether a progress bar shows.
 
 What the static reading cannot see: imports by name at run time (``importlib.import_module``,
 a gymnasium entry point string) and files read that are not declared in :data:`MODULE_DATA`. A
@@ -51,7 +52,7 @@ PACKAGE_NAME = "shipstudy"
 SOURCE_ROOT = Path(__file__).resolve().parent
 """The package folder whose source the fingerprints read (tests point it at a copy)."""
 EXCLUDED = frozenset({"shipstudy.config", "shipstudy.artifacts", "shipstudy.errors",
-                      "shipstudy.notebooks"})
+                      "shipstudy.notebooks", "shipstudy.progress"})
 """Modules never part of a fingerprint, nor followed (see the module docstring for why)."""
 MODULE_DATA = {"shipstudy.sim.maps": ("maps/*.yaml",)}
 """Data files shipped in the package (globs under its folder) that a module reads: part of the
@@ -257,7 +258,7 @@ def load_or_build(
     path: Path,
     params: dict,
     build: Callable[[], tuple[dict[str, np.ndarray], dict]],
-    verbose: bool = True,
+    progress: bool = True,
     code: str | None = None,
     data: Iterable[str] = (),
 ) -> tuple[dict[str, np.ndarray], dict]:
@@ -267,7 +268,7 @@ def load_or_build(
         path: the ``.npz`` file.
         params: everything that determines the artifact's content (seed included), but the code.
         build: called with no arguments; returns ``(arrays, meta)``.
-        verbose: say when and why it builds.
+        progress: say when and why it builds (and the build's own bars are the caller's).
         code: the module whose source (and imports) makes the artifact (default
             ``build.__module__``).
         data: data files the build reads besides :data:`MODULE_DATA`'s (globs under the package).
@@ -283,11 +284,11 @@ def load_or_build(
         return load(path)
     twin = next((t for t in config.variant_paths(path) if _stale_reason(t, params) is None), None)
     if twin is not None:  # made already, with these parameters and this code, for another navigation
-        if verbose:
+        if progress:
             print(f"reusing {twin.parent.name}/{twin.name} for {path.parent.name}: the same parameters and code")
         copy(twin, path)
         return load(path)
-    if verbose:
+    if progress:
         print(f"building {path.name}: artifact {why}")
     arrays, meta = build()
     save(path, arrays, params, meta)

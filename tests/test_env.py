@@ -6,7 +6,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import shipstudy
-from shipstudy.sim import scenario as SC
+from shipstudy.sim import scenario
 from shipstudy.sim.rewards import StateReward
 
 CROSSING = {
@@ -114,7 +114,7 @@ def test_scenario_yaml_and_latlon(tmp_path):
     path.write_text("frame: latlon\nagent: {position: [51.98, 3.2], heading: 90, speed: 9.26, "
                     "destination: [51.98, 3.3]}\nvessels:\n  - {position: [51.99, 3.25], speed: 6, "
                     "destination: [51.96, 3.25]}\nmax_steps: 1000\n")
-    sc = SC.load(path)
+    sc = scenario.load(path)
     assert sc.name == "s" and sc.max_steps == 1000
     assert sc.vessels[0].heading == pytest.approx(180.0, abs=0.5)  # heading from destination
     assert 6000 < np.hypot(*(sc.agent.destination - sc.agent.position)) < 7000  # 0.1 deg lon ~ 6.9 km
@@ -139,6 +139,25 @@ def test_scenario_yaml_and_latlon(tmp_path):
 def test_scenario_errors_name_file_and_key(tmp_path, text, message):
     path = tmp_path / "bad.yaml"
     path.write_text(text)
-    with pytest.raises(SC.ScenarioError, match=message) as err:
-        SC.load(path)
+    with pytest.raises(scenario.ScenarioError, match=message) as err:
+        scenario.load(path)
     assert str(path) in str(err.value)
+
+
+def test_the_observation_box_is_the_features_range_in_every_environment():
+    """One home (shipstudy.sim.world): the rudder limit, relative angles, D_CPA up to its cap, the trace's angles."""
+    from shipstudy import features
+    from shipstudy.agents import vecenv
+    from shipstudy.sim import dynamics, world
+    from shipstudy.sim.env import ShipNavigationEnv
+
+    env = ShipNavigationEnv()
+    low = [-dynamics.RUDDER_LIMIT, -180.0, 0.0, features.TRACE_ANGLES.min()]
+    high = [dynamics.RUDDER_LIMIT, 180.0, features.DCPA_CAP, features.TRACE_ANGLES.max()]
+    assert env.observation_space.low.tolist() == low and env.observation_space.high.tolist() == high
+    boxes = ((vecenv.ShipVecEnv.obs_low, vecenv.ShipVecEnv.obs_high), (world.OBSERVATION_LOW, world.OBSERVATION_HIGH))
+    for box in boxes:
+        np.testing.assert_array_equal(box[0], env.observation_space.low)
+        np.testing.assert_array_equal(box[1], env.observation_space.high)
+    far = world.clip_observation(np.array([[40.0, -200.0, 5000.0, 25.0]]))
+    assert far.dtype == np.float32 and far.tolist() == [[35.0, -180.0, 4200.0, 20.0]]

@@ -41,6 +41,8 @@ from shipstudy.demos import demonstrations, logs
 from shipstudy.irl.feature_reward import FeatureReward
 from shipstudy.manoeuvres import basis, decisions as dec
 from shipstudy.manoeuvres.situations import ExpertSituations
+from shipstudy.sim import world
+from shipstudy.threads import torch_threads
 
 FORMAT = 1
 """Version of the reward artifact's layout."""
@@ -166,29 +168,25 @@ def fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress
     Returns:
         ``{"theta": (N_TERMS,), "history": {"gap_norm", "theta", "expert", "policy"}}``.
     """
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # a small network: one thread is fastest; restored at the end
-    try:
+    with torch_threads(1):  # a small network: one thread is fastest; the caller's count given back
         return _fit(runs, navigation, settings, progress)
-    finally:
-        torch.set_num_threads(threads)
 
 
 def _fit(runs: list[logs.Run], navigation: str, settings: MLIRLSettings, progress: bool) -> dict:
-    from tqdm.auto import tqdm
+    from shipstudy.progress import progress_bar
 
     s = settings
     rng = np.random.default_rng(np.random.SeedSequence([s.seed, 41]))
     torch.manual_seed(s.seed)
     situations = ExpertSituations(runs, navigation, s.horizon_s, s.delta)
-    q_net = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
-    target = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, vecenv.OBS_LOW, vecenv.OBS_HIGH)
+    q_net = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
+    target = dqn.QNetwork(4, states.N_ACTIONS, s.hidden, world.OBSERVATION_LOW, world.OBSERVATION_HIGH)
     target.load_state_dict(q_net.state_dict())
     optimizer = torch.optim.Adam(q_net.parameters(), lr=5e-4)
     replay = _Replay(200_000)
     theta, m, v = np.zeros(basis.N_TERMS), np.zeros(basis.N_TERMS), np.zeros(basis.N_TERMS)
     history = {"gap_norm": [], "theta": [], "expert": [], "policy": []}
-    for it in tqdm(range(s.iterations), desc="ML-IRL", disable=not progress, leave=False):
+    for it in progress_bar(range(s.iterations), desc="ML-IRL", progress=progress, leave=False):
         drawn = situations.draw(rng, s.episodes)
         queue = iter([situations.scenario(r, i) for r, i in drawn])
         env = vecenv.ShipVecEnv(s.episodes, lambda _rng: next(queue), n_slots=situations.slots, navigation=navigation)
@@ -240,4 +238,4 @@ def load_or_build(prof: config.Profile | None = None, settings: MLIRLSettings = 
         return ({"theta": out["theta"], "table": reward.action_table(),
                  **{f"history/{k}": v for k, v in out["history"].items()}}, {})
 
-    return artifacts.load_or_build(artifact_path(prof, settings), params, make, verbose=progress)
+    return artifacts.load_or_build(artifact_path(prof, settings), params, make, progress=progress)

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from shipstudy import config, states
-from shipstudy.agents import dqn, registry, task, vecenv
+from shipstudy.agents import agent_rewards, dqn, registry, task, training_situations
 
 CANDIDATES = {
     "default": {},
@@ -69,7 +69,7 @@ def _warm_up() -> None:
     """A few steps of a ship DQN's training, once per process, so that the first timed run does not
     pay for loading the compiled world and torch's first calls."""
     ship = task.ShipTask(n_envs=4)
-    env = task.ship_env(np.arange(states.N_STATES, dtype=float), vecenv.encounter_sampler(1), ship)
+    env = task.ship_env(np.arange(states.N_STATES, dtype=float), training_situations.encounter_sampler(1), ship)
     dqn.train(env, task.dqn_config(config.Profile(name="warm-up", dqn_steps=400), ship, learning_starts=0,
                                    batch_size=8), progress=False, validate=lambda net: 0.0)
 
@@ -122,7 +122,7 @@ def compare(prof: config.Profile | None = None, steps: int | None = None, replic
     from shipstudy import parallel
 
     prof = prof or config.profile()
-    table, _ = registry.learned_reward(prof)
+    table, _ = agent_rewards.learned_reward(prof)
     task.channel_source(prof)  # made here, before any worker reads it
     episodes = int(episodes or prof.dqn_validation_episodes)
     jobs = [(name, overrides, r, table, prof, steps, episodes)

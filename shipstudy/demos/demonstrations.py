@@ -3,7 +3,7 @@
 For every kept run (:mod:`shipstudy.demos.grading`):
 
 1. **Features per sample** (:func:`shipstudy.features.observe`, by its compiled twin
-   :func:`shipstudy.kernels.observe_fast`): rudder, destination angle, D_CPA and max-D_CPA angle.
+   :func:`shipstudy.features_compiled.observe_fast`): rudder, destination angle, D_CPA and max-D_CPA angle.
    The destination is the run's last position (thesis §4.2.5); under a ``navigation`` with routes
    (:mod:`shipstudy.sim.routes`, the study's default) the destination angle is measured to the
    active waypoint of the exercise channel's centreline route from the run's start to that
@@ -51,11 +51,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
-from shipstudy import artifacts, config, geo, kernels, states
-from shipstudy.demos import grading, logs
+from shipstudy import artifacts, config, features_compiled, geo, states
+from shipstudy.demos import dataset_fingerprint, grading, logs
 from shipstudy.errors import InputError, whole_seconds
+from shipstudy.progress import progress_bar
 from shipstudy.sim import maps, routes
 
 HELD_OUT_FRACTION = 0.2
@@ -101,12 +101,12 @@ def run_features(run: logs.Run, navigation: str = routes.DEFAULT) -> np.ndarray:
     own, polygon = run.own, maps.channel_polygon(EXERCISE_MAP)
     nav, w = exercise_navigation(run, navigation)
     dest = w[routes.replay(w, run.own_pos)]
-    return kernels.observe_fast(
+    return features_compiled.observe_fast(
         own["rudder_deg"].to_numpy(), run.own_pos, own["heading_deg"].to_numpy(), own["speed_ms"].to_numpy(),
         dest, run.others_pos, run.others_course, run.others_speed, run.valid, polygon if nav.channel_edges else None)
 
 
-def check_delta(delta) -> int:
+def delta_seconds(delta) -> int:
     """The decision interval Δ as an int >= 1 [s]; a clear error otherwise."""
     return whole_seconds(delta, "delta (the decision interval)")
 
@@ -122,7 +122,7 @@ def rudder_actions(rudder_deg: np.ndarray, delta: int = 1) -> np.ndarray:
         ``(max(T - Δ, 0),)`` int actions: 0 port (window down), 1 keep, 2 starboard (window up); a
         jump of several windows counts as one step. The last Δ samples have none.
     """
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     window = states.feature_windows(np.asarray(rudder_deg, float), 0.0, 0.0, 0.0)[..., 0]
     return (np.sign(window[delta:] - window[:max(len(window) - delta, 0)]) + 1).astype(np.int64)
 
@@ -178,7 +178,7 @@ def phase_trajectories(state_seq: np.ndarray, actions: np.ndarray, length: int,
         left at the ends of all phases.
     """
     out, starts, phases, rest = [], [], [], 0
-    for p in range(check_delta(delta)):
+    for p in range(delta_seconds(delta)):
         t, r = cut_trajectories(state_seq[p::delta], actions[p::delta], length)
         out.append(t)
         starts.append(p + np.arange(len(t)) * length * delta)
@@ -241,13 +241,13 @@ def build(dataset: logs.Dataset, threshold: float, trajectory_length: int, mirro
         Meta: counts (``remainder_samples`` per run, and ``no_action_samples``, the samples
         without a Δ-ahead action, included).
     """
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     kept = grading.kept_run_ids(dataset, threshold)
     if not kept:
         raise InputError(f"{dataset.path}: no run has a mean grade >= {threshold:g}; lower the "
                          f"threshold or check the grades")
     per_sample, trajs, remainders = [], [], {}
-    for i, run_id in enumerate(tqdm(kept, desc="demonstrations", disable=not progress, leave=False)):
+    for i, run_id in enumerate(progress_bar(kept, desc="demonstrations", progress=progress, leave=False)):
         run = dataset[run_id]
         phi, s, a = run_samples(run, delta, navigation)
         per_sample.append((phi, s, a, np.full(len(s), i), run.time[:len(s)]))
@@ -288,7 +288,7 @@ def describe(meta: dict, params: dict) -> str:
 
 def artifact_path(prof: config.Profile, threshold: float, mirror: bool, delta: int = 1) -> Path:
     """``data/interim/PROFILE/demos-thrT-{mirror,plain}.npz``; ``...-{mirror,plain}-5s.npz`` at Δ = 5 s."""
-    every = f"-{check_delta(delta)}s" if delta != 1 else ""
+    every = f"-{delta_seconds(delta)}s" if delta != 1 else ""
     return config.interim_path(f"demos-thr{threshold:g}-{'mirror' if mirror else 'plain'}{every}.npz", prof)
 
 
@@ -314,12 +314,12 @@ def load_or_build(prof: config.Profile | None = None, mirror: bool = True,
     """
     prof = prof or config.profile()
     threshold = prof.grade_threshold if threshold is None else float(threshold)
-    delta = check_delta(delta)
+    delta = delta_seconds(delta)
     if dataset_dir is None:
         from shipstudy import school
 
         dataset_dir = school.ensure_dataset(prof)
-    params = {"stage": "demonstrations", "format": FORMAT, "dataset": logs.fingerprint(dataset_dir),
+    params = {"stage": "demonstrations", "format": FORMAT, "dataset": dataset_fingerprint.fingerprint(dataset_dir),
               "seed": prof.seed, "threshold": threshold, "mirror": bool(mirror),
               "trajectory_length": prof.trajectory_length, "held_out_fraction": HELD_OUT_FRACTION,
               "delta": delta, "navigation": prof.navigation}

@@ -100,11 +100,12 @@ import time
 import numpy as np
 import torch
 from torch import nn
-from tqdm.auto import tqdm
 
 from shipstudy.irl import alger, forms, stationary
 from shipstudy.irl.problem import IRLResult, Problem, new_history, prepare, record
-from shipstudy.mdp.solvers import LOG_FLOOR, TransitionOperator, maxent_log_policy, solver_threads
+from shipstudy.mdp.solvers import LOG_FLOOR, maxent_log_policy, solver_threads
+from shipstudy.mdp.transition_operator import TransitionOperator
+from shipstudy.progress import progress_bar
 
 __all__ = ["IRLResult", "maxent_irl", "deep_maxent_irl", "likelihood_gradient"]
 
@@ -206,7 +207,7 @@ def likelihood_gradient(P, reward, gamma: float, demos, horizon: int | None = No
     the one the paper method's fits follow by default (the module docstring derives it).
 
     Args:
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         reward: ``(n_states,)``, or ``(n_states, n_actions)`` for a reward per state and action.
         gamma: discount of the backward pass.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
@@ -258,7 +259,7 @@ def _fit_maxent(model: nn.Module, problem: Problem, params: dict, progress: bool
     policy = torch.empty_like(values[1])
     optimiser = torch.optim.Adam(model.parameters(), lr=params["lr"], weight_decay=params["l2"])
     history, began = new_history(), time.perf_counter()
-    for epoch in tqdm(range(params["epochs"]), desc=params["method"], disable=not progress):
+    for epoch in progress_bar(range(params["epochs"]), desc=params["method"], progress=progress):
         reward = model(pb.inputs)
         reward = reward.squeeze(1) if reward.dim() == 2 and reward.shape[1] == 1 else reward
         per_action = reward.dim() == 2  # a reward per state and action (forms.SituationReward)
@@ -310,7 +311,7 @@ def maxent_irl(
 
     Args:
         features: ``(n_states, n_features)``.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount of the soft backward pass (1 allowed: the horizon is finite).
         epochs: gradient steps.
@@ -407,7 +408,7 @@ def deep_maxent_irl(
     Args:
         features: ``(n_states, n_features)``, e.g. :func:`shipstudy.states.state_features` or
             :func:`shipstudy.states.one_hot_features`.
-        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.solvers.TransitionOperator`.
+        P: ``(n_states, n_actions, n_states)`` or a :class:`shipstudy.mdp.transition_operator.TransitionOperator`.
         demos: ``(n_trajectories, length, 2+)`` of ``(state, action, ...)``.
         gamma: discount (``"alger"`` needs ``gamma < 1``; ``"wulfmeier"`` allows 1).
         epochs: gradient steps.

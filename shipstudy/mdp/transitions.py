@@ -3,7 +3,7 @@
 Thesis §4.2.4. The thesis estimated the probability of moving from state ``s`` to state ``s'``
 under action ``a`` by counting tens of millions of random one-second steps of the simulator,
 and noted that rarely visited states get unreliable probabilities. This module does the same
-sampling as one compiled, batched computation (:mod:`shipstudy.mdp.kernel`) and keeps a slow
+sampling as one compiled, batched computation (:mod:`shipstudy.mdp.transition_sampler`) and keeps a slow
 per-sample reference built from the foundation's :class:`~shipstudy.sim.world.World`; how well the
 samples cover the states is audited in :mod:`shipstudy.mdp.coverage`.
 
@@ -102,7 +102,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     """
     import numba
 
-    from shipstudy.mdp import kernel as _fast
+    from shipstudy.mdp import transition_sampler
 
     n, n_steps = len(sits), whole_seconds(step_seconds)
     workers = min(n_workers or numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS)
@@ -116,7 +116,7 @@ def transition_states(sits: Situations, n_workers: int | None = None,
     previous = numba.get_num_threads()
     numba.set_num_threads(workers)
     try:
-        _fast.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, n_steps, out,
+        transition_sampler.transition_kernel(sit, accept, dynamics.OWN_SPEED, dynamics.OTHER_SPEED, n_steps, out,
                                 max(1, min(n, 8 * workers)))
     finally:
         numba.set_num_threads(previous)
@@ -201,17 +201,16 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
            n_workers: int | None = None, progress: bool = True, stream: int = SEED_STREAM,
            accept: np.ndarray | None = None) -> tuple[np.ndarray, int]:
     """Counts of the first ``n_samples`` kept samples, and how many candidates were drawn."""
-    from tqdm.auto import tqdm
-
-    from shipstudy.mdp import kernel as _fast
+    from shipstudy.mdp import transition_sampler
+    from shipstudy.progress import progress_bar
 
     flat = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
     per_chunk = max(1, chunk_size // BLOCK_SIZE)
     rate = 1.0 if accept is None else design.keep_rate
     kept, block = 0, 0
     with ThreadPoolExecutor(max_workers=n_workers or os.cpu_count()) as pool, \
-            tqdm(total=n_samples, unit="sample", unit_scale=True, disable=not progress,
-                 desc=f"transitions ({design.name})") as bar:
+            progress_bar(total=n_samples, unit="sample", unit_scale=True, progress=progress,
+                         desc=f"transitions ({design.name})") as bar:
         while kept < n_samples:
             need = -(-int((n_samples - kept) / rate * 1.05) // BLOCK_SIZE)  # a little spare
             blocks = range(block, block + min(per_chunk, max(need, 1)))
@@ -221,7 +220,7 @@ def _count(n_samples: int, seed: int, design: SamplingDesign, chunk_size: int = 
             s, s_next = transition_states(sits, n_workers, accept=accept, step_seconds=design.step_seconds)
             keep = np.flatnonzero(s_next >= 0)
             s_next[keep[n_samples - kept:]] = -1  # beyond the budget: the first ones count
-            _fast.accumulate(flat, s, sits.action.astype(np.int32), s_next,
+            transition_sampler.accumulate(flat, s, sits.action.astype(np.int32), s_next,
                              states.N_ACTIONS, states.N_STATES)
             bar.update(min(keep.size, n_samples - kept))
             kept += min(keep.size, n_samples - kept)
@@ -368,12 +367,12 @@ def artifact_path(prof: config.Profile | None = None, design: str | SamplingDesi
     return config.interim_path(f"transitions-{as_design(design).name}.npz", prof)
 
 
-def _build(n_samples: int, seed: int, design: SamplingDesign, verbose: bool) -> tuple[dict, dict]:
+def _build(n_samples: int, seed: int, design: SamplingDesign, progress: bool) -> tuple[dict, dict]:
     """The stored arrays (the nonzero counts, sparse) and the build's meta."""
     import numba
 
     t0 = time.perf_counter()
-    counts, candidates = count_with_candidates(n_samples, seed, design, progress=verbose)
+    counts, candidates = count_with_candidates(n_samples, seed, design, progress=progress)
     seconds = time.perf_counter() - t0
     flat = counts.reshape(-1)
     index = np.flatnonzero(flat).astype(np.int32)
@@ -385,8 +384,7 @@ def _build(n_samples: int, seed: int, design: SamplingDesign, verbose: bool) -> 
 
 
 def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
-                  n_samples: int | None = None,
-                  verbose: bool = True) -> tuple[dict[str, np.ndarray], dict]:
+                  n_samples: int | None = None, progress: bool = True) -> tuple[dict[str, np.ndarray], dict]:
     """The profile's transition matrix, estimated once and stored with its counts and parameters.
 
     Args:
@@ -395,26 +393,31 @@ def load_or_build(prof: config.Profile | None = None, design: str | SamplingDesi
         design: sampling design (default the thesis's plain one, at 1 s); at another decision
             interval, ``sampling.at_interval(design, seconds)`` or its name (``"plain-5s"``).
         n_samples: overrides the profile's budget.
-        verbose: say when it builds, with a progress bar.
+        progress: say when it builds, with a progress bar.
 
     Returns:
-        ``(arrays, record)``: ``arrays["P"]`` float64 and ``arrays["counts"]`` int32, both
-        ``(n_states, n_actions, n_states)``; ``record`` has ``params`` (:func:`artifact_params`
-        and the code, :mod:`shipstudy.artifacts`) and ``meta`` (seconds, samples per second,
-        candidates, never-sampled pairs).
+        ``(arrays, record)``: the stored arrays, the nonzero counts ``arrays["count_index"]`` (int32
+        flat indices into ``(n_states, n_actions, n_states)``) and ``arrays["count_value"]``
+        (:func:`counts_of` makes the counts of them, :func:`load_P` the matrix); ``record`` has
+        ``params`` (:func:`artifact_params` and the code, :mod:`shipstudy.artifacts`) and ``meta``
+        (seconds, samples per second, candidates, never-sampled pairs).
     """
     prof = prof or config.profile()
     n = prof.n_transition_samples if n_samples is None else int(n_samples)
     d = as_design(design)
-    stored, record = artifacts.load_or_build(artifact_path(prof, d), artifact_params(n, prof.seed, d),
-                                             lambda: _build(n, prof.seed, d, verbose), verbose)
+    return artifacts.load_or_build(artifact_path(prof, d), artifact_params(n, prof.seed, d),
+                                   lambda: _build(n, prof.seed, d, progress), progress)
+
+
+def counts_of(arrays: dict[str, np.ndarray]) -> np.ndarray:
+    """The transition counts ``(n_states, n_actions, n_states)`` int32 of :func:`load_or_build`'s stored arrays."""
     counts = np.zeros(states.N_STATES * states.N_ACTIONS * states.N_STATES, np.int32)
-    counts[stored["count_index"]] = stored["count_value"]
-    counts = counts.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES)
-    return {"P": transition_matrix(counts), "counts": counts}, record
+    counts[arrays["count_index"]] = arrays["count_value"]
+    return counts.reshape(states.N_STATES, states.N_ACTIONS, states.N_STATES)
 
 
 def load_P(prof: config.Profile | None = None, design: str | SamplingDesign = "plain",
-           n_samples: int | None = None, verbose: bool = True) -> np.ndarray:
-    """``P[s, a, s']`` ``(n_states, n_actions, n_states)`` of :func:`load_or_build`, alone."""
-    return load_or_build(prof, design, n_samples, verbose)[0]["P"]
+           n_samples: int | None = None, progress: bool = True) -> np.ndarray:
+    """``P[s, a, s']`` ``(n_states, n_actions, n_states)`` of :func:`load_or_build`'s counts
+    (:func:`transition_matrix`)."""
+    return transition_matrix(counts_of(load_or_build(prof, design, n_samples, progress)[0]))

@@ -19,7 +19,7 @@ as numba scalar functions:
 
 Its callers: :func:`observe_fast` and :func:`encode_fast` here (the compiled twins of
 :func:`shipstudy.features.observe` and :func:`shipstudy.states.encode_observation`), the transition
-sampler (:mod:`shipstudy.mdp.kernel`) and the students' perception (:mod:`shipstudy.school.perception`).
+sampler (:mod:`shipstudy.mdp.transition_sampler`) and the students' perception (:mod:`shipstudy.school.perception`).
 
 **Exactness.** Every function does the NumPy path's operations in the same order (TCPA
 ``-(p . v) / |v|^2``, 0 when ``|v|^2 <= 1e-12``, clipped; the distance ``sqrt(x^2 + y^2)``), with one
@@ -31,27 +31,25 @@ the other trace values agree to about 1e-12 m, and the ties that occur by constr
 (a trace symmetric about 0 deg at heading north; plateaus where TCPA is clipped to 0 or the D_CPA
 capped, which do not depend on the own velocity), so the max-D_CPA angles and the states are
 equal. The destination angle may differ in the last bit (NumPy's ``arctan2`` is its own SIMD code).
-``tests/test_kernels.py`` checks all this on 10 000 random and edge situations, against the
+``tests/test_features_compiled.py`` checks all this on 10 000 random and edge situations, against the
 per-ship reference too.
 
 **numba's cache.** ``cache=True`` keys a compiled function on its own file only: a function that
 calls these kernels from another module, or freezes another module's constants (as every
 function here freezes those of ``features`` and ``states``), would keep its old machine code
-after that module changed (numba issue #1833). :func:`refresh_caches` flushes a module's cache
-when a fingerprint of what it was compiled from has changed; this module and its callers call it
-at import.
+after that module changed (numba issue #1833). :func:`shipstudy.numba_cache.refresh_caches` flushes a module's
+cache when a fingerprint of what it was compiled from has changed; this module and its callers call
+it at import.
 """
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import numpy as np
 from numba import njit
-from numba.core.registry import CPUDispatcher
 
-from shipstudy import features, states
+from shipstudy import features, numba_cache, states
 from shipstudy.geo import heading_vector
 
 TRACE_ANGLES = features.TRACE_ANGLES.copy()
@@ -357,47 +355,10 @@ def encode_fast(obs) -> np.ndarray:
 # --- numba's cache -------------------------------------------------------------------------------
 
 
-def fingerprint(*depends_on) -> str:
-    """SHA-256 of what compiled code was made from: files (``Path``: their bytes), other values (``repr``)."""
-    h = hashlib.sha256()
-    for item in depends_on:
-        h.update(Path(item).read_bytes() if isinstance(item, Path) else repr(item).encode())
-        h.update(b"\0")
-    return h.hexdigest()
-
-
-KERNEL_FINGERPRINT = fingerprint(Path(__file__), TRACE_ANGLES.tolist(), _SIN_TRACE.tolist(),
-                                 _COS_TRACE.tolist(), _HORIZON, _CAP, _SHARE,
-                                 [v.tolist() for v in states.FEATURE_VALUES], _SYMMETRIC)
+KERNEL_FINGERPRINT = numba_cache.fingerprint(Path(__file__), TRACE_ANGLES.tolist(), _SIN_TRACE.tolist(),
+                                             _COS_TRACE.tolist(), _HORIZON, _CAP, _SHARE,
+                                             [v.tolist() for v in states.FEATURE_VALUES], _SYMMETRIC)
 """What this module's compiled functions are made from: its source and the constants they freeze."""
 
 
-def refresh_caches(namespace: dict, stamp: str) -> None:
-    """Flush numba's on-disk cache of a module's compiled functions when ``stamp`` changed.
-
-    The last stamp is kept in a small file beside the module's cache; a different one (or none)
-    empties the cache index of every ``@njit(cache=True)`` function defined in the module, so
-    each is compiled again on its first call. Call it at import, after the definitions.
-
-    Args:
-        namespace: the module's ``globals()``.
-        stamp: a :func:`fingerprint` of everything outside the module its functions depend on
-            (a caller of these kernels includes :data:`KERNEL_FINGERPRINT`).
-    """
-    module = namespace["__name__"]
-    cached = [f for f in namespace.values() if isinstance(f, CPUDispatcher)
-              and f.py_func.__module__ == module and hasattr(f._cache, "_cache_path")]
-    if not cached:
-        return
-    marker = Path(cached[0]._cache._cache_path) / f"{module}.fingerprint"
-    try:
-        if marker.exists() and marker.read_text() == stamp:
-            return
-        for f in cached:
-            f._cache.flush()
-        marker.write_text(stamp)
-    except OSError:  # a read-only cache: numba compiles in memory anyway
-        pass
-
-
-refresh_caches(globals(), KERNEL_FINGERPRINT)
+numba_cache.refresh_caches(globals(), KERNEL_FINGERPRINT)
