@@ -1,9 +1,14 @@
 """shipstudy: learning to steer a ship by imitation, a reproducible study of Landais's thesis.
 
-Importing the package registers the gymnasium environment ``shipstudy/ShipNavigation-v0``.
+Importing the package fixes the CPU arithmetic (:mod:`shipstudy.determinism`) and registers the
+gymnasium environment ``shipstudy/ShipNavigation-v0``.
 """
 
-from gymnasium.envs.registration import register, registry
+from shipstudy import determinism
+
+determinism.apply()  # before anything imports torch
+
+from gymnasium.envs.registration import register, registry  # noqa: E402
 
 __version__ = "0.1.0"
 

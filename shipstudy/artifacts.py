@@ -46,7 +46,7 @@ from typing import Callable, Iterable
 
 import numpy as np
 
-from shipstudy import config
+from shipstudy import config, determinism
 
 PACKAGE_NAME = "shipstudy"
 SOURCE_ROOT = Path(__file__).resolve().parent
@@ -163,9 +163,12 @@ def source_fingerprint(module: str, data: Iterable[str] = (), root: Path | None 
 
 
 def code_params(module: str, data: Iterable[str] = ()) -> dict:
-    """What :func:`load_or_build` records as ``params["code"]``: module, data globs, fingerprint."""
+    """What :func:`load_or_build` records as ``params["code"]``: module, data globs, fingerprint, and
+    the CPU arithmetic in effect (:func:`shipstudy.determinism.in_effect`: an artifact made under
+    other settings rounds otherwise, so it is stale)."""
     data = sorted(data)
-    return {"module": module, "data": data, "sha256": source_fingerprint(module, data)}
+    return {"module": module, "data": data, "sha256": source_fingerprint(module, data),
+            "arithmetic": determinism.in_effect()}
 
 
 # ---------------------------------------------------------------------------------------------

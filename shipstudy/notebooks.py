@@ -4,7 +4,8 @@ The committed notebooks hold the outputs of the full run (``PROFILE=full``), whi
 place; any other profile writes its executed copies to ``PROFILE/`` beside them
 (``notebooks/quick/``, ignored by git), as figures go to ``figures/PROFILE/``. The kernels run with
 progress bars off (:data:`shipstudy.progress.QUIET_VARIABLE`): a committed output is for readers,
-not a log. Also small helpers the notebooks share (the versions cell).
+not a log. A run of every notebook records what made its outputs (:mod:`shipstudy.provenance`).
+Also small helpers the notebooks share (the versions cell).
 """
 
 from __future__ import annotations
@@ -91,8 +92,11 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
     import nbformat
     from nbclient import NotebookClient
 
+    from shipstudy import provenance
+
     targets = [executed_path(path) for path in paths]  # an unknown $PROFILE fails here, before any run
     start = time.perf_counter()
+    before = provenance.record()
     for path, target in zip(paths, targets):
         t0 = time.perf_counter()
         print(f"executing {path} ...", flush=True)
@@ -119,6 +123,21 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
         nbformat.write(nb, target)
         print(f"  done in {time.perf_counter() - t0:.0f} s, written to {target}", flush=True)
     print(f"all {len(paths)} notebooks in {time.perf_counter() - start:.0f} s")
+    _record_provenance(paths, before)
+
+
+def _record_provenance(paths: list[str], before: dict) -> None:
+    """Write :mod:`shipstudy.provenance`'s record when every notebook ran and no input changed meanwhile."""
+    from shipstudy import provenance
+
+    everything = {p.resolve() for p in (config.ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")}
+    if {Path(p).resolve() for p in paths} != everything:
+        print("provenance not written: not every notebook ran")
+        return
+    if provenance.record() != before:
+        print("provenance not written: the study's inputs changed during the run (run it again)")
+        return
+    print(f"provenance written to {config.shown_path(provenance.write(config.profile(), before))}")
 
 
 if __name__ == "__main__":

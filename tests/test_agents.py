@@ -570,6 +570,7 @@ def test_replicates_train_on_their_own_seed_and_file():
 
 def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, monkeypatch, tmp_path):
     tiny = config.Profile(**{**tiny.to_dict(), "dqn_replicates": 2, "dqn_steps": 1600})
+    monkeypatch.setattr(registry, "REPLICATED", ("irl-dqn", "irl-dqn-thesis"))
     names = ["irl-dqn", "irl-dqn-thesis", "gt-dqn"]
     jobs = registry.replicate_jobs(names, tiny)  # 2 + 2 + 1 trainings of one task
     assert registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=1).keys() == \
@@ -640,3 +641,14 @@ def test_the_replay_ratio_choice_is_the_fastest_within_one_standard_error_of_the
     # best a: 0.8 over 200 episodes, standard error 0.028; b (0.78) is within it and faster, c is not
     assert replay_ratio.select(runs([(0.8, 0.8), (0.76, 0.8), (0.7, 0.72)], (100, 50, 10))) == "b"
     assert replay_ratio.select(runs([(0.8, 0.8), (0.7, 0.74), (0.7, 0.72)], (100, 50, 10))) == "a"
+
+
+def test_replicate_readings_tell_agents_apart_only_where_seed_ranges_do_not_overlap():
+    from shipstudy.agents import plots as agent_plots
+    reps = pd.DataFrame({"agent": ["a"] * 3 + ["b"] * 3 + ["c"] * 3, "replicate": [0, 1, 2] * 3, "seed": range(9),
+                         "1-ships success": [.9, .95, 1, .5, .6, .7, .1, .2, .9], "1-ships collision": [0.0] * 9})
+    ranges = agent_plots.replicate_ranges(reps)
+    assert ranges.loc["b", ("1-ships success", "mean")] == 60.0 and ranges.loc["c", ("1-ships success", "lowest")] == 10.0
+    text = agent_plots.replicate_readings(ranges)
+    assert "`a` (90-100 %) is above `b` (50-70 %)" in text
+    assert "`a` (90-100 %) and `c` (10-90 %)" in text and "is above `c`" not in text

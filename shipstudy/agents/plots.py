@@ -201,3 +201,33 @@ def encounter_table(names, prof: config.Profile | None = None, episodes: int | N
                          "collision": np.mean([e.collided for e in played]),
                          "time out": np.mean([e.truncated for e in played])})
     return pd.DataFrame(rows).pivot(index="agent", columns="ships", values=["success", "collision", "time out"])
+
+
+def replicate_ranges(reps: pd.DataFrame) -> pd.DataFrame:
+    """Per agent and rate of :func:`shipstudy.agents.registry.replicate_scores`: the mean over its
+    trainings and the lowest and highest (the seed range), in percent."""
+    rates = [c for c in reps.columns if c.endswith(("success", "collision"))]
+    by = reps.groupby("agent", sort=False)[rates]
+    out = pd.concat({"mean": by.mean(), "lowest": by.min(), "highest": by.max()}, axis=1) * 100
+    out = out.swaplevel(axis=1)[[(r, s) for r in rates for s in ("mean", "lowest", "highest")]]
+    out.insert(0, ("trainings", ""), reps.groupby("agent", sort=False).size())
+    return out.round(1)
+
+
+def replicate_readings(ranges: pd.DataFrame, rate: str = "1-ships success") -> str:
+    """Markdown: which agents' seed ranges of ``rate`` do not overlap (told apart) and which do
+    (not told apart by these trainings), written from :func:`replicate_ranges`' table."""
+    lo, hi, mean = ranges[(rate, "lowest")], ranges[(rate, "highest")], ranges[(rate, "mean")]
+    order = list(mean.sort_values(ascending=False).index)
+    apart, together = [], []
+    for i, a in enumerate(order):
+        for b in order[i + 1:]:
+            (apart if lo[a] > hi[b] else together).append((a, b))
+    n = int(ranges[("trainings", "")].min())
+    lines = [f"On {rate} (held-out encounters, {n} or more trainings per agent; a difference counts only "
+             "where the seed ranges do not overlap):"]
+    lines += [f"* `{a}` ({lo[a]:.0f}-{hi[a]:.0f} %) is above `{b}` ({lo[b]:.0f}-{hi[b]:.0f} %)." for a, b in apart]
+    if together:
+        lines.append("* Not told apart (overlapping ranges): " + "; ".join(
+            f"`{a}` ({lo[a]:.0f}-{hi[a]:.0f} %) and `{b}` ({lo[b]:.0f}-{hi[b]:.0f} %)" for a, b in together) + ".")
+    return "\n".join(lines)

@@ -82,8 +82,8 @@ LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl
 """The order :func:`build_all` starts the trainings in (the slowest first)."""
 SHIP_DQNS = ("irl-dqn", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
 """The DQNs on a learned (or the true) reward (:func:`shipstudy.agents.task.train_ship_dqn`)."""
-REPLICATED = ("irl-dqn", "irl-dqn-thesis")
-"""The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported)."""
+REPLICATED = SHIP_DQNS
+"""The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported): every ship DQN."""
 REPLICATE_SEED_STEP = 1000
 """Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
 ENSEMBLE_SIZE = 4

@@ -74,3 +74,54 @@ def references(prof: config.Profile | None = None) -> pd.DataFrame:
     prof = prof or config.profile()
     table = tabular.recovery({}, prof, DELTA)
     return table.loc[["always keep", "zero reward"], ["EVD"]]
+
+
+FLOORS = {"correlation": 0.7, "EPIC": 0.3}
+"""The recovery the study asks of the selected reward (mean over its seeds): correlation at least,
+EPIC at most."""
+
+
+def seeds_table(rewards: dict[int, FeatureReward], prof: config.Profile | None = None) -> pd.DataFrame:
+    """:func:`judge` of one candidate's fits, one row per seed, and their mean as the last row."""
+    judged = judge({f"seed {seed}": r for seed, r in rewards.items()}, prof)
+    judged.loc["mean"] = judged.mean()
+    return judged
+
+
+def readings_markdown(summary: pd.DataFrame, judged: pd.DataFrame, seeds: pd.DataFrame,
+                      references: pd.DataFrame, chosen: str, criterion: str) -> str:
+    """The reading of the selection and of its recovery, written from the tables it describes.
+
+    ``summary`` is :func:`shipstudy.agents.selection.summary`; ``judged`` :func:`judge` of every
+    candidate (seed 0); ``seeds`` :func:`seeds_table` of the chosen one; ``references``
+    :func:`references`."""
+    ranked = summary[criterion].sort_values(ascending=False)
+    runner_up = ranked.index[1] if len(ranked) > 1 else None
+    sd = summary.loc[chosen, f"{criterion} (sd)"]
+    n_seeds = int(summary.loc[chosen, "seeds"])
+    lines = [f"* **The choice** (held-out runs only): *{chosen}*, {ranked.iloc[0]:.3f} per held-out decision"
+             f" (mean over {n_seeds} seed{'s' if n_seeds > 1 else ''}, sd {sd:.3f})"
+             + (f", ahead of *{runner_up}* ({ranked.iloc[1]:.3f})." if runner_up else ".")]
+    mean = seeds.loc["mean"]
+    reached = [f"{k} {mean[k]:.2f} ({'meets' if (mean[k] >= v if k == 'correlation' else mean[k] <= v) else 'misses'}"
+               f" the floor {'≥' if k == 'correlation' else '≤'} {v})" for k, v in FLOORS.items()]
+    keep = float(references.loc["always keep", "EVD"])
+    lines.append(f"* **Its recovery of the intent** (read after the choice): {', '.join(reached)}; its optimal"
+                 f" policy in the Δ = 5 s MDP loses {mean['EVD']:.2f} of the intent's value where always keeping"
+                 f" the rudder loses {keep:.2f}.")
+    low, high = f"mean at D_CPA {states.DCPA_VALUES[0]:g} m", f"mean at D_CPA {states.DCPA_VALUES[-1]:g} m"
+    below = mean[low] < mean[high]
+    lines.append(f"* **Collision risk.** Its mean reward at the lowest D_CPA window ({states.DCPA_VALUES[0]:g} m) is"
+                 f" {mean[low]:.2f}, {'below' if below else 'not below'} that at the highest"
+                 f" ({states.DCPA_VALUES[-1]:g} m, {mean[high]:.2f}): the reward"
+                 f" {'penalises' if below else 'does not penalise'} a close passing.")
+    best = judged["correlation"].idxmax()
+    if best != chosen:
+        lines.append(f"* **Choice against judgement.** The candidate closest to the intent is *{best}* (correlation"
+                     f" {judged.loc[best, 'correlation']:.2f}, EPIC {judged.loc[best, 'EPIC']:.2f}, seed 0), which the"
+                     f" held-out criterion ranks at {criterion} {summary.loc[best, criterion]:.3f}: the demonstrations"
+                     " alone do not pick it.")
+    else:
+        lines.append("* **Choice and judgement agree**: the chosen candidate is also the one closest to the intent"
+                     " (seed 0).")
+    return "\n".join(lines)
