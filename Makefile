@@ -12,7 +12,7 @@ STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]-*.ipynb))
 LINTED := shipstudy tests benchmarks
 
-.PHONY: setup study test lint test-unit test-notebooks bench clean-data
+.PHONY: setup study test lint test-unit test-notebooks test-results bench clean-data
 
 # A PROFILE given on the command line or in the environment wins over these defaults.
 STUDY_PROFILE := $(or $(PROFILE),full)
@@ -28,8 +28,9 @@ setup: $(STAMP)
 
 study: $(STAMP)
 	PROFILE=$(STUDY_PROFILE) $(PY) -m shipstudy.notebooks $(NOTEBOOKS)
+	@if [ "$(STUDY_PROFILE)" = full ]; then $(PY) -m shipstudy.evaluation.readme; fi
 
-test: lint test-unit test-notebooks
+test: lint test-unit test-notebooks test-results
 
 lint: $(STAMP)
 	$(PY) -m ruff check $(LINTED)
@@ -39,6 +40,13 @@ test-unit: $(STAMP)
 
 test-notebooks: $(STAMP)
 	PROFILE=$(TEST_PROFILE) $(PY) -m pytest --nbval-lax --nbval-cell-timeout=1200 -q $(NOTEBOOKS)
+
+# The test profile's results against the committed reference: a change of results is a visible diff.
+test-results:
+	@ref=tests/reference/results-$(TEST_PROFILE).md; out=figures/$(TEST_PROFILE)/results.md; \
+	if [ ! -f $$ref ]; then echo "no reference results for PROFILE=$(TEST_PROFILE) ($$ref)"; \
+	elif diff -u $$ref $$out; then echo "results as the reference ($$ref)"; \
+	else echo "the $(TEST_PROFILE) results differ from $$ref (above); if the change is meant, copy $$out over it"; exit 1; fi
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do echo "== $$b"; PROFILE=$(STUDY_PROFILE) $(PY) $$b || exit 1; done

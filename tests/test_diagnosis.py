@@ -100,3 +100,15 @@ def test_tables_and_their_reading_are_the_numbers():
 def test_sizes_are_the_issues_in_the_full_profile_and_a_check_in_the_quick_one():
     assert dg.sizes(config.profile("full")) == (10, 200)
     assert dg.sizes(config.profile("quick")) == (dg.CHECK_INSTANCES, config.profile("quick").irl_epochs)
+
+
+def test_the_comparison_alone_is_an_artifact_of_its_rows_and_reads_its_numbers(tmp_path, monkeypatch):
+    monkeypatch.setattr(config, "PROCESSED", tmp_path)
+    prof = config.profile("quick")
+    arrays, record = dg.load_or_build(prof, n_instances=2, epochs=2, rows=dg.COMPARED)
+    assert record["meta"]["rows"] == list(dg.COMPARED) and arrays["evd"].shape == (4, 2, 2)
+    table = dg.comparison_table(arrays, record)
+    text = dg.comparison_readings(table, 2)
+    assert f"{table.iloc[0, 0]:.3f}" in text and text.count("* **") == 2
+    with pytest.raises(ValueError, match="not in diagnosis.ROWS"):
+        dg.load_or_build(prof, n_instances=1, epochs=2, rows=["no such row"])

@@ -84,6 +84,8 @@ call :func:`shipstudy.irl.reference.wulfmeier_reference`; ``linear`` is
 other columns (its EVD is 0)."""
 FIT, BEFORE_ROW = "the study's fit (features standardised)", "before: the study's fit before issue 28"
 REFERENCE, LINEAR, TRUTH = "plain reference (Algorithm 1)", "linear MaxEnt", "the true reward"
+COMPARED = (FIT, BEFORE_ROW, REFERENCE, LINEAR)
+"""The rows :func:`comparison_table` reads (what notebook 04 fits: the factor table needs every row)."""
 
 
 def sizes(prof: config.Profile) -> tuple[int, int]:
@@ -153,10 +155,13 @@ def _task(job: tuple[str, str, int, int]) -> tuple[float, float, float]:
 
 
 def load_or_build(prof: config.Profile | None = None, n_instances: int | None = None, epochs: int | None = None,
-                  workers: int | None = None, progress: bool = False) -> tuple[dict[str, np.ndarray], dict]:
-    """Every row of :data:`ROWS` fitted on ``n_instances`` instances of each generator (fitted once per code).
+                  workers: int | None = None, progress: bool = False,
+                  rows=None) -> tuple[dict[str, np.ndarray], dict]:
+    """Every row of :data:`ROWS` (or of ``rows``) fitted on ``n_instances`` instances of each generator
+    (fitted once per code).
 
     Args:
+        rows: labels of :data:`ROWS` to fit (default all; :data:`COMPARED` for the comparison alone).
         prof: where the artifact lives (``data/processed/PROFILE/``) and its default sizes (:func:`sizes`).
         n_instances: instances per generator (default: the profile's).
         epochs: epochs of every fit (default: the profile's).
@@ -170,8 +175,11 @@ def load_or_build(prof: config.Profile | None = None, n_instances: int | None = 
     """
     prof = prof or config.profile()
     n_instances, epochs = (n if n is not None else d for n, d in zip((n_instances, epochs), sizes(prof)))
-    rows, generators = list(ROWS), list(GENERATORS)
-    params = {"stage": "objectworld diagnosis", "rows": {k: [m, o] for k, (m, o) in ROWS.items()},
+    rows, generators = list(rows or ROWS), list(GENERATORS)
+    unknown = sorted(set(rows) - set(ROWS))
+    if unknown:
+        raise ValueError(f"rows not in diagnosis.ROWS: {unknown}")
+    params = {"stage": "objectworld diagnosis", "rows": {k: list(ROWS[k]) for k in rows},
               "generators": generators, "n_instances": n_instances, "epochs": epochs, "gamma": GAMMA,
               "demos": [N_DEMOS, LENGTH], "lr": LR}
 
@@ -183,8 +191,9 @@ def load_or_build(prof: config.Profile | None = None, n_instances: int | None = 
         return ({"evd": done[:, 0].reshape(shape), "linear_share": done[:, 1].reshape(shape),
                  "reward_sd": done[:, 2].reshape(shape)}, {"rows": rows, "generators": generators})
 
-    name = f"objectworld-diagnosis-{n_instances}x{epochs}.npz"
-    return artifacts.load_or_build(config.processed_path(name, prof), params, build, verbose=progress)
+    subset = "" if rows == list(ROWS) else f"-{len(rows)}rows"
+    name = f"objectworld-diagnosis-{n_instances}x{epochs}{subset}.npz"
+    return artifacts.load_or_build(config.processed_path(name, prof), params, build, progress=progress)
 
 
 def factor_table(arrays: dict[str, np.ndarray], record: dict) -> pd.DataFrame:
@@ -263,3 +272,22 @@ def readings_markdown(factors: pd.DataFrame, n_instances: int) -> str:
             f"its linear share (R² of its best fit by the features and a constant) {share[BEFORE_ROW]:.2f} and "
             f"{share[FIT]:.2f}, the true reward's {share[TRUTH]:.2f}.")
     return "\n\n".join(parts)
+
+
+FLOORS = {"EVD": 0.25, "of linear": 0.6}
+"""What issue 28 asks of the deep fit on the reviewer's generator: a mean EVD at most 0.25 and at most
+0.6 times linear MaxEnt's."""
+
+
+def comparison_readings(table: pd.DataFrame, n_instances: int) -> str:
+    """What :func:`comparison_table` says, per generator, every number read from it."""
+    parts = []
+    for g in table.columns.get_level_values(0).unique():
+        mean = table[g]["EVD mean"]
+        fit, before, ref, lin = (mean[r] for r in table.index)
+        meets = fit <= FLOORS["EVD"] and fit <= FLOORS["of linear"] * lin
+        parts.append(f"* **{g}** ({n_instances} instances): the deep fit's mean EVD is {fit:.3f} against linear "
+                     f"MaxEnt's {lin:.3f} ({fit / lin:.2f} times) and the plain Algorithm 1's {ref:.3f}; before "
+                     f"issue 28 it was {before:.3f}. Against the floors (at most {FLOORS['EVD']} and at most "
+                     f"{FLOORS['of linear']} times linear) it {'meets both' if meets else 'misses'}.")
+    return "\n".join(parts)

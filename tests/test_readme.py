@@ -1,0 +1,56 @@
+"""The README's results are the committed run's: copied from figures/results.md, never by hand."""
+
+import pytest
+
+from shipstudy import config
+from shipstudy.errors import InputError
+from shipstudy.evaluation import readme
+
+RESULTS = """# Scenario evaluation
+
+## The thesis's situations pooled, by agent (open-water)
+
+| agent | success |
+|---|---|
+| a | 31 % (26-37) |
+
+## The study's additions pooled, by agent (solent-ais)
+
+| agent | success |
+|---|---|
+| a | 27 % (20-36) |
+
+## What the numbers say about the thesis's claims, on its situations: a
+
+**1. Full AI control.** It reached 88 of 280; the claim is **not supported** in these runs.
+
+**2. Multi-ship situations.** It reached 30 of 30; the claim is **supported** here.
+"""
+
+
+def test_the_readme_block_is_the_committed_results():
+    expected = readme.block((config.FIGURES / "results.md").read_text(encoding="utf-8"))
+    assert readme.current(config.ROOT / "README.md") == expected, \
+        "README.md's results are not figures/results.md's: run `python -m shipstudy.evaluation.readme`"
+
+
+def test_the_block_carries_the_tables_and_the_verdicts():
+    text = readme.block(RESULTS)
+    assert "| a | 31 % (26-37) |" in text and "| a | 27 % (20-36) |" in text
+    assert "| a | not supported | supported |" in text
+    assert text.startswith(readme.BEGIN) and text.endswith(readme.END)
+
+
+def test_update_replaces_only_the_block(tmp_path):
+    page = tmp_path / "README.md"
+    page.write_text(f"before\n{readme.BEGIN}\nold numbers\n{readme.END}\nafter\n")
+    (tmp_path / "results.md").write_text(RESULTS)
+    assert readme.update(page, tmp_path / "results.md")
+    text = page.read_text()
+    assert text.startswith("before\n") and text.endswith("\nafter\n") and "old numbers" not in text
+    assert not readme.update(page, tmp_path / "results.md")
+
+
+def test_a_results_file_without_its_tables_is_named():
+    with pytest.raises(InputError, match="results.md: no section starting"):
+        readme.block("# nothing\n", "results.md")
