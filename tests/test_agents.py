@@ -648,7 +648,8 @@ def test_replicate_readings_tell_agents_apart_only_where_seed_ranges_do_not_over
     reps = pd.DataFrame({"agent": ["a"] * 3 + ["b"] * 3 + ["c"] * 3, "replicate": [0, 1, 2] * 3, "seed": range(9),
                          "1-ships success": [.9, .95, 1, .5, .6, .7, .1, .2, .9], "1-ships collision": [0.0] * 9})
     ranges = agent_plots.replicate_ranges(reps)
-    assert ranges.loc["b", ("1-ships success", "mean")] == 60.0 and ranges.loc["c", ("1-ships success", "lowest")] == 10.0
+    assert ranges.loc["b", ("1-ships success", "mean")] == 60.0
+    assert ranges.loc["c", ("1-ships success", "lowest")] == 10.0
     text = agent_plots.replicate_readings(ranges)
     assert "`a` (90-100 %) is above `b` (50-70 %)" in text
     assert "`a` (90-100 %) and `c` (10-90 %)" in text and "is above `c`" not in text
