@@ -19,6 +19,9 @@ from pathlib import Path
 
 from shipstudy import config, progress
 
+TIMES_FILE = "study-times.json"
+"""Where a run of every notebook records how long each took (under ``figures/``, ``figures/PROFILE/``)."""
+
 
 def versions() -> dict[str, str]:
     """Versions of Python and the study's main packages, for the last cell of each notebook."""
@@ -97,12 +100,13 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
     targets = [executed_path(path) for path in paths]  # an unknown $PROFILE fails here, before any run
     start = time.perf_counter()
     before = provenance.record()
+    times = {}
     for path, target in zip(paths, targets):
         t0 = time.perf_counter()
         print(f"executing {path} ...", flush=True)
         nb = nbformat.read(path, as_version=4)
         n_code = sum(c.cell_type == "code" for c in nb.cells)
-        clock = {}
+        clock, slow = {}, []
 
         def started(cell, cell_index, **_):
             clock["cell"] = time.perf_counter()
@@ -114,6 +118,7 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
                 first = next((line for line in cell.source.splitlines()
                               if line.strip() and not line.startswith("#")), "")
                 print(f"  cell {number}/{n_code}: {seconds:5.0f} s  {first[:70]}", flush=True)
+                slow.append({"cell": number, "seconds": round(seconds, 1), "first line": first[:70]})
 
         with tempfile.TemporaryDirectory() as sockets, _quiet_kernels():
             NotebookClient(nb, timeout=timeout, kernel_name="python3", config=_kernel_config(sockets),
@@ -122,22 +127,37 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
         target.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, target)
         print(f"  done in {time.perf_counter() - t0:.0f} s, written to {target}", flush=True)
-    print(f"all {len(paths)} notebooks in {time.perf_counter() - start:.0f} s")
-    _record_provenance(paths, before)
+        times[Path(path).stem] = {"seconds": round(time.perf_counter() - t0, 1),
+                                  "slowest cells": sorted(slow, key=lambda c: -c["seconds"])[:3]}
+    total = time.perf_counter() - start
+    print(f"all {len(paths)} notebooks in {total:.0f} s")
+    if _record_provenance(paths, before):
+        _record_times(times, total)
 
 
-def _record_provenance(paths: list[str], before: dict) -> None:
+def _record_times(times: dict, total: float) -> None:
+    """``figures/[PROFILE/]study-times.json``: each notebook's seconds and its slowest cells, the total,
+    the machine's CPU count (the README's time table is written from it, :mod:`shipstudy.evaluation.readme`)."""
+    import json
+
+    path = config.figure_path(TIMES_FILE)
+    path.write_text(json.dumps({"notebooks": times, "total seconds": round(total, 1), "cpus": os.cpu_count()},
+                               indent=1) + "\n")
+
+
+def _record_provenance(paths: list[str], before: dict) -> bool:
     """Write :mod:`shipstudy.provenance`'s record when every notebook ran and no input changed meanwhile."""
     from shipstudy import provenance
 
     everything = {p.resolve() for p in (config.ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")}
     if {Path(p).resolve() for p in paths} != everything:
         print("provenance not written: not every notebook ran")
-        return
+        return False
     if provenance.record() != before:
         print("provenance not written: the study's inputs changed during the run (run it again)")
-        return
+        return False
     print(f"provenance written to {config.shown_path(provenance.write(config.profile(), before))}")
+    return True
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
 """The README's results are the committed run's: copied from figures/results.md, never by hand."""
 
+import json
+
 import pytest
 
 from shipstudy import config
@@ -54,3 +56,17 @@ def test_update_replaces_only_the_block(tmp_path):
 def test_a_results_file_without_its_tables_is_named():
     with pytest.raises(InputError, match="results.md: no section starting"):
         readme.block("# nothing\n", "results.md")
+
+
+def test_the_readme_times_are_the_committed_runs():
+    times = config.FIGURES / "study-times.json"
+    expected = readme.times_block(json.loads(times.read_text()))
+    assert readme.current(config.ROOT / "README.md", readme.TIMES_BEGIN, readme.TIMES_END) == expected
+
+
+def test_the_times_block_reads_the_record():
+    record = {"notebooks": {"04-deep-irl": {"seconds": 240.4, "slowest cells": [
+        {"cell": 9, "seconds": 151.0, "first line": "ablation = sweep.run(prof)"}]}}, "total seconds": 725.0, "cpus": 2}
+    text = readme.times_block(record)
+    assert "| 04-deep-irl | 240 | cell 9 151 (`ablation = sweep.run(prof)`) |" in text
+    assert "**725 (12 min 5 s)**" in text and "on 2 CPUs" in text
