@@ -121,3 +121,16 @@ def test_the_command_reads_a_window_and_says_so_in_the_header(tmp_path, capsys):
     for bad in (["--bbox", "1,2"], ["--bbox=0,0,-1,1"], ["--start", "soon"], ["--hours=-1"]):
         assert main(["ais-encounters", str(SOLENT), "--out", str(tmp_path)] + bad) == 2
         assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_the_school_against_a_recording_is_read_from_the_summary_table():
+    import pandas as pd
+    index = ["vessels under way", "speed median [kn]", "speed 90 % [kn]", "turn rate median [deg/s]",
+             "turn rate 90 % [deg/s]", "share turning > 0.5 deg/s", "encounters", "CPA median [m]", "TCPA median [s]",
+             "share head-on", "share crossing", "share overtaking"]
+    table = pd.DataFrame({"school": [10, 11.3, 14.4, 0, 0.01, 0.0, 70, 767, 568, 0.05, 0.40, 0.55],
+                          "Harbour": [4, 8.2, 20.0, 0.11, 0.79, 0.17, 13, 687, 418, 0.03, 0.82, 0.15]}, index=index)
+    text = traffic.differences_markdown(table)
+    assert "in 0 % of the samples" in text and "Harbour in 17 % (0.79°/s)" in text
+    assert "Harbour's 15 %, 82 % and 3 % (most often crossing)" in text
+    assert "medians 767 m and 568 s in the school, 687 m and 418 s in Harbour" in text

@@ -122,3 +122,33 @@ def summary(motions: pd.DataFrame, found: pd.DataFrame) -> pd.DataFrame:
             row[f"share {kind}"] = float((groups == kind).mean()) if len(e) else np.nan
         out[source] = row
     return pd.DataFrame(out)
+
+
+def differences_markdown(table: pd.DataFrame, school: str = "school") -> str:
+    """Where the synthetic school's traffic differs from each recording of :func:`summary`'s table,
+    in sentences whose every number is read from it."""
+    s = table[school]
+    lines = []
+    for source in (c for c in table.columns if c != school):
+        r = table[source]
+        commonest = max(("head-on", "crossing", "overtaking"), key=lambda k: r[f"share {k}"])
+        lines += [
+            f"**Against {source}:**",
+            "",
+            "* **Turning.** A school vessel under way turns faster than 0.5°/s in"
+            f" {100 * s['share turning > 0.5 deg/s']:.0f} % of the samples (90 % turn rate"
+            f" {s['turn rate 90 % [deg/s]']:.2f}°/s), a vessel of {source} in"
+            f" {100 * r['share turning > 0.5 deg/s']:.0f} % ({r['turn rate 90 % [deg/s]']:.2f}°/s): an agent trained"
+            " on the school has met few ships that turn while they are being avoided.",
+            f"* **Speed.** Median {s['speed median [kn]']:.1f} kn and 90 % {s['speed 90 % [kn]']:.1f} kn in the school;"
+            f" {r['speed median [kn]']:.1f} kn and {r['speed 90 % [kn]']:.1f} kn in {source}.",
+            f"* **Encounter types.** The school's close-quarters situations are {100 * s['share overtaking']:.0f} %"
+            f" overtaking, {100 * s['share crossing']:.0f} % crossing and {100 * s['share head-on']:.0f} % head-on;"
+            f" {source}'s {100 * r['share overtaking']:.0f} %, {100 * r['share crossing']:.0f} % and"
+            f" {100 * r['share head-on']:.0f} % (most often {commonest}).",
+            f"* **CPA and TCPA at first detection**: medians {s['CPA median [m]']:.0f} m and"
+            f" {s['TCPA median [s]']:.0f} s in the school, {r['CPA median [m]']:.0f} m and"
+            f" {r['TCPA median [s]']:.0f} s in {source} (the same"
+            " detection thresholds).",
+            ""]
+    return "\n".join(lines).strip()
