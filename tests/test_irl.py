@@ -332,17 +332,87 @@ def test_standardise_feeds_the_network_the_standardised_features(ring_world):
 # ---------------------------------------------------------------------------------------------
 
 
-def test_alger_variant_returns_a_finite_z_scored_reward(ring_world):
-    op, phi, _, demos, gamma = ring_world
-    fit = irl.deep_maxent_irl(phi, op, demos, gamma, epochs=20, lr=0.01, hidden=(4, 4), seed=0,
+def library_fit_by_hand(P, phi, demos, gamma, weights, epochs, lr, l1, l2):
+    """Alger's ``deep_maxent.irl`` written out in NumPy, from its source, for a tiny MDP: the z-scored
+    rewards ``(epochs, n_states)`` it computes and the visitation gaps ``sum |mu_demo - E[mu]| / T``.
+
+    The hidden layers' gradients are back-propagated by hand through the sigmoid layers and the
+    z-scoring (population std); ``weights`` ``[W_1, b_1, ..., alpha]`` are float64 arrays.
+    """
+    n, (n_traj, T) = P.shape[0], demos.shape[:2]
+    mu_demo = np.bincount(demos[:, :, 0].ravel(), minlength=n) / n_traj
+    start = np.bincount(demos[:, 0, 0], minlength=n) / n_traj
+    *hidden, alpha = [np.array(w, float) for w in weights]
+    rewards, gaps = [], []
+    for _ in range(epochs):
+        hs = [phi]
+        for W, b in zip(hidden[::2], hidden[1::2]):
+            hs.append(1.0 / (1.0 + np.exp(-(hs[-1] @ W.T + b))))
+        raw = hs[-1] @ alpha
+        centred, sd = raw - raw.mean(), raw.std()
+        r = centred / sd
+        v = np.zeros(n)  # hard-max value iteration, reward on arrival, stopped on the last state's change
+        for _ in range(1000):
+            v_new = (P @ (r + gamma * v)).max(axis=1)
+            change, v = abs(v_new[-1] - v[-1]), v_new
+            if change < 1e-2:
+                break
+        q = P @ (r + gamma * v)
+        policy = np.exp(q - q.max(axis=1, keepdims=True))
+        policy /= policy.sum(axis=1, keepdims=True)
+        svf, d_t = np.zeros(n), start
+        for _ in range(T):
+            svf, d_t = svf + d_t, np.einsum("s,sa,sat->t", d_t, policy, P)
+        d = mu_demo - svf
+        rewards.append(r)
+        gaps.append(np.abs(d).sum() / T)
+        # gradient of d . z(raw) with respect to raw, then down the sigmoid layers
+        delta = ((d - d.mean()) / sd - centred * (centred @ d) / (n * sd**3))[:, None] * alpha[None, :]
+        grads = []
+        for k in range(len(hidden) // 2 - 1, -1, -1):
+            W, out = hidden[2 * k], hs[k + 1]
+            pre = delta * out * (1.0 - out)
+            grads[:0] = [pre.T @ hs[k], pre.sum(axis=0)]
+            delta = pre @ W
+        grads = [g - n * (l1 * np.abs(p).sum() + l2 * (p**2).sum()) for g, p in zip(grads, hidden)]
+        grads.append(hs[-1].T @ d)  # the output weights: no penalty, not through the z-scoring
+        hidden, alpha = ([p + lr * g / (1e-6 + np.abs(g)) for p, g in zip(hidden, grads[:-1])],
+                         alpha + lr * grads[-1] / (1e-6 + np.abs(grads[-1])))
+    return np.array(rewards), np.array(gaps)
+
+
+def library_weights(n_features: int, hidden: tuple[int, ...], seed: int) -> list[np.ndarray]:
+    """The library's initial weights as documented: ``W_1, b_1, ..., alpha``, each ``N(0, 1)``, drawn
+    in that order from one torch generator seeded with ``seed``."""
+    gen, weights, width = torch.Generator().manual_seed(seed), [], n_features
+    for h in hidden:
+        weights += [torch.randn(h, width, generator=gen), torch.randn(h, generator=gen)]
+        width = h
+    return [w.double().numpy() for w in weights + [torch.randn(width, generator=gen)]]
+
+
+@pytest.mark.parametrize("features, hidden", [("coordinates", (3,)), ("coordinates", (3, 2)), ("one-hot", ())])
+def test_alger_variant_is_the_library_written_out_by_hand(features, hidden):
+    # A 3 x 3 grid, demos drawn towards the east column, 4 epochs: the returned reward is the
+    # by-hand library's z-scored reward of the last epoch (computed before that epoch's update),
+    # and every epoch's visitation gap is the by-hand one. With hidden layers the penalties count:
+    # without them the by-hand reward differs, so the default L1 = L2 = 0.1 is what is checked.
+    n, gamma, epochs, lr, seed = 3, 0.9, 4, 0.05, 3
+    P = slippery_grid(n)
+    demos = sample_demos(P, 2.0 * (np.arange(n * n) % n == n - 1), gamma, n_traj=6, length=5, seed=1)
+    phi = coordinates(n) if features == "coordinates" else np.eye(n * n)
+    fit = irl.deep_maxent_irl(phi, P, demos, gamma, epochs=epochs, lr=lr, hidden=hidden, seed=seed,
                               variant="alger", return_history=True)
     assert fit.params["l1"] == fit.params["l2"] == 0.1  # the library's defaults
-    assert np.isfinite(fit.reward).all()
-    assert fit.reward.mean() == pytest.approx(0.0, abs=1e-9)
-    assert fit.reward.std() == pytest.approx(1.0, rel=1e-9)
-    assert len(fit.history["svf_gap"]) == 20
-    one_hot = irl.deep_maxent_irl(np.eye(op.n_states), op, demos, gamma, epochs=3, hidden=(), variant="alger")
-    assert np.isfinite(one_hot).all() and one_hot.std() == pytest.approx(1.0)
+    rewards, gaps = library_fit_by_hand(P, phi, demos, gamma, library_weights(phi.shape[1], hidden, seed), epochs,
+                                        lr, 0.1, 0.1)
+    np.testing.assert_allclose(fit.reward, rewards[-1], rtol=0, atol=1e-10)
+    np.testing.assert_allclose(fit.history["svf_gap"], gaps, rtol=0, atol=1e-10)
+    assert not np.allclose(rewards[-1], rewards[-2])  # the epochs moved the reward: the epoch returned matters
+    if hidden:
+        unpenalised, _ = library_fit_by_hand(P, phi, demos, gamma, library_weights(phi.shape[1], hidden, seed),
+                                             epochs, lr, 0.0, 0.0)
+        assert np.abs(unpenalised[-1] - rewards[-1]).max() > 0.1
 
 
 def test_alger_update_is_a_sign_step_with_the_penalty_value_subtracted():
