@@ -355,16 +355,28 @@ def tiny(monkeypatch, tmp_path):
                           dqn_validations=2)
 
 
-def actions_of(agent, n: int = 40) -> list:
-    """The agent's first ``n`` actions in a seeded random encounter."""
+def sailed(agent, n: int = 40) -> tuple[np.ndarray, list]:
+    """The observations ``(n, 4)`` the agent saw and its ``n`` actions in a seeded random encounter."""
     env = gym_env()
     obs, _ = env.reset(seed=1)
     agent.reset(env)
-    out = []
+    seen, out = [], []
     for _ in range(n):
+        seen.append(obs)
         out.append(agent.act(obs, env))
         obs, *_ = env.step(int(out[-1])) if agent.discrete else env.step_rudder(float(out[-1]))
-    return out
+    return np.array(seen), out
+
+
+def q_values_by_hand(arrays: dict, x: np.ndarray) -> np.ndarray:
+    """The Q-values ``(batch, n_actions)`` of a stored network, read from its arrays in NumPy (float64):
+    each feature scaled by ``(x - centre) / half_range``, then ReLU layers and a linear output."""
+    h = (x - arrays["q/centre"]) / arrays["q/half_range"]
+    layers = sorted({int(k.split(".")[1]) for k in arrays if k.startswith("q/mlp.")})
+    for i, k in enumerate(layers):
+        h = h @ arrays[f"q/mlp.{k}.weight"].astype(float).T + arrays[f"q/mlp.{k}.bias"]
+        h = np.maximum(h, 0.0) if i < len(layers) - 1 else h
+    return h
 
 
 @pytest.mark.parametrize("name", ["irl-dqn", "irl-dqn-mdp", "irl-dqn-thesis", "penttinen", "penttinen-cpa"])
@@ -373,14 +385,34 @@ def test_smoke_train_save_and_reload(tiny, name):
     assert np.isfinite(arrays["loss/loss"]).all() and len(arrays["loss/loss"]) > 0
     stored, stored_record = registry.load_or_build(tiny, name=name)  # the stage contract: read, not retrained
     assert stored_record["meta"] == record["meta"] and stored.keys() == arrays.keys()
+    # the parameters stored are those asked for: the tiny budget, the agent's seed, its decisions
+    params, ship = stored_record["params"], name in registry.SHIP_DQNS
+    every = task.ShipTask.decision_interval if ship else 1
+    assert params["agent"] == name and params["task"]["decision_interval"] == every
+    assert params["dqn"]["total_steps"] == tiny.dqn_steps // every
+    assert params["dqn"]["seed"] == task.training_seed(tiny) + (0 if ship else 1)
+    assert params["dqn"]["gamma"] == pytest.approx(task.ShipTask.gamma ** every)
+    n_inputs, n_actions = (4, 3) if ship else (registry.PENTTINEN_RULES[name].observation_size, 15)
+    assert list(stored["q/shape"]) == [n_inputs, n_actions, *params["dqn"]["hidden"]]
+    # the loaded agent is the stored network: its Q-values are the arrays' by hand
     agent = registry.load(name, tiny, train_if_missing=False)
-    again = registry.load(name, tiny, train_if_missing=False)
-    assert actions_of(agent) == actions_of(again)
-    net = dqn.q_network_from_arrays(arrays)
-    low, high = net.centre - net.half_range, net.centre + net.half_range
-    x = np.random.default_rng(0).uniform(low, high, (50, net.observation_size))
-    np.testing.assert_array_equal(agent.q_network.q_values(x), net.q_values(x))
     assert agent.name == name
+    x = np.random.default_rng(0).uniform(stored["q/centre"] - stored["q/half_range"],
+                                         stored["q/centre"] + stored["q/half_range"], (50, n_inputs))
+    np.testing.assert_allclose(agent.q_network.q_values(x), q_values_by_hand(stored, x), rtol=1e-5, atol=1e-5)
+    if not ship:
+        assert agent.rules.to_dict() == params["rules"] == registry.PENTTINEN_RULES[name].to_dict()
+        return
+    # a ship DQN takes the greedy action of those Q-values every 5 s and keeps the rudder between
+    assert agent.decision_interval == every
+    seen, actions = sailed(agent)
+    q = q_values_by_hand(stored, seen)
+    top = np.sort(q, axis=1)
+    clear = top[:, -1] - top[:, -2] > 1e-4  # no near tie that float32 rounding could flip
+    decides = np.arange(len(actions)) % every == 0
+    assert clear[decides].sum() >= decides.sum() // 2
+    np.testing.assert_array_equal(np.array(actions)[decides & clear], q.argmax(axis=1)[decides & clear])
+    assert all(a == states.KEEP for a in np.array(actions)[~decides])
 
 
 def test_the_irl_dqns_differ_by_their_reward_only(tiny):
