@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 
 import shipstudy
-from shipstudy import features
 from shipstudy.agents import training_situations, vecenv
 from shipstudy.evaluation import families
 from shipstudy.geo import points_in_polygon
@@ -97,9 +96,10 @@ def test_observation_and_events_are_the_reference(edges):
     left = np.zeros(w.batch_size, bool)
     left[::2] = ~inside
     assert_same(events["left_channel"], left)
-    assert not np.array_equal(obs[::2, 2], features.observe(
-        w.own_rudder, w.own_pos, w.own_heading, w.own_speed, w.destination, w.others_pos, w.others_heading,
-        w.others_speed, w.valid)[::2, 2]) or not edges  # the edge does enter the trace
+    # the channel rows' D_CPA is not what the other choice gives: with edges the edge enters the
+    # trace, without them it stays out (so each parametrisation tells the two apart)
+    other = W.observe(w.take(np.arange(0, w.batch_size, 2)), None if edges else channel)
+    assert not np.array_equal(obs[::2, 2], other[:, 2])
 
 
 def gym_rollout(compiled, situation, navigation, seed, steps=1500):
