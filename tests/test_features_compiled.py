@@ -240,9 +240,19 @@ def test_max_dcpa_angle_rules_by_hand():
         assert features_compiled.max_dcpa_angle(trace) == features.max_dcpa_angle(a, trace) == expected
 
 
+def symmetric_features() -> tuple[bool, ...]:
+    """Which features are binned symmetrically, read from the public grid: those whose window values
+    are their own negatives reversed, checked against the features :func:`states.mirror_state` negates."""
+    symmetric = tuple(bool(np.array_equal(v, -v[::-1])) for v in states.FEATURE_VALUES)
+    every = np.arange(states.N_STATES)
+    negated = states.decode_many(states.mirror_state(every)) == -states.decode_many(every)
+    assert symmetric == tuple(negated.all(axis=0)) == (True, True, False, True)  # D_CPA alone is not mirrored
+    return symmetric
+
+
 def test_state_index_on_every_window_edge():
     values = []
-    for vals, sym in zip(states.FEATURE_VALUES, states._SYMMETRIC):
+    for vals, sym in zip(states.FEATURE_VALUES, symmetric_features()):
         edges = states.window_edges(vals, sym)
         edges = np.concatenate([edges, -edges]) if sym else edges
         values.append(np.concatenate([edges, np.nextafter(edges, np.inf), np.nextafter(edges, -np.inf),
