@@ -124,6 +124,7 @@ def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> Non
             NotebookClient(nb, timeout=timeout, kernel_name="python3", config=_kernel_config(sockets),
                            resources={"metadata": {"path": str(Path(path).parent)}},
                            on_cell_start=started, on_cell_executed=executed).execute()
+        nb.metadata.pop("widgets", None)  # ipywidgets' saved state: an earlier run's progress bars
         target.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, target)
         print(f"  done in {time.perf_counter() - t0:.0f} s, written to {target}", flush=True)

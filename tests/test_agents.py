@@ -587,17 +587,35 @@ def test_agents_trained_in_parallel_processes_equal_those_trained_one_by_one(mon
     assert registry.build_all(names, prof, workers=2, progress=False) == {}  # up to date: nothing built
 
 
-def test_replicates_train_on_their_own_seed_and_file():
+def test_replicates_train_on_their_own_seed_and_file(monkeypatch):
+    from shipstudy.demos import demonstrations
+
     prof = config.Profile(name="test", dqn_replicates=3, channel_share=0.0)
-    base = registry._plan("gt-dqn", prof)[0]["dqn"]["seed"]
-    again = registry._plan("gt-dqn", prof, replicate=2)[0]["dqn"]["seed"]
+    # bc's parameters name its demonstrations' record; a stand-in spares building a school here
+    monkeypatch.setattr(demonstrations, "load_or_build", lambda prof, delta: ({}, {"params": {"stand-in": delta}}))
+    base = registry.artifact_params("gt-dqn", prof)["dqn"]["seed"]
+    again = registry.artifact_params("gt-dqn", prof, replicate=2)["dqn"]["seed"]
     assert again == base + 2 * registry.REPLICATE_SEED_STEP
+    assert registry.artifact_params("gt-dqn.r2", prof) == registry.artifact_params("gt-dqn", prof, replicate=2)
     assert registry.artifact_path("gt-dqn", prof, 2).name == "agent-gt-dqn-r2.npz"
+    assert registry.artifact_path("gt-dqn.r2", prof).name == "agent-gt-dqn-r2.npz"
     assert registry.artifact_path("gt-dqn", prof).name == "agent-gt-dqn.npz"
-    assert registry.replicate_jobs(["irl-dqn", "bc"], prof) == [("irl-dqn", 0), ("irl-dqn", 1), ("irl-dqn", 2),
-                                                               ("bc", 0)]
+    assert registry.replicate_jobs(["irl-dqn", "expert"], prof) == [("irl-dqn", 0), ("irl-dqn", 1), ("irl-dqn", 2),
+                                                                   ("expert", 0)]
+    # the earlier agents and bc have replicates too, each moved from its own first seed
+    for name, key in (("penttinen", ("dqn", "seed")), ("bc", ("seed",))):
+        first, second = (registry.artifact_params(name, prof, replicate=r) for r in (0, 1))
+        for k in key:
+            first, second = first[k], second[k]
+        assert second == first + registry.REPLICATE_SEED_STEP, name
+    assert registry.replicate_names(["irl-dqn", "expert", "bc"], prof) == ["irl-dqn.r1", "irl-dqn.r2", "bc.r1", "bc.r2"]
+    for bad, match in (("expert.r1", "replicates"), ("irl-mpc.r1", "replicates"), ("nobody.r1", "unknown agent")):
+        with pytest.raises(InputError, match=match):
+            registry.check_name(bad)
     with pytest.raises(InputError, match="replicates"):
-        registry._plan("bc", prof, replicate=1)
+        registry.artifact_params("oracle", prof, replicate=1)
+    with pytest.raises(InputError, match="is replicate 2, not 1"):
+        registry.artifact_params("gt-dqn.r2", prof, replicate=1)
 
 
 def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, monkeypatch, tmp_path):

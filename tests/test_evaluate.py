@@ -14,7 +14,7 @@ import yaml
 
 from shipstudy import __main__ as cli, config, features, geo
 from shipstudy.errors import InputError
-from shipstudy.evaluation import colregs, families, metrics, plots, report, runner, stats
+from shipstudy.evaluation import claims, colregs, families, metrics, plots, report, results_markdown, runner, stats
 from shipstudy.sim import episode, scenario as sim_scenario, world
 from shipstudy.sim.scenario import ScenarioError
 
@@ -282,8 +282,8 @@ def test_tables_and_reading_follow_the_numbers(tmp_path):
                                   ("other", "test-autopilot"), ("other", "keep-rudder")]
     assert pooled.loc[("thesis", "keep-rudder"), "collided"].startswith("50 %")  # 2 of 4 episodes
     assert pooled.loc[("other", "keep-rudder"), "episodes"] == "2"
-    text = report.reading(results, agent="keep-rudder", rival="test-autopilot")
-    control, multi, efficiency = claims(text)
+    text = claims.reading(results, agent="keep-rudder", rival="test-autopilot")
+    control, multi, efficiency = claim_paragraphs(text)
     # keep-rudder, on the thesis's situations only (the hand-written file is not one): no success
     # in 4 episodes, and the whole score interval of 0/4 lies below the bar
     assert control.startswith("**1. Full AI control.** On the thesis's situations (open-water, "
@@ -296,10 +296,10 @@ def test_tables_and_reading_follow_the_numbers(tmp_path):
     assert "the earlier COLREGs agent test-autopilot complied in 0 % (0-66)" in efficiency
     assert verdict(efficiency) == "not tested"
     # the autopilot reached the open-water destination twice: 2 of 4, interval across the bar
-    control = claims(report.reading(results, agent="test-autopilot"))[0]
+    control = claim_paragraphs(claims.reading(results, agent="test-autopilot"))[0]
     assert "in 2 of 4 (50 % (15-85))" in control
     assert verdict(control) == expected_verdict(2, 4) == "not settled by 4 episodes"
-    out = report.write_results(results, QUICK, tmp_path / "results.md", agents="keep-rudder",
+    out = results_markdown.write_results(results, QUICK, tmp_path / "results.md", agents="keep-rudder",
                                rival="test-autopilot")
     body = out.read_text()
     assert "| agent | family |" in body and "head-on" in body and text in body
@@ -307,7 +307,7 @@ def test_tables_and_reading_follow_the_numbers(tmp_path):
     assert "claims, on its situations: test-autopilot" not in body
 
 
-def claims(text: str) -> list[str]:
+def claim_paragraphs(text: str) -> list[str]:
     """The reading's three paragraphs, checked to be claims 1, 2 and 3 in order."""
     parts = text.split("\n\n")
     assert [p[:4] for p in parts] == ["**1.", "**2.", "**3."]
@@ -323,24 +323,24 @@ def expected_verdict(k: int, n: int) -> str:
     """The stated rule on success, from the slow score-test interval: lower bound at the bar or above
     supports a claim, upper bound below it does not, anything else is not settled."""
     lo, hi = wilson_by_bisection(k, n)
-    if lo >= report.CLAIM_BAR:
+    if lo >= claims.CLAIM_BAR:
         return "supported"
-    return "not supported" if hi < report.CLAIM_BAR else f"not settled by {n} episodes"
+    return "not supported" if hi < claims.CLAIM_BAR else f"not settled by {n} episodes"
 
 
 def test_multi_ship_claim_reads_the_thesis_situations_with_two_ships_or_more():
     sure = fake_result("sure", [1.0] * 20, [True] * 20, family="rotterdam", vessels=10)
     lost = fake_result("lost", [math.nan] * 20, [False] * 20, family="rotterdam", vessels=10)
     alone = fake_result("sure", [math.nan] * 5, [False] * 5, family="open-water", vessels=0)
-    multi = claims(report.reading([sure, lost, alone], agent="sure"))[1]
+    multi = claim_paragraphs(claims.reading([sure, lost, alone], agent="sure"))[1]
     assert ("On the thesis's multi-vessel situation (rotterdam; 20 episodes), sure succeeded in "
             "20 of 20") in multi  # open water left out
     assert verdict(multi) == expected_verdict(20, 20) == "supported"
     assert "For comparison: lost 0 % (0-16)." in multi
-    multi = claims(report.reading([sure, lost, alone], agent="lost"))[1]
+    multi = claim_paragraphs(claims.reading([sure, lost, alone], agent="lost"))[1]
     assert verdict(multi) == expected_verdict(0, 20) == "not supported"
     few = fake_result("few", [1.0] * 12, [True] * 12, family="rotterdam", vessels=2)
-    assert verdict(claims(report.reading([few], agent="few"))[1]) == expected_verdict(12, 12) == \
+    assert verdict(claim_paragraphs(claims.reading([few], agent="few"))[1]) == expected_verdict(12, 12) == \
         "not settled by 12 episodes"
 
 
@@ -368,19 +368,19 @@ def test_efficiency_claim_pairs_the_same_variants():
     diff = stats.paired_difference([fast, strict], "fast", "strict")
     assert diff["n"] == 2 and diff["mean"] == pytest.approx(-0.2)   # variants 0 and 1 only
     assert diff["lo"] == pytest.approx(-0.2) and diff["hi"] == pytest.approx(-0.2)
-    text = report.reading([fast, strict], agent="fast", rival="strict")
+    text = claims.reading([fast, strict], agent="fast", rival="strict")
     assert "the earlier COLREGs agent strict complied in 100 %" in text
     assert "**supported** on path" in text
     slow = fake_result("slow", [1.3, 1.4, 1.5, 1.6], [False] * 4)
-    assert "**not supported**" in report.reading([slow, strict], agent="slow", rival="strict")
+    assert "**not supported**" in claims.reading([slow, strict], agent="slow", rival="strict")
     # the rival named is no stricter than the agent read
-    assert verdict(report.reading([strict, slow], agent="strict", rival="slow")) == "not tested"
+    assert verdict(claims.reading([strict, slow], agent="strict", rival="slow")) == "not tested"
     # the rival is the one named, not the most compliant other agent (default: penttinen)
-    assert verdict(report.reading([slow, strict], agent="slow")) == "not tested"
-    assert "earlier COLREGs agent, penttinen," in report.reading([slow, strict], agent="slow")
+    assert verdict(claims.reading([slow, strict], agent="slow")) == "not tested"
+    assert "earlier COLREGs agent, penttinen," in claims.reading([slow, strict], agent="slow")
     reckless = fake_result("reckless", [1.0, 1.0] + [nan] * 10, [False] * 12)
     safe = fake_result("safe", [1.1] * 12, [True] * 12)
-    text = report.reading([reckless, safe], agent="reckless", rival="safe")  # 2 of 12 reached
+    text = claims.reading([reckless, safe], agent="reckless", rival="safe")  # 2 of 12 reached
     assert "measurably lower" in text and "**not supported**" in text
 
 
@@ -446,7 +446,7 @@ def test_pooled_split_counts_the_right_episodes(tmp_path):
         lo, hi = wilson_by_bisection(k, n)
         assert pooled.loc[(group, "b"), "success"] == \
             f"{100 * k / n:.0f} % ({100 * lo:.0f}-{100 * hi:.0f})"
-    body = report.write_results(results, QUICK, tmp_path / "results.md", agents=()).read_text()
+    body = results_markdown.write_results(results, QUICK, tmp_path / "results.md", agents=()).read_text()
     headings = [line for line in body.splitlines() if line.startswith("## ")]
     assert headings[:3] == [
         "## The thesis's situations pooled, by agent (open-water, head-on, rotterdam)",
@@ -471,7 +471,7 @@ def flipping_results():
 
 def test_reading_uses_only_the_thesis_situations():
     results = flipping_results()
-    control, multi, efficiency = claims(report.reading(results, agent="ai"))
+    control, multi, efficiency = claim_paragraphs(claims.reading(results, agent="ai"))
     assert "On the thesis's situations (head-on, rotterdam), ai" in control
     assert "in 40 of 40" in control and verdict(control) == expected_verdict(40, 40) == "supported"
     assert ("Beside the verdict, on the study's additions (crossing-port, multi-ship; 40 episodes), "
@@ -485,23 +485,23 @@ def test_reading_uses_only_the_thesis_situations():
     # the same episodes, the additions renamed as thesis situations: now every verdict flips
     renamed = {"crossing-port": "crossing-starboard", "multi-ship": "overtaking"}
     as_thesis = [{**r, "family": renamed.get(r["family"], r["family"])} for r in results]
-    control, multi, efficiency = claims(report.reading(as_thesis, agent="ai"))
+    control, multi, efficiency = claim_paragraphs(claims.reading(as_thesis, agent="ai"))
     assert verdict(control) == expected_verdict(40, 80) and verdict(multi) == expected_verdict(20, 40)
     assert verdict(efficiency) == "not tested"
 
 
 def test_readings_for_two_agents(tmp_path):
     results = flipping_results()
-    texts = report.readings(results, agents=("ai", "irl-dqn-thesis", "penttinen"))
+    texts = claims.readings(results, agents=("ai", "irl-dqn-thesis", "penttinen"))
     assert list(texts) == ["ai", "penttinen"]                   # absent agents are left out
-    assert texts["ai"] == report.reading(results, "ai")
-    assert texts["penttinen"] == report.reading(results, "penttinen")
+    assert texts["ai"] == claims.reading(results, "ai")
+    assert texts["penttinen"] == claims.reading(results, "penttinen")
     assert texts["ai"] != texts["penttinen"]
-    assert verdict(claims(texts["penttinen"])[2]) == "not tested"   # the rival read against itself
-    body = report.write_results(results, QUICK, tmp_path / "r.md", agents=("penttinen", "ai")).read_text()
+    assert verdict(claim_paragraphs(texts["penttinen"])[2]) == "not tested"   # the rival read against itself
+    body = results_markdown.write_results(results, QUICK, tmp_path / "r.md", agents=("penttinen", "ai")).read_text()
     assert body.index(texts["penttinen"]) < body.index(texts["ai"])
     with pytest.raises(InputError, match="no results for agent 'irl-dqn'"):
-        report.reading(results, "irl-dqn")
+        claims.reading(results, "irl-dqn")
 
 
 def test_json_safe_writes_no_nan():

@@ -122,8 +122,9 @@ def output_texts(nb) -> list[tuple[int, str]]:
 
 
 def noise(nb) -> list[str]:
-    """The lines of a notebook's outputs that name a machine's folder or are a progress bar."""
-    bad = []
+    """The lines of a notebook's outputs that name a machine's folder or are a progress bar, and the
+    widgets' state nbclient saves in the notebook's metadata (an earlier run's progress bars)."""
+    bad = ["notebook metadata: saved widget state"] if "widgets" in nb.metadata else []
     for number, text in output_texts(nb):
         for line in text.splitlines():
             if MACHINE_PATH.search(line) or PROGRESS_LINE.search(line) or line == "[a widget: a progress bar]":
@@ -150,6 +151,9 @@ def test_the_scan_finds_progress_bars_widgets_and_machine_paths():
         cell.outputs = [output]
         nb.cells = [clean, cell]
         assert len(noise(nb)) == 1 and noise(nb)[0].startswith("code cell 2: ")
+    nb.cells = [clean]
+    nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    assert noise(nb) == ["notebook metadata: saved widget state"]
 
 
 def test_shown_paths_are_relative_to_the_repository():
@@ -163,8 +167,13 @@ def test_the_runner_executes_with_progress_bars_off(tmp_path, monkeypatch):
     path = write(tmp_path / "d.ipynb", "import sys\nfrom shipstudy.progress import progress_bar\n"
                  "for _ in progress_bar(range(3), desc='steps', file=sys.stdout, progress=True):\n    pass\n"
                  "print('done')")
+    nb = nbformat.read(path, as_version=4)
+    nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {"m": {}}}}
+    nbformat.write(nb, path)
     notebooks.execute([str(path)])
-    assert [o.get("text") for o in nbformat.read(path, as_version=4).cells[1].outputs] == ["done\n"]
+    nb = nbformat.read(path, as_version=4)
+    assert [o.get("text") for o in nb.cells[1].outputs] == ["done\n"]
+    assert "widgets" not in nb.metadata and noise(nb) == []
     assert "SHIPSTUDY_QUIET" not in os.environ  # put back for this process
 
 

@@ -27,6 +27,8 @@ RESULTS = """# Scenario evaluation
 **1. Full AI control.** It reached 88 of 280; the claim is **not supported** in these runs.
 
 **2. Multi-ship situations.** It reached 30 of 30; the claim is **supported** here.
+
+**3. More efficient than strict COLREGs.** Against the same bar, the claim is **not settled by 30 episodes** here.
 """
 
 
@@ -39,7 +41,8 @@ def test_the_readme_block_is_the_committed_results():
 def test_the_block_carries_the_tables_and_the_verdicts():
     text = readme.block(RESULTS)
     assert "| a | 31 % (26-37) |" in text and "| a | 27 % (20-36) |" in text
-    assert "| a | not supported | supported |" in text
+    assert "| agent | Full AI control | Multi-ship situations | More efficient than strict COLREGs |" in text
+    assert "| a | not supported | supported | not settled by 30 episodes |" in text
     assert text.startswith(readme.BEGIN) and text.endswith(readme.END)
 
 

@@ -43,10 +43,12 @@ measured by training again with ``seed=``.
 ``gt-dqn`` is the DQN trained on the ground-truth reward: it tells the DQN's own shortcomings
 apart from the learned reward's; ``oracle`` and it are the only agents that read the intent.
 
-**Replicates.** ``load_or_build(prof, name=name, replicate=r)`` trains a ship DQN again with the
+**Replicates.** ``load_or_build(prof, name=name, replicate=r)`` trains an agent again with its
 training seed moved by :data:`REPLICATE_SEED_STEP` times ``r`` (artifact ``agent-NAME-rR.npz``);
-:data:`REPLICATED` agents are trained ``Profile.dqn_replicates`` times (3 in the full profile), so that the spread of a
-training shows beside the difference between agents.
+:data:`REPLICATED` agents (every trained one: the ship DQNs, ``penttinen*`` and ``bc``) are trained
+``Profile.dqn_replicates`` times (3 in the full profile), so that the spread of a training shows beside
+the difference between agents. Replicate ``r > 0`` is loaded, sailed and reported under the name
+``NAME.rR`` (:mod:`shipstudy.agents.replicates`; :func:`replicate_names`), which every function here takes.
 
 **The stage** (the study's one contract, :mod:`shipstudy.artifacts`): :func:`load_or_build`
 ``(prof, name=..., **settings) -> (arrays, record)`` gives the arrays and record of an agent's artifact
@@ -66,6 +68,7 @@ import numpy as np
 from shipstudy import artifacts, config
 from shipstudy.agents import agent_rewards, bc, dqn, penttinen, tabular, task
 from shipstudy.agents.policies import Agent, BCAgent, ExpertAgent, PenttinenAgent, QAgent, TabularAgent
+from shipstudy.agents.replicates import replicate_name, split_name
 from shipstudy.errors import InputError
 
 AGENT_NAMES = ("irl-dqn", "irl-mpc", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "irl-tabular", "gt-dqn",
@@ -82,8 +85,8 @@ LONGEST_FIRST = ("penttinen", "penttinen-cpa", "irl-dqn-thesis", "irl-dqn", "irl
 """The order :func:`build_all` starts the trainings in (the slowest first)."""
 SHIP_DQNS = ("irl-dqn", "irl-dqn-mdp", "irl-dqn-paper", "irl-dqn-thesis", "gt-dqn")
 """The DQNs on a learned (or the true) reward (:func:`shipstudy.agents.task.train_ship_dqn`)."""
-REPLICATED = SHIP_DQNS
-"""The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported): every ship DQN."""
+REPLICATED = SHIP_DQNS + ("penttinen", "penttinen-cpa", "bc")
+"""The agents trained ``Profile.dqn_replicates`` times (their seed spread is reported): every trained one."""
 REPLICATE_SEED_STEP = 1000
 """Replicate ``r`` trains with the agent's seed plus ``r`` times this."""
 ENSEMBLE_SIZE = 4
@@ -144,13 +147,27 @@ def _tabular_params(name: str, prof: config.Profile, reward_fn) -> tuple[dict, n
              "transitions": transitions.artifact_params(prof.n_transition_samples, prof.seed, design)}, table)
 
 
+def _default_seed(name: str, prof: config.Profile) -> int:
+    """The training seed of replicate 0 of a :data:`REPLICATED` agent: the ship DQNs'
+    :func:`~shipstudy.agents.task.training_seed`, the earlier agents' that + 1, ``bc``'s that + 2."""
+    return task.training_seed(prof) + (1 if name in PENTTINEN_RULES else 2 if name == "bc" else 0)
+
+
 def _replicate_seed(name: str, prof: config.Profile, seed, replicate: int):
     """The training seed of replicate ``replicate`` (None: the agent's default when ``replicate`` is 0)."""
     if replicate == 0:
         return seed
-    if name not in SHIP_DQNS:
-        raise InputError(f"only the ship DQNs ({', '.join(SHIP_DQNS)}) have replicates, not {name!r}")
-    return (task.training_seed(prof) if seed is None else int(seed)) + REPLICATE_SEED_STEP * int(replicate)
+    if name not in REPLICATED:
+        raise InputError(f"only the trained agents ({', '.join(REPLICATED)}) have replicates, not {name!r}")
+    return (_default_seed(name, prof) if seed is None else int(seed)) + REPLICATE_SEED_STEP * int(replicate)
+
+
+def _job(name: str, replicate: int = 0) -> tuple[str, int]:
+    """``(agent, replicate)`` of a name that may carry its replicate (``irl-dqn.r1``) and a ``replicate`` argument."""
+    base, named = split_name(name)
+    if named and replicate and named != replicate:
+        raise InputError(f"{name!r} is replicate {named}, not {replicate}")
+    return base, named or int(replicate)
 
 
 def _ship_reward(name: str, prof: config.Profile) -> tuple:
@@ -171,6 +188,7 @@ def _ship_plan(name: str, prof: config.Profile, steps=None, seed=None, replicate
 def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int = 0):
     """``(params, build, module)`` of an agent's artifact: what determines it, how to make it
     (``build(progress) -> (arrays, meta)``) and the module whose code makes it."""
+    name, replicate = _job(name, replicate)
     if name in SHIP_DQNS:
         params, table = _ship_plan(name, prof, steps, seed, replicate)
         return params, lambda progress: task.train_ship_dqn(name, table, params, prof, progress), task.__name__
@@ -188,16 +206,35 @@ def _plan(name: str, prof: config.Profile, steps=None, seed=None, replicate: int
 
 # --- the stage: artifacts by name -------------------------------------------------------------
 
+def artifact_params(name: str, prof: config.Profile | None = None, steps: int | None = None,
+                    seed: int | None = None, replicate: int = 0) -> dict:
+    """What determines agent ``name``'s artifact (the parameters :func:`load_or_build` records), not built."""
+    return _plan(name, prof or config.profile(), steps, seed, replicate)[0]
+
+
+def replicate_names(names, prof: config.Profile | None = None) -> list[str]:
+    """The names of the further trainings of ``names`` (``NAME.r1`` ...), ``prof.dqn_replicates`` in all
+    of each :data:`REPLICATED` one, in the order given; the others have none."""
+    prof = prof or config.profile()
+    return [replicate_name(n, r) for n in names if n in REPLICATED for r in range(1, prof.dqn_replicates)]
+
+
 def artifact_path(name: str, prof: config.Profile | None = None, replicate: int = 0):
     """``data/processed/PROFILE/agent-NAME.npz`` (replicate ``r > 0``: ``agent-NAME-rR.npz``)."""
+    name, replicate = _job(name, replicate)
     suffix = f"-r{int(replicate)}" if replicate else ""
     return config.processed_path(f"agent-{name}{suffix}.npz", prof or config.profile())
 
 
 def check_name(name: str) -> None:
-    """Raise :class:`~shipstudy.errors.InputError` (listing the names) unless ``name`` is an agent's."""
-    if name not in AGENT_NAMES + EXTRA_AGENTS:
-        raise InputError(f"unknown agent {name!r}: choose one of {', '.join(AGENT_NAMES + EXTRA_AGENTS)}")
+    """Raise :class:`~shipstudy.errors.InputError` (listing the names) unless ``name`` is an agent's, or
+    a further training (``NAME.rR``) of a :data:`REPLICATED` one."""
+    base, replicate = split_name(name)
+    if base not in AGENT_NAMES + EXTRA_AGENTS:
+        raise InputError(f"unknown agent {name!r}: choose one of {', '.join(AGENT_NAMES + EXTRA_AGENTS)}"
+                         f" (or NAME.rR, replicate R of one of {', '.join(REPLICATED)})")
+    if replicate and base not in REPLICATED:
+        raise InputError(f"{name!r}: only the trained agents ({', '.join(REPLICATED)}) have replicates")
 
 
 def load_or_build(prof: config.Profile | None = None, *, name: str, steps: int | None = None, seed: int | None = None,
@@ -210,7 +247,7 @@ def load_or_build(prof: config.Profile | None = None, *, name: str, steps: int |
         steps: DQN training budget in simulator steps (default ``prof.dqn_steps``).
         seed: training seed (default derived from the profile's, :func:`shipstudy.agents.task.training_seed`).
         progress: tqdm bars.
-        replicate: train again with another seed (see the module docstring; ship DQNs only).
+        replicate: train again with another seed (see the module docstring; :data:`REPLICATED` only).
 
     Returns:
         ``(arrays, record)`` of the artifact (``{}, {}`` for ``expert``): a DQN's checkpoint
@@ -218,6 +255,7 @@ def load_or_build(prof: config.Profile | None = None, *, name: str, steps: int |
         ``loss/epoch_loss``; a tabular policy's ``policy``, ``values``, ``q``.
     """
     check_name(name)
+    name, replicate = _job(name, replicate)
     prof = prof or config.profile()
     if name == "expert":
         return {}, {}
@@ -242,6 +280,7 @@ def build(name: str, prof: config.Profile | None = None, steps: int | None = Non
 
 def is_fresh(name: str, prof: config.Profile, replicate: int = 0) -> bool:
     """Whether agent ``name``'s artifact exists, made with the current parameters and code (``expert``: always)."""
+    name, replicate = _job(name, replicate)
     return name in NO_ARTIFACT or artifacts.is_fresh(artifact_path(name, prof, replicate),
                                                   _plan(name, prof, replicate=replicate)[0])
 
@@ -272,22 +311,26 @@ def description(name: str, prof: config.Profile | None = None, agent: Agent | No
     else:
         record = artifacts.read_params(artifact_path(name, prof))
         if record is None:
-            raise InputError(f"{artifact_path(name, prof)}: the {name!r} agent's artifact is missing; "
-                             f"train it with `python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
+            raise InputError(f"{config.shown_path(artifact_path(name, prof))}: the {name!r} agent's artifact is "
+                             f"missing; train it with `python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
         made = record["params"]
     return {**made, "navigation": prof.navigation}
 
 
-def _from_arrays(name: str, arrays: dict, record: dict) -> Agent:
+def _from_arrays(name: str, arrays: dict, record: dict, label: str | None = None) -> Agent:
+    """Agent ``name`` (its kind) from its artifact, called ``label`` (default ``name``; a replicate's ``NAME.rR``)."""
+    label = label or name
     if name in ("irl-tabular", "oracle"):
-        return TabularAgent(arrays["policy"], name, record["params"].get("decision_interval", 1))
+        return TabularAgent(arrays["policy"], label, record["params"].get("decision_interval", 1))
     net = dqn.q_network_from_arrays(arrays)
     if name == "bc":
-        return BCAgent(net, seed=record["params"]["seed"],
-                       decision_interval=record["params"]["bc"].get("decision_interval", 1))
+        agent = BCAgent(net, seed=record["params"]["seed"],
+                        decision_interval=record["params"]["bc"].get("decision_interval", 1))
+        agent.name = label
+        return agent
     if name in PENTTINEN_RULES:
-        return PenttinenAgent(net, penttinen.PenttinenRules.from_dict(record["params"]["rules"]), name)
-    return QAgent(net, record["params"]["task"]["decision_interval"], name)
+        return PenttinenAgent(net, penttinen.PenttinenRules.from_dict(record["params"]["rules"]), label)
+    return QAgent(net, record["params"]["task"]["decision_interval"], label)
 
 
 def load(name: str, prof: config.Profile | None = None, train_if_missing: bool = True) -> Agent:
@@ -312,7 +355,7 @@ def load(name: str, prof: config.Profile | None = None, train_if_missing: bool =
             raise InputError(f"{path}: the {name!r} agent's artifact is {why}; train it with "
                              f"`python -m shipstudy train --agent {name}` (PROFILE={prof.name})")
         arrays, record = load_or_build(prof, name=name)
-        agent = _from_arrays(name, arrays, record)
+        agent = _from_arrays(split_name(name)[0], arrays, record, name)
     agent.navigation = prof.navigation
     return agent
 
@@ -402,7 +445,9 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     prof = prof or config.profile()
     for name in names:
         check_name(name)
-    jobs = list(dict.fromkeys(replicate_jobs(names, prof) if replicates else [(n, 0) for n in names]))
+    named = [_job(n) for n in names]
+    jobs = list(dict.fromkeys((replicate_jobs([n for n, r in named if r == 0], prof) + [j for j in named if j[1]])
+                              if replicates else named))
     # the ship DQNs' rewards once per agent (the replicates share one; a learned one is fitted and selected here)
     rewards = {n: _ship_reward(n, prof) for n in dict.fromkeys(j[0] for j in jobs) if n in SHIP_DQNS}
     plans = {j: _ship_plan(j[0], prof, replicate=j[1], reward=rewards[j[0]]) for j in jobs if j[0] in rewards}
@@ -418,7 +463,7 @@ def build_all(names, prof: config.Profile | None = None, workers: int = 1, progr
     return {label(g): t for g, t in zip(groups, seconds)}
 
 
-def replicate_scores(prof: config.Profile | None = None, names=REPLICATED):
+def replicate_scores(prof: config.Profile | None = None, names=SHIP_DQNS):
     """Held-out rates of every replicate of ``names`` (training them first if needed): success and
     collision in open water and with one converging ship, from each training's own held-out
     encounters (:func:`shipstudy.agents.task.held_out_scores`), one row per (agent, replicate)."""

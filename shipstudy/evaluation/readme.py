@@ -24,7 +24,8 @@ TIMES_BEGIN = "<!-- times: written by shipstudy.evaluation.readme from figures/s
 TIMES_END = "<!-- end of times -->"
 POOLED = ("## The thesis's situations pooled", "## The study's additions pooled")
 CLAIMS = "## What the numbers say about the thesis's claims, on its situations: "
-VERDICT = re.compile(r"^\*\*(\d)\. ([^*]+)\.\*\*.*\*\*(not supported|supported|not tested)\*\*", re.S)
+VERDICT = re.compile(r"^\*\*(\d)\. ([^*]+)\.\*\*.*"
+                     r"\*\*(not supported|supported|not tested|not settled by \d+ episodes)\*\*", re.S)
 
 
 def sections(text: str) -> dict[str, str]:
