@@ -267,18 +267,19 @@ def test_a_study_on_a_real_cluster_gives_the_bytes_of_the_run_in_this_process(mo
     from shipstudy.irl import sweep
 
     address, data = dask_cluster
-    rows = dict(list(sweep.candidates().items())[:2])  # a small sweep: two reward fits of the quick profile
+    rows = dict(list(sweep.candidates().items())[:2])  # a small sweep: two reward fits of the quick profile,
+    short = config.Profile(**{**QUICK.to_dict(), "irl_epochs": 5})  # at 5 epochs (the bytes are compared, not the fit)
     evaluation = (["expert"], ["crossing-port", "overtaking"], 1, 3, QUICK)  # a small evaluation (nothing to train)
     monkeypatch.delenv(parallel.SCHEDULER_VARIABLE, raising=False)
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "here")
-    here = sweep.run(QUICK, rows, seeds=(0,), progress=False)
+    here = sweep.run(short, rows, seeds=(0,), progress=False)
     here_eval = runner.evaluate_all(*evaluation, progress=False, reuse=False)
 
     monkeypatch.setattr(config, "PROCESSED", data / "processed")
     monkeypatch.setenv(parallel.SCHEDULER_VARIABLE, address)
     pids = parallel.map_tasks(lambda _: os.getpid(), range(8), workers=2, progress=False)
     assert len(set(pids)) == 2 and os.getpid() not in pids  # the tasks run in the two worker processes
-    there = sweep.run(QUICK, rows, seeds=(0,), workers=2, progress=False)
+    there = sweep.run(short, rows, seeds=(0,), workers=2, progress=False)
     there_eval = runner.evaluate_all(*evaluation, progress=False, workers=2, reuse=False)
 
     timing = ["fit seconds"]

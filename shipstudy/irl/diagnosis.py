@@ -97,7 +97,7 @@ def sizes(prof: config.Profile) -> tuple[int, int]:
     return CHECK_INSTANCES, prof.irl_epochs
 
 
-def instance(generator: str, k: int) -> tuple[ow.Objectworld | ow.ReviewerWorld, np.ndarray]:
+def instance(generator: str, k: int) -> tuple[ow.GridWorld, np.ndarray]:
     """Instance ``k`` of a generator (:data:`GENERATORS`) and its demonstrations ``(64, 32, 2)``."""
     if generator == "reviewer":
         world = ow.make_reviewer_world(seed=k)

@@ -44,7 +44,7 @@ import numpy as np
 
 from shipstudy.mdp.solvers import expected_value_difference, optimal_policy
 
-__all__ = ["ACTIONS", "Objectworld", "make_objectworld", "transition_matrix", "distance_features",
+__all__ = ["ACTIONS", "GridWorld", "Objectworld", "make_objectworld", "transition_matrix", "distance_features",
            "levine_reward", "expert_demos", "evd", "REVIEWER_ACTIONS", "ReviewerWorld", "make_reviewer_world",
            "reviewer_transitions", "chebyshev_distances", "reviewer_reward"]
 
@@ -60,7 +60,34 @@ NEAR_2 = 2.0
 
 
 @dataclass(frozen=True, eq=False)
-class Objectworld:
+class GridWorld:
+    """What both generators' worlds hold (:class:`Objectworld`, :class:`ReviewerWorld`): a windy
+    ``N x N`` grid (state ``s = row * N + col``, 5 actions) of objects, its dynamics, its true
+    reward and the features the fits see; :func:`expert_demos` and :func:`evd` take either."""
+
+    grid_size: int
+    """``N``, cells along each side."""
+    positions: np.ndarray
+    """``(n_objects, 2)`` int: each object's ``(row, col)``."""
+    outer: np.ndarray
+    """``(n_objects,)`` int: each object's outer colour."""
+    wind: float
+    """Chance that the move is not simply the chosen one (how it is drawn then: the generator's)."""
+    P: np.ndarray
+    """``(N^2, 5, N^2)``: ``P[s, a, s']``, rows summing to 1."""
+    reward: np.ndarray
+    """``(N^2,)``: the true reward, in {-1, 0, 1}."""
+    features: np.ndarray
+    """``(N^2, n_features)``: the generator's distance features (see each generator)."""
+
+    @property
+    def n_states(self) -> int:
+        """``N^2``."""
+        return self.grid_size**2
+
+
+@dataclass(frozen=True, eq=False)
+class Objectworld(GridWorld):
     """One objectworld instance (Levine et al. 2011, §5): a windy grid of coloured objects.
 
     **Description.** An ``N x N`` grid; state ``s = row * N + col``. ``n_objects`` objects lie on
@@ -84,29 +111,11 @@ class Objectworld:
     **Arguments.** ``make_objectworld(grid_size=16, n_objects=25, n_colours=2, wind=0.3, seed=0)``.
     """
 
-    grid_size: int
-    """``N``, cells along each side."""
-    positions: np.ndarray
-    """``(n_objects, 2)`` int: each object's ``(row, col)``."""
     inner: np.ndarray
-    """``(n_objects,)`` int: each object's inner colour."""
-    outer: np.ndarray
-    """``(n_objects,)`` int: each object's outer colour."""
+    """``(n_objects,)`` int: each object's inner colour (a distractor)."""
     n_colours: int
-    """Number of colours ``C``."""
-    wind: float
-    """Chance of a step in another direction than the chosen one."""
-    P: np.ndarray
-    """``(N^2, 5, N^2)``: ``P[s, a, s']``, rows summing to 1."""
-    reward: np.ndarray
-    """``(N^2,)``: the true reward, in {-1, 0, 1}."""
-    features: np.ndarray
-    """``(N^2, 2 * C)``: distances to the nearest object of each inner, then outer, colour [cells]."""
-
-    @property
-    def n_states(self) -> int:
-        """``N^2``."""
-        return self.grid_size**2
+    """Number of colours ``C``; the features are ``(N^2, 2 * C)``: distances to the nearest object of
+    each inner, then outer, colour [cells]; the wind draws among the four other moves."""
 
 
 def transition_matrix(grid_size: int, wind: float = WIND) -> np.ndarray:
@@ -203,7 +212,7 @@ def make_objectworld(grid_size: int = 16, n_objects: int = 25, n_colours: int = 
                        features=distance_features(grid_size, positions, inner, outer, n_colours))
 
 
-def expert_demos(world: Objectworld, gamma: float, n_trajectories: int = 64, length: int = 32,
+def expert_demos(world: GridWorld, gamma: float, n_trajectories: int = 64, length: int = 32,
                  seed: int = 0) -> np.ndarray:
     """Demonstrations of the optimal policy of the true reward, under the windy dynamics.
 
@@ -211,7 +220,7 @@ def expert_demos(world: Objectworld, gamma: float, n_trajectories: int = 64, len
     problem, :func:`shipstudy.mdp.solvers.optimal_policy`), then the wind draws the next state.
 
     Args:
-        world: the objectworld.
+        world: the objectworld (either generator's).
         gamma: discount of the expert's problem (below 1).
         n_trajectories: trajectories.
         length: steps per trajectory.
@@ -233,14 +242,14 @@ def expert_demos(world: Objectworld, gamma: float, n_trajectories: int = 64, len
     return demos
 
 
-def evd(world: Objectworld, learned_reward, gamma: float) -> float:
+def evd(world: GridWorld, learned_reward, gamma: float) -> float:
     """Expected value difference of a learned reward, from uniform start states.
 
     The true value lost by the policy optimal for ``learned_reward`` against the optimal policy
     (:func:`shipstudy.mdp.solvers.expected_value_difference`); 0 is perfect.
 
     Args:
-        world: the objectworld.
+        world: the objectworld (either generator's).
         learned_reward: ``(N^2,)``.
         gamma: discount (below 1).
     """
@@ -258,7 +267,7 @@ REVIEWER_NEAR = (3, 2)
 
 
 @dataclass(frozen=True, eq=False)
-class ReviewerWorld:
+class ReviewerWorld(GridWorld):
     """Levine's objectworld as a reviewer wrote it (issue 28): another reading of the same benchmark.
 
     **Description.** An ``N x N`` grid (16 by default); state ``s = row * N + col``; ``n_objects``
@@ -280,26 +289,6 @@ class ReviewerWorld:
     **Arguments.** ``make_reviewer_world(grid_size=16, n_objects=25, wind=0.3, seed=0)``.
     :func:`expert_demos` and :func:`evd` take it as they take an :class:`Objectworld`.
     """
-
-    grid_size: int
-    """``N``, cells along each side."""
-    positions: np.ndarray
-    """``(n_objects, 2)`` int: each object's ``(row, col)``."""
-    outer: np.ndarray
-    """``(n_objects,)`` int in {0, 1}: each object's outer colour."""
-    wind: float
-    """Chance that the move is drawn uniformly among all five."""
-    P: np.ndarray
-    """``(N^2, 5, N^2)``: ``P[s, a, s']``, rows summing to 1."""
-    reward: np.ndarray
-    """``(N^2,)``: the true reward, in {-1, 0, 1}."""
-    features: np.ndarray
-    """``(N^2, 2)``: Chebyshev distances to the nearest object of outer colour 0 and 1, over 16."""
-
-    @property
-    def n_states(self) -> int:
-        """``N^2``."""
-        return self.grid_size**2
 
 
 def reviewer_transitions(grid_size: int, wind: float = WIND) -> np.ndarray:
