@@ -21,6 +21,9 @@ Run: ``.venv/bin/python benchmarks/dqn.py`` (``... benchmarks/dqn.py replicates`
 
 from __future__ import annotations
 
+import shipstudy  # noqa: F401  (first: shipstudy.determinism sets the CPU arithmetic before torch loads)
+
+# isort: split
 import copy
 import os
 import statistics
@@ -32,7 +35,6 @@ import numpy as np
 import torch
 from torch.nn import functional as F
 
-import shipstudy
 from shipstudy import config
 from shipstudy.agents import corridor, dqn, ensemble, task, training_situations, vecenv
 from shipstudy.agents.plots import learning_curve

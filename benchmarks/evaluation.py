@@ -13,6 +13,9 @@ Run: ``.venv/bin/python benchmarks/evaluation.py``.
 
 from __future__ import annotations
 
+import shipstudy  # noqa: F401  (first: shipstudy.determinism sets the CPU arithmetic before torch loads)
+
+# isort: split
 import json
 import os
 import statistics

@@ -29,6 +29,9 @@ Run: ``.venv/bin/python benchmarks/irl.py`` (``--help`` for the sizes); about a 
 
 from __future__ import annotations
 
+import shipstudy  # noqa: F401  (first: shipstudy.determinism sets the CPU arithmetic before torch loads)
+
+# isort: split
 import argparse
 import os
 import statistics
