@@ -11,6 +11,7 @@ from statistics import NormalDist
 import numpy as np
 import pytest
 import yaml
+from records import fake_result
 
 from shipstudy import __main__ as cli, config, features, geo
 from shipstudy.errors import InputError
@@ -342,23 +343,6 @@ def test_multi_ship_claim_reads_the_thesis_situations_with_two_ships_or_more():
     few = fake_result("few", [1.0] * 12, [True] * 12, family="rotterdam", vessels=2)
     assert verdict(claim_paragraphs(claims.reading([few], agent="few"))[1]) == expected_verdict(12, 12) == \
         "not settled by 12 episodes"
-
-
-def fake_record(variant, ratio, compliant):
-    """An episode record by hand: reached when ``ratio`` is a number, one head-on encounter."""
-    reached = not math.isnan(ratio)
-    enc = {"type": "head-on", "compliant": compliant, "passed": "port" if compliant else "starboard",
-           "own_acted": True, "give_way_acted": True}
-    return {"variant": variant, "reached": reached, "collided": not reached, "left_channel": False,
-            "path_ratio": ratio, "time_to_destination_s": 600.0 if reached else math.nan,
-            "min_distance_m": 500.0, "min_dcpa_m": 100.0, "rudder_changes_per_min": 2.0,
-            "encounters": [enc]}
-
-
-def fake_result(agent, ratios, compliant, family="head-on", vessels=1):
-    records = [fake_record(i, r, c) for i, (r, c) in enumerate(zip(ratios, compliant))]
-    return {"agent": agent, "family": family, "seed": 0, "vessels": vessels, "episodes": records,
-            "aggregates": stats.aggregate(records)}
 
 
 def test_efficiency_claim_pairs_the_same_variants():

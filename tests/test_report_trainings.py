@@ -3,26 +3,16 @@
 import math
 
 import pytest
+from records import fake_result
 
 from shipstudy.agents.replicates import base_name, replicate_name, split_name
-from shipstudy.evaluation import claims, report, results_markdown, stats
-
-
-def record(variant: int, reached: bool, ratio: float = 1.0, compliant: bool = True) -> dict:
-    """An episode record by hand: reached (with its path ratio) or collided, one head-on encounter."""
-    enc = {"type": "head-on", "compliant": compliant, "passed": "port" if compliant else "starboard",
-           "own_acted": True, "give_way_acted": True}
-    return {"variant": variant, "reached": reached, "collided": not reached, "left_channel": False,
-            "path_ratio": ratio if reached else math.nan, "time_to_destination_s": 600.0 if reached else math.nan,
-            "min_distance_m": 500.0, "min_dcpa_m": 100.0, "rudder_changes_per_min": 2.0, "encounters": [enc]}
+from shipstudy.evaluation import claims, report, results_markdown
 
 
 def result(agent: str, reached: int, n: int = 20, family: str = "head-on", vessels: int = 1, ratio: float = 1.0,
            compliant: bool = True):
     """``agent`` reaching the first ``reached`` of ``n`` variants of ``family`` (the others collide)."""
-    records = [record(i, i < reached, ratio, compliant) for i in range(n)]
-    return {"agent": agent, "family": family, "seed": 0, "vessels": vessels, "episodes": records,
-            "aggregates": stats.aggregate(records)}
+    return fake_result(agent, [ratio if i < reached else math.nan for i in range(n)], [compliant] * n, family, vessels)
 
 
 def test_replicate_names_round_trip():
