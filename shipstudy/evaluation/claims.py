@@ -77,16 +77,6 @@ def _apart(results: list[dict], lower: str, higher: str, names: list[str], seed:
     return sa["n"] < 2 or sb["n"] < 2 or sa["hi"] < sb["lo"]
 
 
-def _mean_spread(results: list[dict], agent: str, names: list[str], key: str, seed: int) -> list[float]:
-    """The mean of ``key`` (over the episodes that have it) of each of ``agent``'s trainings on ``names``."""
-    out = []
-    for name in trainings(results, agent):
-        d = pooled(results, name, names, seed)[key]
-        if d["n"]:
-            out.append(d["mean"])
-    return out
-
-
 def _families(results: list[dict], agent: str, group: str, min_vessels: int = 0) -> list[str]:
     """The families of ``group`` (``"thesis"``, ``"added"``) that ``agent`` sailed, with at least
     ``min_vessels`` other ships, in table order."""
@@ -171,7 +161,7 @@ def _claim_efficiency(results: list[dict], agent: str, seed: int, rival: str) ->
                        "the claim is **not supported**.")
     if diff["n"] < 2:
         return text + "Too few episodes reached by both to compare path lengths: **not tested**."
-    mine, theirs = (_mean_spread(results, a, traffic, "path_ratio", seed) for a in (agent, rival))
+    mine, theirs = (spread(results, a, traffic, "path_ratio", seed)["rates"] for a in (agent, rival))
     if len(mine) > 1 and len(theirs) > 1:
         text += (f"The mean path ratio of each training's reached episodes ranges {min(mine):.3f}-{max(mine):.3f} "
                  f"over {agent}'s {len(mine)} trainings and {min(theirs):.3f}-{max(theirs):.3f} over "

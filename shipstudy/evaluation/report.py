@@ -84,17 +84,18 @@ def trainings(results: list[dict], agent: str) -> list[str]:
 
 
 def spread(results: list[dict], agent: str, family_names=None, key: str = "success", seed: int = 0) -> dict:
-    """One pooled rate of every training of ``agent`` (:func:`trainings`) over ``family_names`` (all: None).
+    """One pooled figure of every training of ``agent`` (:func:`trainings`) over ``family_names`` (all: None):
+    a rate (``success``, ``collided`` ...: its share) or a mean (``path_ratio`` ...: over the episodes that have it).
 
     Returns:
-        ``{"n": trainings, "rates": [...], "mean", "lo": smallest, "hi": largest}`` (rates in 0-1,
-        the trainings that sailed none of the families left out).
+        ``{"n": trainings, "rates": [...], "mean", "lo": smallest, "hi": largest}`` (``rates``: each training's
+        figure, a share in 0-1 or a mean; the trainings with nothing counted left out).
     """
     rates = []
     for name in trainings(results, agent):
-        agg = pooled(results, name, family_names, seed)
-        if agg["episodes"]:
-            rates.append(agg[key]["rate"])
+        d = pooled(results, name, family_names, seed)[key]
+        if d["n"]:
+            rates.append(d["rate"] if "rate" in d else d["mean"])
     if not rates:
         return {"n": 0, "rates": [], "mean": float("nan"), "lo": float("nan"), "hi": float("nan")}
     return {"n": len(rates), "rates": rates, "mean": float(np.mean(rates)), "lo": min(rates), "hi": max(rates)}
