@@ -1,6 +1,7 @@
 # Two commands do everything on a fresh machine:
 #   make study   set up .venv if needed, execute the notebooks in order, write figures and results
-#   make test    set up .venv if needed, lint, run pytest on tests/ and nbval on the notebooks
+#   make test    set up .venv if needed, lint, run pytest on tests/ (on every core: pytest-xdist, one worker per
+#                test file) and nbval on the notebooks
 # PROFILE picks the run's size: `make test` defaults to PROFILE=quick (a small, fast run, as in CI),
 # `make study` to PROFILE=full (thesis scale); set it to override either (`PROFILE=full make test`).
 # Only a full study rewrites the committed notebooks; other profiles write theirs to notebooks/PROFILE/.
@@ -36,7 +37,7 @@ lint: $(STAMP)
 	$(PY) -m ruff check $(LINTED)
 
 test-unit: $(STAMP)
-	PROFILE=$(TEST_PROFILE) $(PY) -m pytest tests -q
+	PROFILE=$(TEST_PROFILE) $(PY) -m pytest tests -q -n auto --dist loadfile
 
 test-notebooks: $(STAMP)
 	PROFILE=$(TEST_PROFILE) $(PY) -m pytest --nbval-lax --nbval-cell-timeout=1200 -q $(NOTEBOOKS)
@@ -49,7 +50,9 @@ test-results:
 	else echo "the $(TEST_PROFILE) results differ from $$ref (above); if the change is meant, copy $$out over it"; exit 1; fi
 
 bench: $(STAMP)
-	@for b in benchmarks/*.py; do echo "== $$b"; PROFILE=$(STUDY_PROFILE) $(PY) $$b || exit 1; done
+	@for b in $(filter-out benchmarks/record.py benchmarks/ais_synthetic.py,$(wildcard benchmarks/*.py)); do \
+		echo "== $$b"; PROFILE=$(STUDY_PROFILE) $(PY) $$b || exit 1; done
+	$(PY) benchmarks/record.py
 
 clean-data:
 	rm -rf data/raw data/interim data/processed figures/quick notebooks/quick

@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from record import Record  # benchmarks/record.py, beside this file
 
 from shipstudy import artifacts, config
 from shipstudy.agents import registry
@@ -42,6 +43,7 @@ def build_seconds(workers: int) -> tuple[float, dict]:
 
 
 def main() -> None:
+    record = Record("agents", "trainings in worker processes")
     print(f"cpus: {os.cpu_count()}, load average {os.getloadavg()[0]:.2f}; {', '.join(NAMES)}, "
           f"{STEPS:,} simulator steps each, {REPEATS} repeats")
     times = {1: [], 2: []}
@@ -58,6 +60,9 @@ def main() -> None:
     print(f"one by one:              {one:6.1f} s  (median; all {', '.join(f'{t:.1f}' for t in times[1])})")
     print(f"two worker processes:    {two:6.1f} s  (median; all {', '.join(f'{t:.1f}' for t in times[2])})")
     print(f"ratio: {one / two:.2f}x faster with two processes; artifacts identical")
+    record.row(f"two DQNs ({', '.join(NAMES)}, {STEPS:,} steps each) in two worker processes",
+               f"{two:.1f} s", f"one by one: {one:.1f} s", f"{one / two:.2f}× (the artifacts identical)")
+    record.write()
 
 
 if __name__ == "__main__":

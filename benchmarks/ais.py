@@ -41,6 +41,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import ais_synthetic  # noqa: E402
+from record import Record, num  # noqa: E402  (benchmarks/record.py, beside this file)
 
 WINDOW = {"bbox": "3.0,55.5,3.9,55.95", "start": "2018-06-01T06:00:00", "hours": "2"}
 """The encounters' window: a fifth of the synthetic box (about 200 of its 1000 vessels) over 2 hours."""
@@ -175,6 +176,7 @@ def main() -> None:
         print(json.dumps(child(sys.argv[2], sys.argv[3], sys.argv[4:])))
         return
     args = p.parse_args()
+    record = Record("ais", "real traffic: reading AIS, finding encounters")
     folder = Path(args.folder or tempfile.mkdtemp(prefix="ais-bench-"))
     folder.mkdir(parents=True, exist_ok=True)
     day, clean = folder / "aisdk-2018-06-01.csv", folder / "clean.csv"
@@ -189,6 +191,11 @@ def main() -> None:
     print(f"reading the day: {rows:,} rows in {r['wall_s']:.1f} s wall ({r['cpu_s']:.1f} s CPU): "
           f"{rows / r['wall_s'] / 1e6:.2f} million reports/s; peak memory {r['peak_mb'] - r['base_mb']:.0f} MB "
           f"above the start ({(r['peak_mb'] - r['base_mb']) * 1e6 / rows:.0f} bytes a report)\n  {r['describe']}")
+    size = day.stat().st_size / 1e9
+    record.row(f"reading a synthetic DMA day ({num(rows)} rows, {size:.1f} GB; `ais.read`, every check)",
+               f"{r['wall_s']:.1f} s wall, {r['cpu_s']:.1f} s CPU: {rows / r['wall_s'] / 1e6:.2f} million reports/s "
+               f"({rows / r['cpu_s'] / 1e6:.2f} per CPU second); peak {r['peak_mb'] - r['base_mb']:.0f} MB", "", "",
+               f"1 million/s: **{'met' if rows / r['wall_s'] >= 1e6 else 'not met'}**")
     new, old = measure("read", clean), measure("reference", clean)
     n = sum(1 for _ in open(clean, "rb")) - 1
     print(f"against the reader before issue 24, {n:,} clean reports: new {new['wall_s']:.2f} s "
@@ -196,6 +203,10 @@ def main() -> None:
           f"({old['cpu_s']:.2f} s CPU, {old['peak_mb'] - old['base_mb']:.0f} MB): "
           f"{old['wall_s'] / new['wall_s']:.0f} x "
           f"faster, {(old['peak_mb'] - old['base_mb']) / max(new['peak_mb'] - new['base_mb'], 1.0):.0f} x less memory")
+    record.row(f"reading {num(n)} clean reports", f"{new['wall_s']:.2f} s wall, {new['cpu_s']:.2f} s CPU, "
+               f"{new['peak_mb'] - new['base_mb']:.0f} MB", f"the reader before issue 24 (pandas, every column as "
+               f"text): {old['wall_s']:.2f} s wall, {old['cpu_s']:.2f} s CPU, {old['peak_mb'] - old['base_mb']:.0f} MB",
+               f"{old['wall_s'] / new['wall_s']:.1f}× (CPU {old['cpu_s'] / new['cpu_s']:.1f}×)")
     flags = [f"--{k}={v}" for k, v in WINDOW.items()]
     out = folder / "families"
     os.environ["SHIPSTUDY_DATA"] = str(folder / "data")  # the children build their land tiles there, afresh
@@ -206,14 +217,24 @@ def main() -> None:
         e = measure("encounters", day, str(out), *extra)
         print(f"ais-encounters, 2-hour window, {label}: {e['wall_s']:.1f} s wall ({e['cpu_s']:.1f} s CPU), "
               f"peak memory {e['peak_mb'] - e['base_mb']:.0f} MB\n  " + "\n  ".join(e["printed"]))
+        record.row(f"`ais-encounters`, 2-hour window (`--bbox --start --hours`), {label}",
+                   f"{e['wall_s']:.1f} s wall, {e['cpu_s']:.1f} s CPU, {e['peak_mb'] - e['base_mb']:.0f} MB", "", "",
+                   f"10 s: **{'met' if e['wall_s'] <= 10 else 'not met'}**" if label.endswith("tiles read") else "")
     s = measure("search", day)
     print(f"encounter search, the window's first {SEARCH_S // 60} min, {s['vessels']} vessels: "
           f"k-d tree {s['kd_s']:.2f} s, every pair "
           f"{s['all_pairs_s']:.2f} s ({s['all_pairs_s'] / s['kd_s']:.0f} x); the same {s['encounters']} encounters: "
           f"{s['same']}")
+    record.row(f"encounter search, the window's first {SEARCH_S // 60} min, {s['vessels']} vessels", f"k-d tree "
+               f"{s['kd_s']:.2f} s", f"every pair, as before issue 24: {s['all_pairs_s']:.0f} s",
+               f"{s['all_pairs_s'] / s['kd_s']:.0f}× ({s['encounters']} encounters, "
+               f"{'the same' if s['same'] else 'NOT the same'} both ways)")
     for name, (k, total) in land_providers().items():
         print(f"land mask {name}: {k} of the Solent recording's {total} reports under way on land "
               f"({100 * k / total:.1f} %)")
+        record.row(f"the Solent recording's reports under way (above 3 kn) on land, {name} coastline",
+                   f"{num(k)} of {num(total)} ({100 * k / total:.1f} %)", "", "", "")
+    record.write()
 
 
 if __name__ == "__main__":

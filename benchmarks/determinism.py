@@ -15,6 +15,8 @@ import statistics
 import subprocess
 import sys
 
+from record import Record  # benchmarks/record.py, beside this file
+
 from shipstudy import determinism
 
 REPEATS = 3
@@ -51,6 +53,7 @@ def train(settings: dict[str, str]) -> dict:
 
 
 def main() -> None:
+    record = Record("determinism", "the compatible CPU arithmetic")
     runs = {"compatible (the package's)": [], "machine defaults": []}
     for _ in range(REPEATS):
         runs["compatible (the package's)"].append(train({}))
@@ -63,6 +66,11 @@ def main() -> None:
     (ka, a), (kb, b) = runs.items()
     print(f"ratio compatible / defaults: {medians[ka] / medians[kb]:.2f}; "
           f"weights {'equal' if a[0]['digest'] == b[0]['digest'] else 'differ'} between the two")
+    same = "the same" if a[0]["digest"] == b[0]["digest"] else "other"
+    record.row("a 20 000-step ship DQN under the package's arithmetic (`MKL_CBWR=COMPATIBLE`, ATen avx2)",
+               f"{medians[ka]:.1f} s", f"the machine's defaults: {medians[kb]:.1f} s ({same} weights)",
+               f"{medians[ka] / medians[kb]:.2f} (its cost)")
+    record.write()
 
 
 if __name__ == "__main__":

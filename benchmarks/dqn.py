@@ -33,6 +33,7 @@ import time
 import gymnasium as gym
 import numpy as np
 import torch
+from record import Record, num, verdict  # benchmarks/record.py, beside this file
 from torch.nn import functional as F
 
 from shipstudy import config
@@ -205,8 +206,8 @@ def median_line(label: str, values: list[float], unit: str = "steps/s") -> float
     return m
 
 
-def replicates(ship: task.ShipTask) -> None:
-    """The three replicates as one ensemble against one by one (rates, curves, gradient steps)."""
+def replicates(ship: task.ShipTask) -> dict[str, float]:
+    """The three replicates as one ensemble against one by one (rates, curves, gradient steps); the figures."""
     cfg = task.dqn_config(config.profile("full"), ship)
     per_step = 1.0 / (cfg.train_frequency * ship.decision_interval)  # gradient steps per simulator step
     print("\n-- three replicates (seeds 0, 1, 2): one ensemble against one by one, alternately")
@@ -234,9 +235,13 @@ def replicates(ship: task.ShipTask) -> None:
     he = median_line("  three as one ensemble, aggregate", [b for _, b in halves])
     print(f"  ensemble / one by one: {he / ha:.2f}x; floor {FLOOR_REPLICATES:,}: "
           f"{'met' if he >= FLOOR_REPLICATES else 'NOT met'}")
+    return {"alone": ra, "together": re, "half alone": ha, "half together": he,
+            "step ensemble": steps["ensemble (batched products)"], "step single": single,
+            "step vmap": steps["torch.func (stack_module_state + vmap)"], "bound": 1.0 / (best * per_step)}
 
 
 def main() -> None:
+    record = Record("dqn", "DQN training and stepping")
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}")
     ship = task.ShipTask()
     dqn.train(corridor.Corridor(n_envs=2), dqn.DQNConfig(total_steps=8, n_envs=2), progress=False)  # warm-up
@@ -267,7 +272,28 @@ def main() -> None:
           f"at {per_step:.2f} gradient steps per simulator step (one per {cfg.train_frequency} decisions of "
           f"{ship.decision_interval} s) training cannot pass {bound:,.0f} steps/s with this learner, "
           f"{1.0 / (u * per_step):,.0f} with an infinitely fast simulator")
-    replicates(ship)
+    reps = replicates(ship)
+    record.row("batched training env, 32 envs, random actions", f"{num(vb)} steps/s",
+               f"the NumPy world: {num(vn)}", f"{vb / vn:.1f}×")
+    record.row("gymnasium env, `gym.make`, one env, random actions", f"{num(gb)} steps/s",
+               f"the NumPy world: {num(gn)}", f"{gb / gn:.1f}×", verdict(gb, FLOOR_GYM))
+    record.row(f"DQN training, ship task, {ship.n_envs} envs", f"{num(tc)} steps/s",
+               f"the NumPy world (same learner): {num(tn)}; one env: {num(t1)}", f"{tc / tn:.2f}×; {tc / t1:.1f}×",
+               verdict(tc, FLOOR_TRAINING))
+    record.row(f"one DQN gradient step (batch {cfg.batch_size}, {' × '.join(map(str, cfg.hidden))})",
+               f"{u * 1e3:.2f} ms: training bound {num(bound)} steps/s", "", "", "")
+    record.row("three replicates trained as one ensemble (aggregate)", f"{num(reps['together'])} steps/s",
+               f"the three one by one: {num(reps['alone'])}", f"{reps['together'] / reps['alone']:.2f}×",
+               verdict(reps["together"], FLOOR_REPLICATES))
+    record.row("the same at half the gradient steps", f"{num(reps['half together'])} steps/s",
+               f"one by one: {num(reps['half alone'])}", f"{reps['half together'] / reps['half alone']:.2f}×",
+               verdict(reps["half together"], FLOOR_REPLICATES))
+    record.row("the ensemble's gradient step of three members", f"{reps['step ensemble'] * 1e3:.2f} ms: "
+               f"learner bound {num(reps['bound'])} steps/s",
+               f"three single steps: {reps['step single'] * 1e3:.2f} ms; "
+               f"`torch.func` `vmap`: {reps['step vmap'] * 1e3:.2f} ms",
+               f"{reps['step single'] / reps['step ensemble']:.2f}×; {reps['step vmap'] / reps['step ensemble']:.2f}×")
+    record.write()
     for name in ("full", "quick"):
         prof = config.profile(name)
         print(f"profile {name}: dqn_steps = {prof.dqn_steps:,} -> about {prof.dqn_steps / tc / 60:.1f} min "

@@ -23,6 +23,7 @@ import time
 
 import numpy as np
 import torch
+from record import Record  # benchmarks/record.py, beside this file
 
 from shipstudy import states
 from shipstudy.agents import dqn, penttinen, policies
@@ -85,6 +86,7 @@ def expert_share(family: str) -> tuple[float, float, int]:
 
 
 def main() -> None:
+    record = Record("evaluation", "sailing a family's episodes")
     print(f"load average (1, 5, 15 min): {os.getloadavg()}, cpus: {os.cpu_count()}; {EPISODES} variants per family")
     torch.set_num_threads(1)
     sailed(agents()[0], "head-on", True), sailed(agents()[0], "head-on", False)  # warm-up (numba's cache)
@@ -101,9 +103,15 @@ def main() -> None:
             a, b = statistics.median(alone), statistics.median(together)
             print(f"{agent.name:22s} one by one {a:6.2f} s ({steps / a:8,.0f} steps/s), one batch {b:6.2f} s "
                   f"({steps / b:8,.0f} steps/s): {a / b:4.1f}x; records {'identical' if same else 'DIFFER'}")
+            record.row(f"{family}, {EPISODES} episodes as one batch: {agent.name}", f"{b:.2f} s",
+                       f"one gymnasium episode at a time: {a:.2f} s", f"{a / b:.1f}×"
+                       + ("" if same else " (the records DIFFER)"))
         seconds, share, steps = expert_share(family)
         print(f"{'expert (one by one)':22s} {seconds:6.2f} s ({steps / seconds:8,.0f} steps/s), "
               f"{share:.0%} of it in the students' look-ahead")
+        record.row(f"{family}, {EPISODES} episodes: the expert, one by one", f"{seconds:.2f} s, {share:.0%} of it "
+                   "in its students' look-ahead", "", "", "")
+    record.write()
 
 
 if __name__ == "__main__":

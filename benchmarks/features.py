@@ -19,6 +19,7 @@ import statistics
 import time
 
 import numpy as np
+from record import Record, num  # benchmarks/record.py, beside this file
 
 from shipstudy import features, features_compiled
 
@@ -64,6 +65,7 @@ def main() -> None:
     parser.add_argument("--chunk", type=int, default=20_000)
     parser.add_argument("--repeats", type=int, default=5)
     a = parser.parse_args()
+    record = Record("features", "the features")
     data = situations(a.situations)
     check(data)
     print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
@@ -79,6 +81,10 @@ def main() -> None:
     print(f"ratio compiled / NumPy                 : {jit / fast:12.1f} x")
     print(f"ratio compiled / reference             : {jit / slow:12.1f} x")
     print(f"ratio NumPy / reference                : {fast / slow:12.1f} x")
+    record.row("full feature evaluations (3 ships, the 41-heading D_CPA trace), compiled kernel",
+               f"{num(jit)} evaluations/s", f"batched NumPy: {num(fast)}; per-ship Python: {num(slow)}",
+               f"{jit / fast:.1f}×; {jit / slow:.0f}×")
+    record.write()
 
 
 if __name__ == "__main__":

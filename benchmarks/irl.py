@@ -39,6 +39,7 @@ import time
 
 import numpy as np
 import torch
+from record import Record, verdict  # benchmarks/record.py, beside this file
 
 from shipstudy import config, states
 from shipstudy.irl import forms, maxent as irl, problem
@@ -355,7 +356,7 @@ def fit_runs(phi, op, demos, gamma, epochs, horizon) -> dict:
     }
 
 
-def report_reference(phi, op, demos, g, h, e, deep, k) -> None:
+def report_reference(phi, op, demos, g, h, e, deep, k) -> float:
     """The plain torch reference for ``k`` epochs against the library's fit: ratio and reward agreement
     (the reference is given the standardised features the library's deep fit feeds its network)."""
     reward, seconds = plain_torch_fit(problem.standardised(phi), op, demos, g, h, k)
@@ -365,9 +366,11 @@ def report_reference(phi, op, demos, g, h, e, deep, k) -> None:
           f"{per_epoch * 1e3:.1f} ms, fit ({e} epochs, extrapolated) {per_epoch * e:.2f} s; the library's deep fit "
           f"{deep['epoch'] * 1e3:.1f} ms per epoch, {per_epoch / deep['epoch']:.2f}x faster; after {k} epochs the "
           f"rewards differ by at most {np.abs(reward - fast).max():.1e} (scale {np.abs(fast).max():.2f})")
+    return per_epoch
 
 
 def main() -> None:
+    record = Record("irl", "the Deep MaxEnt fit")
     args = parse_args()
     torch.set_num_threads(args.threads)
     if args.solver_threads is not None:
@@ -390,7 +393,7 @@ def main() -> None:
     print(f"deep (wulfmeier) 4-feature, {e} epochs, horizon {h}, median of {args.repeats}: epoch "
           f"{deep['epoch'] * 1e3:.1f} ms, fit {deep['fit']:.2f} s wall, {deep['cpu']:.2f} s CPU "
           f"(load {os.getloadavg()[0]:.1f})")
-    report_reference(phi, op, demos, g, h, e, deep, args.reference_epochs)
+    plain = report_reference(phi, op, demos, g, h, e, deep, args.reference_epochs)
     parts = epoch_breakdown(phi, op, demos, g, h)
     print(f"where one epoch's {sum(parts.values()) * 1e3:.1f} ms go (medians of 20):")
     for name, seconds in parts.items():
@@ -415,6 +418,16 @@ def main() -> None:
     print(f"deep (wulfmeier) 4-feature full fit: {deep['fit']:.2f} s wall, {deep['cpu']:.2f} s CPU: {wall} the "
           f"{FLOOR_SECONDS:g} s floor in wall time, {cpu} it in CPU time")
     print(f"load average {os.getloadavg()[0]:.2f} at end")
+    inputs = "the study's" if source.startswith("study") else "a synthetic"
+    record.row(f"Deep MaxEnt fit, {e} epochs, horizon {h}, {inputs} {P.shape[0]} × {P.shape[1]} `P`",
+               f"{deep['fit']:.2f} s ({deep['epoch'] * 1e3:.1f} ms/epoch; {deep['cpu']:.2f} s CPU)",
+               f"plain torch sparse-CSR epoch: {plain * 1e3:.1f} ms", f"{plain / deep['epoch']:.2f}×",
+               verdict(deep["fit"], FLOOR_SECONDS, higher_is_better=False, unit=" s"))
+    record.row("one epoch, part by part", "; ".join(f"{name} {sec * 1e3:.1f} ms" for name, sec in parts.items()),
+               "", "", "")
+    record.row("the same epoch as NumPy loops over states and actions (as the Theano library)",
+               f"{deep['epoch'] * 1e3:.1f} ms", f"NumPy loops: {np_epoch:.2f} s", f"{np_epoch / deep['epoch']:.0f}×")
+    record.write()
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from record import Record, num  # benchmarks/record.py, beside this file
 
 from shipstudy import features, school
 from shipstudy.school import students, writer
@@ -42,7 +43,7 @@ def median_time(fn, repeats: int = REPEATS) -> float:
     return float(np.median(times))
 
 
-def bench_generation(n_runs: int, seed: int) -> Path:
+def bench_generation(n_runs: int, seed: int, record: Record) -> Path:
     """Generate the school into a temporary folder and print its figures; returns its first run."""
     out = Path(tempfile.mkdtemp(prefix="shipstudy-school-")) / "school"
     wall, cpu = time.perf_counter(), time.process_time()
@@ -59,10 +60,12 @@ def bench_generation(n_runs: int, seed: int) -> Path:
           f"{summary['runs_not_finished']} runs cut before the destination")
     print(f"  {100 * summary['share_mean_grade_ge_7']:.1f} % of runs at mean grade >= 7 (thesis: 68 of "
           f"135 = 50.4 %); {summary['runs_with_collision']} runs with a collision")
+    record.row(f"generating the school, {n_runs} runs (seed {seed})", f"{wall:.1f} s wall, {cpu:.1f} s CPU; "
+               f"{num(rows / wall)} CSV rows/s", "", "", "")
     return out / "run_001"
 
 
-def bench_perception(seed: int) -> None:
+def bench_perception(seed: int, record: Record) -> None:
     """Compiled features of one decision's predictions against the foundation's reference."""
     rng = np.random.default_rng(seed)
     B, C, E, n = 135, len(students.CANDIDATES_DEG), students.N_LOOKS, 10
@@ -80,9 +83,11 @@ def bench_perception(seed: int) -> None:
                                                valid[group]), repeats=3)
     print(f"perception of one decision ({N} situations x {n} ships): compiled {1e3 * fast:.1f} ms, "
           f"features.observe {1e3 * ref:.1f} ms, ratio {ref / fast:.0f}x")
+    record.row(f"the students' perception of one decision ({num(N)} predicted situations × {n} ships)",
+               f"{1e3 * fast:.1f} ms", f"`features.observe`: {1e3 * ref:.1f} ms", f"{ref / fast:.0f}×")
 
 
-def bench_writer(run_dir: Path) -> None:
+def bench_writer(run_dir: Path, record: Record) -> None:
     """The CSV writer against pandas' to_csv on the same formatted columns of one run's traffic."""
     frame = pd.read_csv(run_dir / "Traffic.csv", dtype=str, keep_default_na=False)
     columns = {c: frame[c].tolist() for c in frame.columns}
@@ -91,6 +96,8 @@ def bench_writer(run_dir: Path) -> None:
     assert writer.csv_text(columns) == frame.to_csv(index=False, lineterminator="\n")
     print(f"writing one run's Traffic.csv ({len(frame)} rows): csv_text {1e3 * ours:.0f} ms, "
           f"pandas to_csv {1e3 * theirs:.0f} ms, ratio {theirs / ours:.1f}x (identical text)")
+    record.row(f"writing one run's Traffic.csv ({num(len(frame))} rows)", f"{1e3 * ours:.0f} ms",
+               f"pandas `to_csv`: {1e3 * theirs:.0f} ms (the same text)", f"{theirs / ours:.1f}×")
 
 
 if __name__ == "__main__":
@@ -99,9 +106,11 @@ if __name__ == "__main__":
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     LOAD_BEFORE = os.getloadavg()[0]
-    run_dir = bench_generation(args.runs, args.seed)
+    record = Record("school", "the synthetic school")
+    run_dir = bench_generation(args.runs, args.seed, record)
     try:
-        bench_perception(args.seed)
-        bench_writer(run_dir)
+        bench_perception(args.seed, record)
+        bench_writer(run_dir, record)
     finally:
         shutil.rmtree(run_dir.parent.parent)
+    record.write()

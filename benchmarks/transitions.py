@@ -25,6 +25,7 @@ import time
 
 import numba
 import pandas as pd
+from record import Record, num  # benchmarks/record.py, beside this file
 
 from shipstudy import config
 from shipstudy.mdp import coverage, sampling, transitions
@@ -51,6 +52,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--audit", action="store_true", help="also compare designs at --samples")
     a = parser.parse_args()
+    record = Record("transitions", "the transition estimate")
     threads = numba.config.NUMBA_NUM_THREADS
     transitions.count_transitions(sampling.BLOCK_SIZE, a.seed, progress=False)  # compile / load the kernel cache
     print(f"before: {load()}; numba: {threads} threads, {numba.threading_layer()} layer")
@@ -75,12 +77,17 @@ def main() -> None:
     print(f"reference       : {slow:12,.0f} samples/s (median of {a.repeats} x {a.reference:,})")
     print(f"ratio           : {fast / slow:12.0f} x (fast, {threads} threads, over reference)")
     print(f"20 M at the fast rate: {20e6 / fast:.1f} s; at the reference rate: {20e6 / slow / 60:.0f} min")
+    record.row(f"estimating `P`, {num(a.samples)} random one-second steps", f"{wall:.1f} s wall, {cpu:.1f} s CPU; "
+               f"peak {rss_gb:.2f} GB", "", "", "")
+    record.row(f"the sampler's rate, {threads} thread(s)", f"{num(fast)} samples/s",
+               f"the per-sample reference (`World.step`, `observe`): {num(slow)}", f"{fast / slow:.0f}×")
 
     if a.audit:
         table, _ = coverage.compare_designs(a.samples, a.seed, progress=False)
         with pd.option_context("display.width", 160, "display.max_columns", 20):
             print(table.round(3).T)
     print(f"after: {load()}")
+    record.write()
 
 
 if __name__ == "__main__":

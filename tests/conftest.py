@@ -2,18 +2,41 @@
 
 The runs are simulated with the foundation's world (own ship steered by a fixed rudder schedule,
 two other vessels on straight courses), independently of the school generator.
+
+Under pytest-xdist (``make test`` runs the unit tests on every core, each test file in one worker), the
+quick profile's school, which tests in several files read from the data folder, is made once before any
+test, by whichever worker takes the lock first: a school folder being written by one worker would
+otherwise look like somebody's own data to another (:func:`shipstudy.school.load_or_build`).
 """
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from filelock import FileLock
 
-from shipstudy import geo
+from shipstudy import config, geo
 from shipstudy.sim import world as sim_world
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _the_quick_school_made_once():
+    """Under pytest-xdist, the quick school made (if missing or stale) by one worker while the others wait."""
+    if "PYTEST_XDIST_WORKER" not in os.environ:
+        yield
+        return
+    from shipstudy import school
+
+    prof = config.profile("quick")
+    lock = config.raw_dir(prof).parent / f".{prof.name}-school.lock"
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    with FileLock(str(lock)):
+        school.ensure_dataset(prof, progress=False)
+    yield
 
 KNOT = 1852.0 / 3600.0
 GRADES = {"run_001": (8.0, 9.0), "run_002": (6.5, 7.5), "run_003": (5.0, 6.0)}
