@@ -11,6 +11,7 @@ Run: ``.venv/bin/python benchmarks/agents.py``.
 from __future__ import annotations
 
 import os
+import shutil
 import statistics
 import tempfile
 import time
@@ -30,15 +31,18 @@ PROFILE = config.Profile(name="bench", dqn_steps=STEPS, dqn_eval_episodes=20,
                          dqn_validation_episodes=8, dqn_validations=2, channel_share=0.0)
 
 
-def build_seconds(workers: int) -> tuple[float, dict]:
-    """Wall time of building :data:`NAMES` into a new data folder; the artifacts' arrays."""
-    with tempfile.TemporaryDirectory() as tmp:
-        os.environ["SHIPSTUDY_DATA"] = tmp  # the worker processes find the folder by this
-        config.PROCESSED = Path(tmp) / "processed"
-        start = time.perf_counter()
-        registry.build_all(NAMES, PROFILE, workers=workers, progress=False)
-        seconds = time.perf_counter() - start
-        arrays = {n: artifacts.load(registry.artifact_path(n, PROFILE))[0] for n in NAMES}
+def build_seconds(workers: int, root: Path) -> tuple[float, dict]:
+    """Wall time of building :data:`NAMES` into ``root``'s emptied ``processed/`` folder; the artifacts' arrays.
+
+    Every build uses the same ``root``: the kept worker processes (:mod:`shipstudy.parallel`) keep the
+    ``$SHIPSTUDY_DATA`` they were started with, so a new folder per build would send their artifacts
+    to the first one.
+    """
+    shutil.rmtree(root / "processed", ignore_errors=True)
+    start = time.perf_counter()
+    registry.build_all(NAMES, PROFILE, workers=workers, progress=False)
+    seconds = time.perf_counter() - start
+    arrays = {n: artifacts.load(registry.artifact_path(n, PROFILE))[0] for n in NAMES}
     return seconds, arrays
 
 
@@ -48,9 +52,12 @@ def main() -> None:
           f"{STEPS:,} simulator steps each, {REPEATS} repeats")
     times = {1: [], 2: []}
     reference = None
+    root = Path(tempfile.mkdtemp(prefix="shipstudy-bench-agents-"))
+    os.environ["SHIPSTUDY_DATA"] = str(root)  # the worker processes find the folder by this
+    config.PROCESSED = root / "processed"
     for _ in range(REPEATS):
         for workers in (1, 2):
-            seconds, arrays = build_seconds(workers)
+            seconds, arrays = build_seconds(workers, root)
             times[workers].append(seconds)
             reference = reference or arrays
             for n in NAMES:
@@ -63,6 +70,7 @@ def main() -> None:
     record.row(f"two DQNs ({', '.join(NAMES)}, {STEPS:,} steps each) in two worker processes",
                f"{two:.1f} s", f"one by one: {one:.1f} s", f"{one / two:.2f}× (the artifacts identical)")
     record.write()
+    shutil.rmtree(root, ignore_errors=True)
 
 
 if __name__ == "__main__":
