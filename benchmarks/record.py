@@ -66,10 +66,12 @@ class Record:
     Args:
         name: the benchmark's file name without ``.py`` (the record's name).
         title: what the benchmark measures, in a few words (the README's group heading).
+        arguments: the command line's arguments (default: this process's, ``sys.argv[1:]``).
     """
 
-    def __init__(self, name: str, title: str):
+    def __init__(self, name: str, title: str, arguments: list[str] | None = None):
         self.name, self.title = name, title
+        self.arguments = list(sys.argv[1:] if arguments is None else arguments)
         self.rows: list[dict[str, str]] = []
         self.load_start = os.getloadavg()[0]
         self.started = time.perf_counter()
@@ -87,7 +89,7 @@ class Record:
                   "date": datetime.now(timezone.utc).strftime("%Y-%m-%d"), "cpus": os.cpu_count(),
                   "cpu": _cpu_model(), "load average at start": round(self.load_start, 2),
                   "load average at end": round(os.getloadavg()[0], 2),
-                  "seconds": round(time.perf_counter() - self.started, 1), "arguments": sys.argv[1:],
+                  "seconds": round(time.perf_counter() - self.started, 1), "arguments": self.arguments,
                   "rows": self.rows}
         path = folder / f"{self.name}.json"
         path.write_text(json.dumps(record, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")

@@ -24,7 +24,7 @@ def test_every_benchmark_keeps_a_record():
 
 
 def test_a_record_is_written_with_its_circumstances_and_read_back_as_a_table(tmp_path):
-    r = record.Record("fake", "a fake hot path")
+    r = record.Record("fake", "a fake hot path", arguments=[])
     r.row("stepping", f"{record.num(300406.4)} steps/s", "the reference: 47 212", "6.4×", record.verdict(12.0, 10))
     r.row("the learner", "1.35 ms", "", "", record.verdict(2.5, 3.0, higher_is_better=False, unit=" s"))
     saved = json.loads(r.write(tmp_path).read_text())
@@ -35,6 +35,8 @@ def test_a_record_is_written_with_its_circumstances_and_read_back_as_a_table(tmp
         in table
     assert "|  | the learner | 1.35 ms |  |  | 3 s: **met** |" in table
     assert "- `fake.py`: commit " in table and table.startswith(record.BEGIN) and table.endswith(record.END)
+    assert "- `fake.py` `--runs 3`: commit " in record.block(record.Record("fake", "t", ["--runs", "3"]).write(
+        tmp_path / "with-arguments").parent)
     assert record.verdict(9.0, 10) == "10: **not met**"
 
 
