@@ -41,7 +41,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import ais_synthetic  # noqa: E402
-from record import Record, num  # noqa: E402  (benchmarks/record.py, beside this file)
+from record import Record, num, verdict  # noqa: E402  (benchmarks/record.py, beside this file)
 
 WINDOW = {"bbox": "3.0,55.5,3.9,55.95", "start": "2018-06-01T06:00:00", "hours": "2"}
 """The encounters' window: a fifth of the synthetic box (about 200 of its 1000 vessels) over 2 hours."""
@@ -195,7 +195,7 @@ def main() -> None:
     record.row(f"reading a synthetic DMA day ({num(rows)} rows, {size:.1f} GB; `ais.read`, every check)",
                f"{r['wall_s']:.1f} s wall, {r['cpu_s']:.1f} s CPU: {rows / r['wall_s'] / 1e6:.2f} million reports/s "
                f"({rows / r['cpu_s'] / 1e6:.2f} per CPU second); peak {r['peak_mb'] - r['base_mb']:.0f} MB", "", "",
-               f"1 million/s: **{'met' if rows / r['wall_s'] >= 1e6 else 'not met'}**")
+               verdict(rows / r["wall_s"] / 1e6, 1, unit=" million/s"))
     new, old = measure("read", clean), measure("reference", clean)
     n = sum(1 for _ in open(clean, "rb")) - 1
     print(f"against the reader before issue 24, {n:,} clean reports: new {new['wall_s']:.2f} s "
@@ -219,7 +219,7 @@ def main() -> None:
               f"peak memory {e['peak_mb'] - e['base_mb']:.0f} MB\n  " + "\n  ".join(e["printed"]))
         record.row(f"`ais-encounters`, 2-hour window (`--bbox --start --hours`), {label}",
                    f"{e['wall_s']:.1f} s wall, {e['cpu_s']:.1f} s CPU, {e['peak_mb'] - e['base_mb']:.0f} MB", "", "",
-                   f"10 s: **{'met' if e['wall_s'] <= 10 else 'not met'}**" if label.endswith("tiles read") else "")
+                   verdict(e["wall_s"], 10, higher_is_better=False, unit=" s") if label.endswith("tiles read") else "")
     s = measure("search", day)
     print(f"encounter search, the window's first {SEARCH_S // 60} min, {s['vessels']} vessels: "
           f"k-d tree {s['kd_s']:.2f} s, every pair "

@@ -22,6 +22,8 @@ import time
 from datetime import datetime, timezone
 from pathlib import Path
 
+from shipstudy.evaluation import readme as readme_blocks
+
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results"
 """Where the records live (committed)."""
@@ -132,12 +134,11 @@ def block(folder: Path = RESULTS) -> str:
 
 
 def current(readme: Path = README) -> str:
-    """The benchmark block as it stands in ``readme`` (markers included)."""
+    """The benchmark block in ``readme``, markers included (:func:`shipstudy.evaluation.readme.current`)."""
     text = readme.read_text(encoding="utf-8")
-    start, end = text.find(BEGIN), text.find(END)
-    if start < 0 or end < start:
+    if not 0 <= text.find(BEGIN) < text.find(END):
         raise ValueError(f"{readme}: no benchmark block ({BEGIN!r} ... {END!r})")
-    return text[start:end + len(END)]
+    return readme_blocks.current(readme, BEGIN, END)
 
 
 def update(readme: Path = README, folder: Path = RESULTS) -> bool:
