@@ -417,7 +417,7 @@ def test_smoke_train_save_and_reload(tiny, name):
 
 def test_the_irl_dqns_differ_by_their_reward_only(tiny):
     names = ("irl-dqn", "irl-dqn-mdp", "irl-dqn-thesis")
-    params = {name: registry._plan(name, tiny)[0] for name in names}
+    params = {name: registry.artifact_params(name, tiny) for name in names}
     rewards = {"irl-dqn": (STAND_IN_FEATURE_REWARD, "feature"), "irl-dqn-mdp": (STAND_IN_REWARDS[None], "None"),
                "irl-dqn-thesis": (STAND_IN_REWARDS["thesis"], "thesis")}
     for name, (r, key) in rewards.items():
@@ -429,9 +429,9 @@ def test_the_irl_dqns_differ_by_their_reward_only(tiny):
 
 @pytest.mark.parametrize("name, rules", [("penttinen", penttinen.THESIS), ("penttinen-cpa", penttinen.CPA)])
 def test_the_earlier_agents_record_their_rules(tiny, name, rules):
-    params = registry._plan(name, tiny)[0]
+    params = registry.artifact_params(name, tiny)
     assert params["rules"] == rules.to_dict() and params["agent"] == name
-    other = registry._plan("penttinen-cpa" if name == "penttinen" else "penttinen", tiny)[0]
+    other = registry.artifact_params("penttinen-cpa" if name == "penttinen" else "penttinen", tiny)
     assert {k: v for k, v in params.items() if k not in ("agent", "rules")} == \
         {k: v for k, v in other.items() if k not in ("agent", "rules")}
 
