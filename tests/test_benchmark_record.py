@@ -61,3 +61,13 @@ def test_a_record_without_its_fields_is_named(tmp_path):
                                                       "rows": [{"hot path": "x"}]}))
     with pytest.raises(ValueError, match="broken.json: row 0 has fields"):
         record.records(tmp_path)
+
+
+def test_every_one_of_the_slowest_tests_is_justified_in_the_readme():
+    suite = next((r for r in record.records() if r["benchmark"] == "suite"), None)
+    assert suite is not None, "no record of benchmarks/suite.py: run it"
+    slowest = [row["hot path"] for row in suite["rows"] if row["hot path"].startswith("slowest")]
+    assert len(slowest) == 10
+    readme = (config.ROOT / "README.md").read_text(encoding="utf-8")
+    names = [cell.split("::")[1].split("[")[0].rstrip("`") for cell in slowest]
+    assert [n for n in names if f"`{n}`" not in readme] == []
