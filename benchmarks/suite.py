@@ -32,7 +32,7 @@ RECORD_TESTS = "tests/test_benchmark_record.py"
 """Left out of the run: they check the records, this one among them."""
 
 
-def test_id(case: ET.Element) -> str:
+def case_id(case: ET.Element) -> str:
     """``tests/test_file.py::test_name[param]`` of a JUnit ``testcase`` element."""
     module = case.get("classname", "").replace(".", "/")
     return f"{module}.py::{case.get('name')}"
@@ -43,7 +43,7 @@ def read_report(path: Path) -> list[tuple[str, float, str]]:
     out = []
     for case in ET.parse(path).getroot().iter("testcase"):
         outcome = next((child.tag for child in case if child.tag in ("failure", "error", "skipped")), "passed")
-        out.append((test_id(case), float(case.get("time", 0.0)), outcome))
+        out.append((case_id(case), float(case.get("time", 0.0)), outcome))
     return out
 
 
