@@ -87,8 +87,12 @@ class Profile:
     """Held-out encounters per family (open water, one ship) a DQN is scored on after training."""
     dqn_replicates: int = 3
     """Trainings (on different seeds) of each replicated ship DQN (``irl-dqn``, ``irl-dqn-thesis``)."""
-    channel_share: float = 0.3
-    """Share of a ship DQN's training episodes that are channel situations (when the school exists)."""
+    channel_share: float = 0.7
+    """Share of a ship DQN's training episodes that are channel situations (when the school exists).
+    0.7 was chosen over 0.3 and 0.5 on episode outcomes alone: ``irl-dqn`` trained three times at each
+    share, sailed on the held-out runs' channel situations (2-5 km and 15-30 km legs), where 0.7 did best
+    and least spread (README row 30); :class:`shipstudy.agents.task.ShipTask`'s own default is unused
+    by the study (:func:`shipstudy.agents.task.ship_task` passes this one)."""
     eval_episodes: int = 50
     """Episodes per scenario family in the evaluation."""
     navigation: str = "channel"
@@ -111,18 +115,19 @@ PROFILES = {
         n_runs=24,
         n_transition_samples=1_000_000,
         irl_epochs=60,
-        dqn_steps=20_000,
+        dqn_steps=10_000,
+        dqn_validations=3,
         dqn_validation_episodes=8,
-        dqn_eval_episodes=20,
+        dqn_eval_episodes=10,
         irl_seeds=1,
         manoeuvre_stride_s=60,
         deep_trajectory_epochs=4,
         mlirl_iterations=6,
         mlirl_episodes=32,
-        mlirl_updates=200,
+        mlirl_updates=100,
         visitation_situations=8,
         dqn_replicates=2,
-        eval_episodes=6,
+        eval_episodes=4,
     ),
 }
 

@@ -121,6 +121,20 @@ def test_epic_ignores_shaping_and_scale_and_sees_a_different_reward():
     assert epic.epic(base, other, phi, act, nxt, gamma) > 0.3
 
 
+def test_the_expectation_of_a_reward_that_ignores_the_next_state_is_the_sampled_one():
+    rng = np.random.default_rng(1)
+    phi = np.column_stack([rng.choice(states.RUDDER_VALUES, 300), rng.uniform(-90, 90, 300),
+                           rng.uniform(0, 4200, 300), rng.choice(states.MAX_DCPA_ANGLE_VALUES, 300)])
+    nxt, act = np.roll(phi, 3, axis=0), rng.integers(0, 3, 300)
+    reward = epic.state_action(lambda p: -np.exp(-(p[:, 2] / 700) ** 2) + 0.002 * p[:, 0], move=-0.3, seconds=5)
+    sampled = lambda p, a, q: reward(p, a, q)  # noqa: E731 -- the same reward, seen as any R(s, a, s')
+    fast, slow = (epic.canonical(r, phi, act, nxt, 0.97) for r in (reward, sampled))
+    np.testing.assert_allclose(fast, slow, rtol=0, atol=1e-12)
+    assert np.ptp(fast) > 0.1
+    np.testing.assert_allclose(reward.mean_over_actions(phi), np.mean([reward(phi, np.full(300, a), nxt)
+                                                                        for a in range(states.N_ACTIONS)], axis=0))
+
+
 # --- the round trip: a planner's demonstrations, recovered ------------------------------------
 
 TEST_THETA = np.zeros(basis.N_TERMS)

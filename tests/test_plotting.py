@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import json
+import re
+from collections import Counter
 from pathlib import Path
 
 import matplotlib.image as mpimg
@@ -32,6 +35,16 @@ def test_names_that_follow_the_scheme(name):
 def test_names_that_break_the_scheme_are_refused(name):
     with pytest.raises(ValueError, match="figNN-what-it-shows"):
         plotting.check_figure_name(name)
+
+
+def test_no_two_figures_of_the_notebooks_share_a_file():
+    saved = Counter()
+    for notebook in sorted((config.ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
+        for cell in json.loads(notebook.read_text(encoding="utf-8"))["cells"]:
+            if cell["cell_type"] == "code":
+                saved.update(re.findall(r"save_figure\([^,]+,\s*[f]?\"([^\"]+)\"", "".join(cell["source"])))
+    assert len(saved) > 10, "the scan found too few figures to be reading the notebooks"
+    assert [name for name, n in saved.items() if n > 1] == [], "one file written by two figures: the first is lost"
 
 
 def test_the_committed_figures_follow_the_scheme():

@@ -13,14 +13,18 @@ canonical rewards over a coverage distribution of transitions ``(s, a, s')``. It
 equivalent up to shaping and scale, at most 1, and bounds how differently their optimal policies
 can fare (the paper's Theorem 4.9).
 
-The study's rewards do not depend on ``s'`` (a state's reward, and a learned reward's cost of
-moving the rudder), but the canonicalisation is written for any ``R(s, a, s')``. ``D_S`` is the
-coverage transitions' own states (the expectation over ``S'`` taken on a seeded sample of
-:data:`N_SAMPLE` of them), ``D_A`` uniform over the three actions.
+The canonicalisation is written for any ``R(s, a, s')``. ``D_S`` is the coverage transitions' own
+states (the expectation over ``S'`` taken on a seeded sample of :data:`N_SAMPLE` of them), ``D_A``
+uniform over the three actions. The study's rewards do not depend on ``s'`` (a state's reward, and a
+learned reward's cost of moving the rudder: :class:`StateActionReward`), so for them the expectation
+over ``A`` and ``S'`` is the state's reward plus the mean cost of the actions, computed once per
+state instead of summed over the sample (the same value to rounding; ``tests/test_manoeuvres.py``
+holds the two together).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -40,6 +44,8 @@ def canonical(reward: Reward, phi: np.ndarray, action: np.ndarray, phi_next: np.
     sample = phi[np.random.default_rng(seed).integers(0, n, min(N_SAMPLE, n))]
 
     def expected(x):  # E_{A, S'} R(x, A, S') for each row of x, (N,)
+        if isinstance(reward, StateActionReward):
+            return reward.mean_over_actions(x)
         total = np.zeros(len(x))
         for a in range(states.N_ACTIONS):
             for s2 in sample:
@@ -71,7 +77,24 @@ def epic(a: Reward, b: Reward, phi: np.ndarray, action: np.ndarray, phi_next: np
     return pearson_distance(canonical(a, phi, action, phi_next, gamma), canonical(b, phi, action, phi_next, gamma))
 
 
-def state_action(step: Callable[[np.ndarray], np.ndarray], move: float = 0.0, seconds: int = 1) -> Reward:
+@dataclass(frozen=True)
+class StateActionReward:
     """The :data:`Reward` of a decision of ``seconds`` seconds: ``seconds * step(phi) + move`` when the
-    action is not keep (the study's rewards: a state's reward per second, a cost per rudder move)."""
-    return lambda phi, action, phi_next: seconds * step(phi) + np.where(action == states.KEEP, 0.0, move)
+    action is not keep (the study's rewards: a state's reward per second, a cost per rudder move); it
+    does not read ``phi_next``."""
+
+    step: Callable[[np.ndarray], np.ndarray]
+    move: float = 0.0
+    seconds: int = 1
+
+    def __call__(self, phi: np.ndarray, action: np.ndarray, phi_next: np.ndarray) -> np.ndarray:
+        return self.seconds * self.step(phi) + np.where(action == states.KEEP, 0.0, self.move)
+
+    def mean_over_actions(self, phi: np.ndarray) -> np.ndarray:
+        """``E_A R(phi, A, .)`` ``(N,)`` with ``A`` uniform over the actions (all but keep cost ``move``)."""
+        return self.seconds * self.step(phi) + self.move * (states.N_ACTIONS - 1) / states.N_ACTIONS
+
+
+def state_action(step: Callable[[np.ndarray], np.ndarray], move: float = 0.0, seconds: int = 1) -> StateActionReward:
+    """:class:`StateActionReward` of ``step`` (a state's reward per second), ``move`` and ``seconds``."""
+    return StateActionReward(step, float(move), int(seconds))
