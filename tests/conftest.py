@@ -20,6 +20,7 @@ import pytest
 from filelock import FileLock
 
 from shipstudy import config, geo
+from shipstudy.school import generator
 from shipstudy.sim import world as sim_world
 
 
@@ -119,3 +120,10 @@ def write_dataset(root: Path, grades: dict = GRADES, n_samples: int = 150) -> Pa
 def dataset_dir(tmp_path) -> Path:
     """Three valid runs of 150 s (grades 8.5, 7 and 5.5) in ``tmp_path/school``."""
     return write_dataset(tmp_path / "school")
+
+
+def manifest_params(n_runs: int, seed: int, navigation: str) -> dict:
+    """What a generated school's manifest records, written out here (whole track, no step cap)."""
+    return {"generator": "shipstudy.school", "version": generator.GENERATOR_VERSION,
+            "code": generator.code_fingerprint(), "n_runs": n_runs, "seed": seed, "route_length_m": None,
+            "max_steps": None, "navigation": navigation}

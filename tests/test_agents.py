@@ -623,8 +623,11 @@ def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, mon
     monkeypatch.setattr(registry, "REPLICATED", ("irl-dqn", "irl-dqn-thesis"))
     names = ["irl-dqn", "irl-dqn-thesis", "gt-dqn"]
     jobs = registry.replicate_jobs(names, tiny)  # 2 + 2 + 1 trainings of one task
+    labels = {("irl-dqn", 0): "irl-dqn", ("irl-dqn", 1): "irl-dqn (replicate 1)", ("gt-dqn", 0): "gt-dqn",
+              ("irl-dqn-thesis", 0): "irl-dqn-thesis", ("irl-dqn-thesis", 1): "irl-dqn-thesis (replicate 1)"}
+    assert sorted(jobs) == sorted(labels)
     assert registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=1).keys() == \
-        {registry._label(j) for j in jobs}
+        set(labels.values())
     alone = {j: artifacts.load(registry.artifact_path(j[0], tiny, j[1])) for j in jobs}
     monkeypatch.setattr(config, "PROCESSED", tmp_path / "ensembles")
     built = registry.build_all(names, tiny, progress=False, replicates=True, ensemble_size=3)
@@ -637,7 +640,7 @@ def test_ship_dqns_trained_as_ensembles_equal_those_trained_one_by_one(tiny, mon
         for key in arrays:
             np.testing.assert_array_equal(arrays[key], alone[j][0][key], err_msg=f"{j}: {key}")
         assert record["meta"]["evaluation"] == alone[j][1]["meta"]["evaluation"]
-        assert registry._label(j) in record["meta"]["ensemble"]
+        assert labels[j] in record["meta"]["ensemble"]
     assert registry.build_all(names, tiny, progress=False, replicates=True) == {}  # all up to date
 
 

@@ -184,7 +184,9 @@ def test_deep_fit_follows_the_plain_dense_reference_epoch_by_epoch(ring_world):
     # features: the fit's rewards and training curves are the reference's, on both operators.
     op, phi, _, demos, gamma = ring_world
     P, epochs, lr, l2 = op.to_numpy(), 8, 0.01, 1e-4
-    model = irl._seeded(3, lambda: forms.build("state", phi.shape[1], (16, 16)))
+    with torch.random.fork_rng(devices=[]):  # the fit's network: built under its seed (3 below)
+        torch.manual_seed(3)
+        model = forms.build("state", phi.shape[1], (16, 16))
     optimiser = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=l2)
     inputs, curves = torch.from_numpy(problem.standardised(phi).astype(np.float32)), []
     mu = problem.empirical_svf(demos, op.n_states)

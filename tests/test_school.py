@@ -12,6 +12,7 @@ import gymnasium as gym
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import manifest_params
 
 import shipstudy  # noqa: F401  (registers the environment)
 from shipstudy import config, features, geo, school, states
@@ -66,7 +67,7 @@ def test_douglas_peucker_and_clipping_on_a_hand_made_ring():
                                         (700.0, 150.0), (600.0, 100.0), (0.0, 100.0)}
     square = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
     half = charts.clip_half_plane(square, np.array([4.0, 0.0]), np.array([1.0, 0.0]))
-    assert charts._signed_area(half) == pytest.approx(60.0)
+    assert {tuple(p) for p in np.round(half, 9)} == {(4.0, 0.0), (10.0, 0.0), (10.0, 10.0), (4.0, 10.0)}
     assert charts.cross_section(square, np.array([4.0, 5.0]), np.array([0.0, 1.0])) == (-5.0, 5.0)
 
 
@@ -210,8 +211,13 @@ def test_course_speed_and_csv_text_match_pandas(tmp_path):
     assert (still_cog == 123.0).all() and (still_sog == 0.0).all()
     cols = {"time_s": ["0", "1"], "vessel_id": ["T01", "T02"], "lat_deg": ["51.9000000", "-0.0000010"]}
     assert writer.csv_text(cols) == pd.DataFrame(cols).to_csv(index=False, lineterminator="\n")
-    assert writer._fixed(np.array([-0.0001, 2.005, 359.999]), 2) == ["0.00", "2.00", "360.00"]
-    assert writer._angle(np.array([359.999, -0.001])) == ["0.00", "0.00"]
+    # What write_dynamics formats: rudder with two decimals and no negative zero, headings in [0, 360).
+    path = tmp_path / "ShipDynamics.csv"
+    writer.write_dynamics(path, np.zeros((3, 2)), np.array([359.999, -0.001, 12.3]),
+                          np.array([-0.0001, 2.005, 359.999]))
+    written = pd.read_csv(path, dtype=str)
+    assert written["rudder_deg"].tolist() == ["0.00", "2.00", "360.00"]
+    assert written["heading_deg"].tolist() == ["0.00", "0.00", "12.30"] == written["cog_deg"].tolist()
 
 
 # --- the generated school ----------------------------------------------------------------------
@@ -294,7 +300,7 @@ def fake_generator(calls: list, record):
     def generate(out, n_runs, seed, progress=True, **kw):
         calls.append(record(n_runs, seed))
         Path(out).mkdir(parents=True, exist_ok=True)
-        params = generator._params(n_runs, seed, None, None, kw.get("navigation", "channel"))
+        params = manifest_params(n_runs, seed, kw.get("navigation", "channel"))
         (Path(out) / school.MANIFEST).write_text(json.dumps({"params": params, "runs": []}))
         return {"n_runs": n_runs, "n_students": n_runs, "rows_dynamics": 0, "rows_traffic": 0,
                 "length_s": {"mean": 0, "min": 0, "max": 0}, "grade_mean": 0.0,

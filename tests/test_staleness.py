@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import manifest_params
 
 from shipstudy import artifacts, config
 from shipstudy.mdp import transitions
@@ -236,7 +237,7 @@ def test_the_school_stage_follows_the_contract_and_records_its_code(tmp_path, mo
                                                               "summary": None}}
     made = tmp_path / "made"
     made.mkdir()
-    params = generator._params(prof.n_runs, prof.seed, None, None, prof.navigation)
+    params = manifest_params(prof.n_runs, prof.seed, prof.navigation)
     (made / school.MANIFEST).write_text(json.dumps({"params": params, "runs": [], "summary": {"n_runs": 0}}))
     monkeypatch.setattr(generator, "generate", lambda *a, **k: pytest.fail("a fresh school was regenerated"))
     arrays, record = school.load_or_build(prof, made)
