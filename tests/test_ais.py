@@ -3,6 +3,7 @@
 import numpy as np
 import pandas as pd
 import pytest
+from pyproj import Geod
 
 from shipstudy import config, geo
 from shipstudy.errors import InputError
@@ -25,7 +26,7 @@ def test_a_centred_frame_turns_true_courses_into_grid_ones(lat, lon):
     """Far from Rotterdam: the grid bearing between two points 5 km apart on a geodesic is the grid
     heading of the geodesic's true azimuth at its middle, in a frame centred there and in the
     study's Rotterdam frame, where grid north is far from true north."""
-    geod = geo._GEOD
+    geod = Geod(ellps="WGS84")  # the geodesics drawn independently of geo's own
     for frame in (geo.Frame(lat, lon), geo.ROTTERDAM):
         for azimuth in (0.0, 45.0, 163.0, 290.0):
             lon1, lat1, _ = geod.fwd(lon, lat, azimuth, -2500.0)
