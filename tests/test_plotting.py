@@ -42,7 +42,7 @@ def test_no_two_figures_of_the_notebooks_share_a_file():
     for notebook in sorted((config.ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb")):
         for cell in json.loads(notebook.read_text(encoding="utf-8"))["cells"]:
             if cell["cell_type"] == "code":
-                saved.update(re.findall(r"save_figure\([^,]+,\s*[f]?\"([^\"]+)\"", "".join(cell["source"])))
+                saved.update(re.findall(r"save_figure\([^,]+,\s*f?\"([^\"]+)\"", "".join(cell["source"])))
     assert len(saved) > 10, "the scan found too few figures to be reading the notebooks"
     assert [name for name, n in saved.items() if n > 1] == [], "one file written by two figures: the first is lost"
 
