@@ -11,7 +11,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]-*.ipynb))
-LINTED := shipstudy tests benchmarks
+LINTED := shipstudy tests benchmarks experiments
 
 .PHONY: setup study test lint test-unit test-notebooks test-results bench clean-data
 

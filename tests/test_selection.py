@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import ast
 import dataclasses
+import importlib.util
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from shipstudy import artifacts, config, school, states
+from shipstudy import config, school, states
 from shipstudy.agents import mlirl, selection
 from shipstudy.demos import demonstrations
 from shipstudy.irl import manoeuvre_reward
@@ -22,18 +25,48 @@ FIT_AND_SELECTION = ("shipstudy.manoeuvres.decisions", "shipstudy.manoeuvres.lib
 """The modules that fit the simulator-dynamics rewards and choose between them."""
 
 
+def imported_modules(name: str) -> set[str]:
+    """The package modules whose names the source of module ``name`` imports (read with ``ast``; an imported
+    name that is not a module, ``from shipstudy.states import N_STATES``, counts as its module)."""
+    spec = importlib.util.find_spec(name)
+    package = name if spec.submodule_search_locations else name.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(Path(spec.origin).read_bytes())):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = importlib.util.resolve_name("." * node.level + (node.module or ""), package)
+            found.update([base] + [f"{base}.{a.name}" for a in node.names])
+    return {n for n in found if n.split(".")[0] == "shipstudy" and is_module(n)}
+
+
+def is_module(name: str) -> bool:
+    try:
+        return importlib.util.find_spec(name) is not None
+    except ModuleNotFoundError:  # a name inside a module, not a submodule
+        return False
+
+
 def reachable(module: str) -> set[str]:
     """The package modules ``module`` imports, transitively, not following ``shipstudy.school`` (the
     package that generates the data: upstream of every fit, its students steer by the intent)."""
     seen, todo = set(), [module]
     while todo:
         name = todo.pop()
-        path = artifacts._module_file(name, artifacts.SOURCE_ROOT)
-        if name in seen or path is None or name == "shipstudy.school":
+        if name in seen or name == "shipstudy.school":
             continue
         seen.add(name)
-        todo += [n for n in artifacts._imported_names(path.read_bytes(), name, path.name == "__init__.py")]
+        todo += imported_modules(name)
     return seen
+
+
+def test_the_import_reader_sees_what_a_module_imports():
+    assert imported_modules("shipstudy.agents.planner") == {
+        "shipstudy", "shipstudy.features_compiled", "shipstudy.states", "shipstudy.agents.policies",
+        "shipstudy.irl.feature_reward",
+        "shipstudy.manoeuvres", "shipstudy.manoeuvres.library", "shipstudy.manoeuvres.rollout",
+        "shipstudy.manoeuvres.decisions", "shipstudy.sim", "shipstudy.sim.routes", "shipstudy.sim.world"}
+    assert students.__name__ in reachable("shipstudy.school.generator") - {"shipstudy.school"}
 
 
 @pytest.mark.parametrize("module", FIT_AND_SELECTION)
