@@ -1,6 +1,7 @@
 """The README's results are the committed run's: copied from figures/results.md, never by hand."""
 
 import json
+import re
 
 import pytest
 
@@ -73,3 +74,44 @@ def test_the_times_block_reads_the_record():
     text = readme.times_block(record)
     assert "| 04-deep-irl | 240 | cell 9 151 (`ablation = sweep.run(prof)`) |" in text
     assert "**725 (12 min 5 s)**" in text and "on 2 CPUs" in text
+
+
+def notebook_text(stem: str) -> str:
+    """Every text output of committed notebook ``NN-...`` (streams and plain-text results), joined."""
+    path = next((config.ROOT / "notebooks").glob(f"{stem}-*.ipynb"))
+    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    return "\n".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/plain", ""))
+                     for c in cells for o in c.get("outputs", []))
+
+
+def found(pattern: str, text: str, where: str) -> tuple[str, ...]:
+    match = re.search(pattern, text)
+    assert match, f"{where}: no {pattern!r}"
+    return match.groups()
+
+
+def per_cent(groups: tuple[str, ...]) -> tuple[str, ...]:
+    return (str(round(100 * float(groups[0]))),)
+
+
+def whole(groups: tuple[str, ...]) -> tuple[str, ...]:
+    return (str(int(float(groups[0]))),)
+
+
+# (what the README's prose says, its number as groups; the committed notebook; what its output says; how the
+# output's groups read as the README's)
+PROSE = [
+    (r"the full school keeps (\d+) of 135 \(notebook 01\)", "01", r"kept at mean grade >= 7: (\d+) of 135 runs", tuple),
+    (r"a 41 km run \((\d),(\d+)-(\d),(\d+) s in the full school", "01", r"duration: (\d)(\d+)-(\d)(\d+) s", tuple),
+    (r"(\d+) % of the experts' actions are \"keep\" \(notebook 02", "02", r"\nall +\d+ +\d+ +\d+ +[\d.]+ +([\d.]+)",
+     per_cent),
+    (r"(\d+) real close-quarters situations", "07", r"cases kept: by the land mask (\d+)", tuple),
+    (r"(\d+) minutes of AIS reports in the Solent", "07", r"reports of \d+ vessels over ([\d.]+) min", whole),
+]
+
+
+@pytest.mark.parametrize("said, stem, output, read", PROSE, ids=[p[0][:40] for p in PROSE])
+def test_a_number_in_the_readmes_prose_is_the_committed_notebooks(said, stem, output, read):
+    readme_numbers = found(said, (config.ROOT / "README.md").read_text(encoding="utf-8"), "README.md")
+    measured = read(found(output, notebook_text(stem), f"notebook {stem}"))
+    assert readme_numbers == measured, f"README.md says {readme_numbers}, notebook {stem} {measured}"
