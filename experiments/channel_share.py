@@ -11,8 +11,9 @@ a fresh clone, on episode outcomes alone:
    is a variant profile ``NAME-nav-shareNN`` (``-sSTEPS`` with a budget): its own folder for the
    agents, while the school, demonstrations, ``P`` and rewards, whose parameters do not depend on the
    share, are those of the base profile (:func:`shipstudy.config.variant_paths` finds them; the school's
-   folder is the base profile's, ``$SHIPSTUDY_RAW``). A training whose parameters and code equal the
-   base profile's (the share it already uses) is the base profile's artifact, not trained again;
+   folder is the base profile's, ``$SHIPSTUDY_RAW``). A training whose parameters and code equal one
+   beside it (at the base profile's own share, the study's trainings) is copied, not trained again
+   (:func:`reuse_twins`); the shares train side by side, one per worker;
 2. every training is sailed, greedily, on held-out sets drawn from
    :data:`shipstudy.agents.replay_ratio.SELECTION_SEED`, apart from the training, validation and
    reported episodes: the **held-out runs'** channel situations (never trained on) on legs of 2-5 km
@@ -23,6 +24,9 @@ a fresh clone, on episode outcomes alone:
 Success is arrival without collision and without leaving the channel. The hidden intent
 (:mod:`shipstudy.school.groundtruth`) is never read. The record, with every training's rates, the
 parameters and the code, is written to ``experiments/results/channel_share-PROFILE.json``.
+
+It is a script, not a stage of the study: no artifact or notebook depends on it, and it computes with
+the stages' public functions only.
 
 Run: ``.venv/bin/python experiments/channel_share.py`` (full profile: at the profile's own share the
 study's trainings are reused, every other share trains ``dqn_replicates`` more); ``--profile quick
@@ -35,6 +39,7 @@ import shipstudy  # noqa: F401  (first: shipstudy.determinism sets the CPU arith
 
 # isort: split
 import argparse
+import contextlib
 import json
 import os
 import subprocess
@@ -48,6 +53,7 @@ import pandas as pd
 
 from shipstudy import artifacts, config, parallel
 from shipstudy.agents import agent_rewards, dqn, registry, replay_ratio, task, training_situations
+from shipstudy.errors import InputError
 from shipstudy.threads import torch_threads
 
 HERE = Path(__file__).resolve().parent
@@ -64,10 +70,46 @@ ENCOUNTER_SHIPS = (1, 2, 3)
 
 
 def variant(prof: config.Profile, share: float, steps: int | None = None) -> config.Profile:
-    """``prof`` with ``channel_share = share`` (and ``dqn_steps = steps``), in its own agents' folder."""
+    """``prof`` with ``channel_share = share`` (and ``dqn_steps = steps``), in its own agents' folder.
+
+    The folder is named ``NAME-nav-shareNN`` with the navigation variants' tag
+    (:data:`shipstudy.config.NAVIGATION_TAG`) so that :func:`shipstudy.config.variant_paths` finds the base
+    profile's artifacts beside it; like a navigation variant it takes its base profile's reward selection.
+    """
     name = f"{prof.name}{config.NAVIGATION_TAG}share{round(100 * share)}" + (f"-s{int(steps)}" if steps else "")
     return replace(prof, name=name, channel_share=float(share), dqn_steps=int(steps or prof.dqn_steps),
                    reward_selection=prof.reward_selection or prof.name)
+
+
+def check_arguments(shares, steps: int | None) -> list[float]:
+    """The shares as floats; :class:`~shipstudy.errors.InputError` for a share outside [0, 1], one that is not
+    a whole per cent (it names its folder), a share given twice, or a budget that is not positive."""
+    shares = [float(s) for s in shares]
+    for s in shares:
+        if not 0.0 <= s <= 1.0 or abs(100 * s - round(100 * s)) > 1e-9:
+            raise InputError(f"--shares: {s} is not a share between 0 and 1 in whole per cent")
+    if len({round(100 * s) for s in shares}) != len(shares):
+        raise InputError(f"--shares: a share is given twice ({shares})")
+    if steps is not None and int(steps) <= 0:
+        raise InputError(f"--steps: a training budget must be positive, not {steps}")
+    return shares
+
+
+@contextlib.contextmanager
+def base_school(prof: config.Profile):
+    """Within the block every profile reads ``prof``'s school (``$SHIPSTUDY_RAW``, which the Dask workers
+    are sent too): a share does not change the school. The caller's value is given back after it, and a
+    kept local cluster, whose workers would keep the value, is closed."""
+    before = os.environ.get("SHIPSTUDY_RAW")
+    os.environ["SHIPSTUDY_RAW"] = str(config.raw_dir(prof))
+    try:
+        yield
+    finally:
+        if before is None:
+            os.environ.pop("SHIPSTUDY_RAW", None)
+        else:
+            os.environ["SHIPSTUDY_RAW"] = before
+        parallel.close_local_cluster()
 
 
 def held_out_source(prof: config.Profile) -> dict | None:
@@ -83,8 +125,16 @@ def held_out_source(prof: config.Profile) -> dict | None:
 
 
 def held_out_sets(prof: config.Profile, source: dict | None) -> dict:
-    """``{set name: (sampler, n_slots)}``: the held-out runs' channel legs (:data:`LEGS`, when ``source``
-    is given) and the open-water encounters (:data:`ENCOUNTER_SHIPS`)."""
+    """The situations every training is sailed on.
+
+    Args:
+        prof: the profile whose school the channel situations are read from.
+        source: :func:`held_out_source`'s runs (None: no channel legs).
+
+    Returns:
+        ``{set name: (sampler, n_slots)}``: the channel legs of :data:`LEGS` (when ``source`` is given) and
+        the open-water encounters of :data:`ENCOUNTER_SHIPS`, each with the most other ships it gives.
+    """
     sets = {}
     if source is not None:
         channel = task.channel_situations(prof, source, progress=False)
@@ -93,6 +143,27 @@ def held_out_sets(prof: config.Profile, source: dict | None) -> dict:
     for n in ENCOUNTER_SHIPS:
         sets[f"{n} ship{'s' if n > 1 else ''}"] = (training_situations.encounter_sampler(n, n), n)
     return sets
+
+
+def reuse_twins(prof: config.Profile) -> int:
+    """Copy into ``prof``'s folder every training of :data:`AGENT` that a profile beside it (the base one, or
+    another share) made with the same parameters and code (at the base profile's own share, the study's
+    trainings), so that :func:`shipstudy.agents.registry.build_all`, which trains the missing replicates as
+    one ensemble, trains only what is new. Returns how many were copied."""
+    copied = 0
+    for r in range(prof.dqn_replicates):
+        path, params = registry.artifact_path(AGENT, prof, r), registry.artifact_params(AGENT, prof, replicate=r)
+        twin = None if artifacts.is_fresh(path, params) else next(
+            (t for t in config.variant_paths(path) if artifacts.is_fresh(t, params)), None)
+        if twin is not None:
+            artifacts.copy(twin, path)
+            copied += 1
+    return copied
+
+
+def _train(prof: config.Profile) -> None:
+    """One share's missing trainings (a task: in a worker, one share per core)."""
+    registry.build_all([AGENT], prof, workers=1, progress=False, replicates=True)
 
 
 def score(job: tuple) -> list[dict]:
@@ -113,22 +184,44 @@ def score(job: tuple) -> list[dict]:
 
 def run(prof: config.Profile, shares=SHARES, steps: int | None = None, episodes: int = 128, workers: int = 1,
         progress: bool = True) -> pd.DataFrame:
-    """Train :data:`AGENT` at every share (``prof.dqn_replicates`` trainings each) and sail each training on
-    :func:`held_out_sets`; one row per (share, training, set) with its success, collision, channel-exit
-    and time-out rates."""
-    os.environ.setdefault("SHIPSTUDY_RAW", str(config.raw_dir(prof)))  # the base profile's school, in workers too
-    source = held_out_source(prof)
-    jobs = []
-    for share in map(float, shares):
-        v = variant(prof, share, steps)
-        registry.build_all([AGENT], v, workers=workers, progress=progress, replicates=True)
-        reward, _ = agent_rewards.feature_reward(v)  # irl-dqn's (for the returns only)
-        sets = held_out_sets(v, source)
-        for r in range(v.dqn_replicates):
-            arrays, _ = artifacts.load(registry.artifact_path(AGENT, v, r))  # fresh: build_all made or found it
-            jobs.append((share, r, v, dqn.q_network_from_arrays(arrays), reward, sets, episodes))
-    out = parallel.map_tasks(score, jobs, workers, desc="trainings sailed", progress=progress,
-                             label=lambda job: f"share {job[0]} (training {job[1]})")
+    """Train :data:`AGENT` at every share and sail each training on :func:`held_out_sets`.
+
+    Args:
+        prof: the base profile (its school, demonstrations, ``P``, rewards and reward selection).
+        shares: the shares of channel situations compared.
+        steps: the training budget of every training [simulator seconds] (default ``prof.dqn_steps``).
+        episodes: episodes per held-out set and training.
+        workers: trainings (one share each) and sailings at once (:func:`shipstudy.parallel.map_tasks`).
+
+    Returns:
+        One row per (share, training, set): ``share``, ``replicate``, ``set``, ``episodes`` and the rates
+        ``success`` (arrived without collision or leaving the channel), ``collided``, ``left channel``,
+        ``timed out``.
+
+    Raises:
+        InputError: for arguments :func:`check_arguments` refuses, or when there are no held-out channel
+            situations to choose on (no school).
+    """
+    shares = check_arguments(shares, steps)
+    with base_school(prof):
+        source = held_out_source(prof)
+        if source is None or not source["runs"]:
+            raise InputError(f"no held-out channel situations under profile {prof.name!r}: the school's runs "
+                             "are needed to choose a channel share")
+        sets = held_out_sets(prof, source)
+        variants = {share: variant(prof, share, steps) for share in shares}
+        for v in variants.values():  # the rewards, demonstrations and base trainings made or found here first
+            reuse_twins(v)
+        parallel.map_tasks(_train, list(variants.values()), workers, desc="shares trained", progress=progress,
+                           label=lambda v: v.name)
+        jobs = []
+        for share, v in variants.items():
+            reward, _ = agent_rewards.feature_reward(v)  # irl-dqn's (for the returns only)
+            for r in range(v.dqn_replicates):
+                arrays, _ = artifacts.load(registry.artifact_path(AGENT, v, r))  # fresh: just built or found
+                jobs.append((share, r, v, dqn.q_network_from_arrays(arrays), reward, sets, episodes))
+        out = parallel.map_tasks(score, jobs, workers, desc="trainings sailed", progress=progress,
+                                 label=lambda job: f"share {job[0]} (training {job[1]})")
     return pd.DataFrame([row for rows in out for row in rows])
 
 
@@ -161,7 +254,7 @@ def _commit() -> dict:
         except (OSError, subprocess.CalledProcessError):
             return ""
     return {"commit": git("rev-parse", "HEAD"),
-            "uncommitted": bool(git("status", "--porcelain", "shipstudy", "experiments")),
+            "uncommitted": bool(git("status", "--porcelain", "shipstudy", "experiments", ":!experiments/results")),
             "package": parallel.package_fingerprint()}
 
 
@@ -185,7 +278,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     args = parser.parse_args(argv)
     prof = config.profile(args.profile)
-    rows = run(prof, args.shares, args.steps, args.episodes, args.workers)
+    try:
+        rows = run(prof, args.shares, args.steps, args.episodes, args.workers)
+    except InputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     with pd.option_context("display.width", 200, "display.max_columns", 30):
         print(summary(rows))
     print(f"chosen: channel_share = {choose(rows)}; record: {config.shown_path(write(rows, prof, vars(args)))}")
