@@ -82,7 +82,13 @@ def executed_path(path: str | Path, profile_name: str | None = None) -> Path:
     return path if name == "full" else path.parent / name / path.name
 
 
-def execute(paths: list[str], timeout: int = 3600, report_s: float = 5.0) -> None:
+CELL_TIMEOUT_S = 6 * 3600
+"""The longest a code cell may run before the runner gives up [s]: notebook 05's trainings take over an
+hour of a full study from an empty ``data/`` on two cores (``figures/study-times.json`` records each run's
+slowest cells; ``tests/test_notebooks.py`` keeps this at least twice the slowest recorded)."""
+
+
+def execute(paths: list[str], timeout: int = CELL_TIMEOUT_S, report_s: float = 5.0) -> None:
     """Execute each notebook top to bottom under ``$PROFILE``, printing the time each took.
 
     The kernel runs in the notebook's own folder and inherits ``$PROFILE``, with every progress bar

@@ -61,6 +61,15 @@ def test_a_quick_run_leaves_the_notebook_alone_and_writes_beside_it(tmp_path, mo
     assert text == f"quick {folder}\n"
 
 
+def test_the_cell_timeout_leaves_room_for_the_slowest_recorded_cell():
+    """A full study from an empty data/ ran notebook 05's training cell past the runner's limit once (3600 s);
+    the limit is kept at least twice the slowest cell the committed run recorded."""
+    times = json.loads((config.FIGURES / "study-times.json").read_text())
+    slowest = max(c["seconds"] for nb in times["notebooks"].values() for c in nb["slowest cells"])
+    assert notebooks.CELL_TIMEOUT_S >= 2 * slowest
+    assert notebooks.execute.__defaults__[0] == notebooks.CELL_TIMEOUT_S
+
+
 def test_executed_path_per_profile():
     nb = Path("notebooks") / "04-deep-irl.ipynb"
     assert notebooks.executed_path(nb, "full") == nb
