@@ -172,9 +172,10 @@ def score(job: tuple) -> list[dict]:
     share, replicate, prof, q_network, reward, sets, episodes = job
     make = task.ship_env_maker(reward, task.ship_task(prof))
     rows = []
-    for name, (sampler, n_slots) in sets.items():
-        with torch_threads(1):  # a small network on small batches: one thread is fastest
-            out = dqn.evaluate(q_network.greedy, make(episodes, sampler, n_slots), replay_ratio.SELECTION_SEED)
+    with torch_threads(1):  # a small network on small batches: one thread is fastest
+        outs = {name: dqn.evaluate(q_network.greedy, make(episodes, sampler, n_slots), replay_ratio.SELECTION_SEED)
+                for name, (sampler, n_slots) in sets.items()}
+    for name, out in outs.items():
         rows.append({"share": share, "replicate": replicate, "set": name, "episodes": int(episodes),
                      "success": float((out["success"] & ~out["left_channel"]).mean()),
                      "collided": float(out["collided"].mean()), "left channel": float(out["left_channel"].mean()),
